@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+project(mpsfsi VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MPSFSI_BUILD_TESTS "Build the unit and regression tests" ON)
+option(MPSFSI_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(MPSFSI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+include(cmake/SuiteSparse.cmake)
+
+# Warnings for our own targets only (third-party headers are SYSTEM includes).
+add_library(mpsfsi_warnings INTERFACE)
+target_compile_options(mpsfsi_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MPSFSI_SANITIZE)
+  target_compile_options(mpsfsi_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(mpsfsi_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# One library target per module folder; a folder without sources gets no target.
+# The link graph is the include graph: fluid and solid link common only.
+include(cmake/Module.cmake)
+add_subdirectory(common)
+mpsfsi_optional_module(fluid mpsfsi_common)
+mpsfsi_optional_module(solid mpsfsi_common)
+set(_coupling_deps mpsfsi_common)
+foreach(_m fluid solid)
+  if(TARGET mpsfsi_${_m})
+    list(APPEND _coupling_deps mpsfsi_${_m})
+  endif()
+endforeach()
+mpsfsi_optional_module(coupling ${_coupling_deps})
+add_subdirectory(app)
+
+if(MPSFSI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MPSFSI_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  add_subdirectory(bench)
+endif()

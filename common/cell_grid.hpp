@@ -1,0 +1,56 @@
+// CellGrid: a cell-linked list built by counting sort of particles by cell.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "common/vec.hpp"
+
+namespace mpsfsi {
+
+class CellGrid {
+ public:
+  // Bins positions into square cells of side cell_size (>= the largest
+  // interaction radius, so every pair with r < cell_size lies in the 3x3
+  // block of cells around a particle). Counting sort, stable: within a cell
+  // particles keep increasing index order, so the result is deterministic.
+  // Throws std::runtime_error naming the particle if a position is not finite
+  // or the particles spread over more cells than memory allows.
+  void build(std::span<const Vec2> pos, double cell_size);
+
+  double cell_size() const { return h_; }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  std::size_t cells() const { return static_cast<std::size_t>(nx_) * ny_; }
+  Vec2 origin() const { return origin_; }
+
+  // Cell coordinates of a point (clamped to the grid).
+  int cell_x(double x) const;
+  int cell_y(double y) const;
+  std::size_t cell_of(const Vec2& p) const {
+    return static_cast<std::size_t>(cell_y(p.y)) * nx_ + cell_x(p.x);
+  }
+
+  // Particles of cell c, in increasing index order: sorted()[start(c) .. start(c+1)).
+  std::uint32_t start(std::size_t c) const { return start_[c]; }
+  std::span<const std::uint32_t> sorted() const { return sorted_; }
+  // Positions in sorted order (a copy, for cache-friendly candidate loops).
+  std::span<const Vec2> sorted_positions() const { return sorted_pos_; }
+
+  // The permutation that sorts particles by cell (new index -> old index), for
+  // ParticleStore::permute().
+  std::vector<std::uint32_t> cell_order() const { return sorted_; }
+
+ private:
+  double h_ = 1.0;
+  Vec2 origin_{};
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> start_;     // cells() + 1
+  std::vector<std::uint32_t> sorted_;    // particle indices by cell
+  std::vector<Vec2> sorted_pos_;
+  std::vector<std::uint32_t> cell_;      // cell of each particle (scratch)
+};
+
+}  // namespace mpsfsi

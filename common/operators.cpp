@@ -1,0 +1,131 @@
+#include "common/operators.hpp"
+
+#include <cstddef>
+
+namespace mpsfsi {
+
+namespace {
+
+constexpr double kD = static_cast<double>(kDim);
+
+// Runs body(i) for every particle, in parallel.
+template <class F>
+inline void for_particles(std::size_t n, F&& body) {
+  const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < m; ++i) body(static_cast<std::size_t>(i));
+}
+
+}  // namespace
+
+void number_density(const NeighbourList& nl, std::span<double> n) {
+  for_particles(nl.particles(), [&](std::size_t i) {
+    double s = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += nl.weight[k];
+    n[i] = s;
+  });
+}
+
+void laplacian(const NeighbourList& nl, std::span<const double> f, Normalisation n,
+               std::span<double> out) {
+  for_particles(nl.particles(), [&](std::size_t i) {
+    double s = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const double r = nl.distance[k];
+      s += (f[nl.index[k]] - f[i]) / (r * r) * nl.weight[k];
+    }
+    out[i] = 2.0 * kD * s / n.at(i);
+  });
+}
+
+void laplacian_lambda(const NeighbourList& nl, std::span<const double> f, double n0,
+                      double lambda0, std::span<double> out) {
+  const double c = 2.0 * kD / (lambda0 * n0);
+  for_particles(nl.particles(), [&](std::size_t i) {
+    double s = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += (f[nl.index[k]] - f[i]) * nl.weight[k];
+    out[i] = c * s;
+  });
+}
+
+void laplacian_lambda(const NeighbourList& nl, std::span<const Vec2> f, double n0,
+                      double lambda0, std::span<Vec2> out) {
+  const double c = 2.0 * kD / (lambda0 * n0);
+  for_particles(nl.particles(), [&](std::size_t i) {
+    Vec2 s{};
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += (f[nl.index[k]] - f[i]) * nl.weight[k];
+    out[i] = c * s;
+  });
+}
+
+void divergence(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const Vec2> f,
+                Normalisation n, std::span<double> out) {
+  for_particles(nl.particles(), [&](std::size_t i) {
+    double s = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::size_t j = nl.index[k];
+      const double r = nl.distance[k];
+      const Vec2 t = (pos[j] - pos[i]) / r;
+      s += dot(f[j] - f[i], t) / r * nl.weight[k];
+    }
+    out[i] = kD * s / n.at(i);
+  });
+}
+
+void rotation(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const Vec2> f,
+              Normalisation n, std::span<double> out) {
+  for_particles(nl.particles(), [&](std::size_t i) {
+    double s = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::size_t j = nl.index[k];
+      const double r = nl.distance[k];
+      const Vec2 t = (pos[j] - pos[i]) / r;
+      s += dot(f[j] - f[i], perp(t)) / r * nl.weight[k];
+    }
+    out[i] = kD * s / n.at(i);
+  });
+}
+
+void gradient(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const double> f,
+              Normalisation n, std::span<Vec2> out) {
+  for_particles(nl.particles(), [&](std::size_t i) {
+    Vec2 s{};
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::size_t j = nl.index[k];
+      const double r = nl.distance[k];
+      const Vec2 t = (pos[j] - pos[i]) / r;
+      s += ((f[j] - f[i]) / r * nl.weight[k]) * t;
+    }
+    out[i] = (kD / n.at(i)) * s;
+  });
+}
+
+void gradient_sph(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const double> f,
+                  Normalisation n, std::span<Vec2> out) {
+  for_particles(nl.particles(), [&](std::size_t i) {
+    Vec2 s{};
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::size_t j = nl.index[k];
+      const double r = nl.distance[k];
+      const Vec2 t = (pos[j] - pos[i]) / r;
+      s += ((f[j] + f[i]) / r * nl.weight[k]) * t;
+    }
+    out[i] = (kD / n.at(i)) * s;
+  });
+}
+
+void rotation_sph(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const Vec2> f,
+                  Normalisation n, std::span<double> out) {
+  for_particles(nl.particles(), [&](std::size_t i) {
+    double s = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::size_t j = nl.index[k];
+      const double r = nl.distance[k];
+      const Vec2 t = (pos[j] - pos[i]) / r;
+      s += dot(f[j] + f[i], perp(t)) / r * nl.weight[k];
+    }
+    out[i] = kD * s / n.at(i);
+  });
+}
+
+}  // namespace mpsfsi

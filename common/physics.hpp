@@ -1,0 +1,81 @@
+// Physics: the interface through which the time loop (common/driver) calls the
+// physics a scene declares, in the order it declares them. A scene that
+// declares none steps nothing. Modules (fluid/, solid/, coupling/) implement it;
+// the application registers their factories in a PhysicsRegistry (no globals).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "common/check.hpp"
+#include "common/neighbour_search.hpp"
+#include "common/particle_store.hpp"
+#include "common/phase_timer.hpp"
+#include "common/scene/scene_spec.hpp"
+
+namespace mpsfsi {
+
+// The state of one run, passed explicitly to every module.
+struct RunContext {
+  const SceneSpec& scene;
+  ParticleStore& particles;
+  NeighbourSearch& neighbours;
+  PhaseTimers& timers;
+  std::filesystem::path out_dir;  // empty when nothing is written (mpsfsi check)
+  double time = 0.0;              // s, at the start of the current step
+  std::int64_t step = 0;
+};
+
+class Physics {
+ public:
+  virtual ~Physics() = default;
+  virtual std::string_view name() const = 0;
+  // Registers fields and neighbour radii, builds reference state. Called once,
+  // after the particles are built and before the first step.
+  virtual void setup(RunContext& ctx) = 0;
+  // The largest stable step for the current state, s (the driver takes the
+  // scene's dt, or less; a module that sub-cycles returns +inf).
+  virtual double max_dt(const RunContext&) const { return std::numeric_limits<double>::infinity(); }
+  // Advances from ctx.time to ctx.time + dt.
+  virtual void step(RunContext& ctx, double dt) = 0;
+  // Named interaction radii (m), for `mpsfsi check`.
+  virtual std::vector<std::pair<std::string, double>> radii() const { return {}; }
+  // Checks against references, appended to summary.json at the end of the run.
+  virtual void checks(const RunContext&, std::vector<Check>&) const {}
+  // End of the run: write any extra outputs under ctx.out_dir.
+  virtual void finish(RunContext&) {}
+};
+
+class PhysicsRegistry {
+ public:
+  // The factory reads section.config with SceneReader and throws SceneError.
+  using Factory = std::function<std::unique_ptr<Physics>(const PhysicsSection&, const SceneSpec&)>;
+  void add(std::string name, Factory f) { factories_.emplace_back(std::move(name), std::move(f)); }
+  std::vector<std::string> names() const {
+    std::vector<std::string> n;
+    for (const auto& [k, f] : factories_) n.push_back(k);
+    return n;
+  }
+  // Throws SceneError at the section for a name nobody registered.
+  std::unique_ptr<Physics> create(const PhysicsSection& section, const SceneSpec& scene) const {
+    for (const auto& [k, f] : factories_)
+      if (k == section.name) return f(section, scene);
+    std::string known;
+    for (const auto& [k, f] : factories_) known += (known.empty() ? "" : ", ") + k;
+    throw SceneError(section.loc, section.key_path,
+                     "unknown physics '" + section.name + "'; expected one of: " +
+                         (known.empty() ? std::string("(none built)") : known));
+  }
+
+ private:
+  std::vector<std::pair<std::string, Factory>> factories_;
+};
+
+}  // namespace mpsfsi

@@ -1,0 +1,33 @@
+// SceneError: a mistake in a scene the user can fix. Its message is complete:
+// "file:line: key.path: what is wrong; what is expected". The CLI prints it and
+// exits with code 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace mpsfsi {
+
+struct SourceLoc {
+  std::string file;
+  int line = 0;    // 1-based; 0 when unknown
+  int column = 0;  // 1-based; 0 when unknown
+};
+
+class SceneError : public std::runtime_error {
+ public:
+  // key_path like "regions[1].material" (empty for the whole file).
+  SceneError(const SourceLoc& loc, const std::string& key_path, const std::string& what)
+      : std::runtime_error(format(loc, key_path, what)) {}
+
+  static std::string format(const SourceLoc& loc, const std::string& key_path,
+                            const std::string& what) {
+    std::string s = loc.file.empty() ? std::string("<scene>") : loc.file;
+    if (loc.line > 0) s += ":" + std::to_string(loc.line);
+    s += ": ";
+    if (!key_path.empty()) s += key_path + ": ";
+    return s + what;
+  }
+};
+
+}  // namespace mpsfsi
