@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -51,6 +52,11 @@ class Physics {
   virtual void checks(const RunContext&, std::vector<Check>&) const {}
   // End of the run: write any extra outputs under ctx.out_dir.
   virtual void finish(RunContext&) {}
+  // The driver reordered the particles (ParticleStore::permute) so that new
+  // index i is old index new_to_old[i]. A module that keeps particle indices
+  // (solid bonds, wall lists) remaps them here. Neighbour lists are rebuilt by
+  // the driver right after.
+  virtual void permuted(std::span<const std::uint32_t> /*new_to_old*/) {}
 };
 
 class PhysicsRegistry {
