@@ -1,0 +1,155 @@
+#include "common/neighbour_search.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <tuple>
+
+#include "common/operators.hpp"
+#include "common/particle_store.hpp"
+
+namespace mpsfsi {
+namespace {
+
+std::vector<Vec2> random_set(std::size_t n, double size, unsigned seed) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(0.0, size);
+  std::vector<Vec2> p(n);
+  for (auto& x : p) x = {u(g), u(g)};
+  return p;
+}
+
+// Dense clusters in an otherwise sparse box: cells with many particles next to empty ones.
+std::vector<Vec2> clustered_set(std::size_t n, unsigned seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> nd(0.0, 0.3);
+  std::uniform_real_distribution<double> u(0.0, 20.0);
+  std::vector<Vec2> p;
+  for (int c = 0; c < 5; ++c) {
+    const Vec2 centre{u(g), u(g)};
+    for (std::size_t k = 0; k < n / 5; ++k) p.push_back(centre + Vec2{nd(g), nd(g)});
+  }
+  return p;
+}
+
+std::vector<Vec2> lattice(int nx, int ny, double l0, Vec2 origin = {}) {
+  std::vector<Vec2> p;
+  for (int b = 0; b < ny; ++b)
+    for (int a = 0; a < nx; ++a) p.push_back(origin + Vec2{a * l0, b * l0});
+  return p;
+}
+
+// Each particle's (j, r, w) sorted by j, to compare lists regardless of order.
+std::vector<std::vector<std::tuple<std::uint32_t, double, double>>> as_sets(const NeighbourList& l) {
+  std::vector<std::vector<std::tuple<std::uint32_t, double, double>>> s(l.particles());
+  for (std::size_t i = 0; i < l.particles(); ++i) {
+    for (std::size_t k = l.begin(i); k < l.end(i); ++k)
+      s[i].emplace_back(l.index[k], l.distance[k], l.weight[k]);
+    std::sort(s[i].begin(), s[i].end());
+  }
+  return s;
+}
+
+void expect_same_as_brute_force(const std::vector<Vec2>& pos, double re) {
+  NeighbourSearch ns;
+  const int h = ns.add_radius(re);
+  ns.rebuild(pos);
+  NeighbourList ref;
+  brute_force_neighbour_list(pos, re, ref);
+  ASSERT_EQ(ns.list(h).pairs(), ref.pairs());
+  // Same predicate and the same arithmetic: lists must agree exactly.
+  EXPECT_EQ(as_sets(ns.list(h)), as_sets(ref));
+}
+
+TEST(NeighbourSearch, RandomMatchesBruteForce) {
+  expect_same_as_brute_force(random_set(3000, 10.0, 1), 0.21);
+  expect_same_as_brute_force(random_set(2000, 3.0, 2), 0.4);
+}
+
+TEST(NeighbourSearch, ClusteredMatchesBruteForce) {
+  expect_same_as_brute_force(clustered_set(3000, 3), 0.25);
+}
+
+TEST(NeighbourSearch, LatticeMatchesBruteForceWithPairsAtExactlyRe) {
+  // l0 and re are exact binary fractions, so pairs at r = re are exactly at
+  // the cut-off: w(re) = 0 and the lists must leave them out.
+  const auto pos = lattice(40, 30, 0.25, {-3.0, 1.0});
+  expect_same_as_brute_force(pos, 0.75);  // re = 3 l0: cell edges on lattice lines
+  expect_same_as_brute_force(pos, 0.5);   // re = 2 l0
+  NeighbourSearch ns;
+  const int h = ns.add_radius(0.75);
+  ns.rebuild(pos);
+  // An interior particle of the lattice: 24 neighbours with w > 0 for re = 3 l0
+  // (the 4 at exactly r = re are left out; see kernel_test.cpp).
+  const std::size_t interior = 15 * 40 + 20;
+  EXPECT_EQ(ns.list(h).count(interior), 24u);
+  for (std::size_t k = ns.list(h).begin(interior); k < ns.list(h).end(interior); ++k)
+    EXPECT_LT(ns.list(h).distance[k], 0.75);
+}
+
+TEST(NeighbourSearch, SmallerRadiiAreFilteredFromTheLargest) {
+  const auto pos = random_set(2000, 5.0, 4);
+  NeighbourSearch ns;
+  const int big = ns.add_radius(0.4);
+  const int small = ns.add_radius(0.21);
+  EXPECT_EQ(ns.add_radius(0.21), small);  // the same radius is one list
+  ns.rebuild(pos);
+  NeighbourList ref;
+  brute_force_neighbour_list(pos, 0.21, ref);
+  EXPECT_EQ(as_sets(ns.list(small)), as_sets(ref));
+  brute_force_neighbour_list(pos, 0.4, ref);
+  EXPECT_EQ(as_sets(ns.list(big)), as_sets(ref));
+}
+
+TEST(NeighbourSearch, DeterministicWithOneOrTwoThreads) {
+  const auto pos = clustered_set(20000, 5);
+  auto build = [&](int threads) {
+    omp_set_num_threads(threads);
+    NeighbourSearch ns;
+    ns.add_radius(0.3);
+    ns.rebuild(pos);
+    std::vector<double> n(pos.size());
+    number_density(ns.list(0), n);
+    return std::make_pair(ns.list(0), n);
+  };
+  const int saved = omp_get_max_threads();
+  const auto [l1, n1] = build(1);
+  const auto [l2, n2] = build(2);
+  omp_set_num_threads(saved);
+  // Bitwise identical lists and sums, not merely close.
+  EXPECT_EQ(l1.offset, l2.offset);
+  EXPECT_EQ(l1.index, l2.index);
+  EXPECT_EQ(0, std::memcmp(l1.distance.data(), l2.distance.data(), l1.distance.size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(n1.data(), n2.data(), n1.size() * sizeof(double)));
+}
+
+TEST(NeighbourSearch, CellOrderSortsParticlesByCell) {
+  ParticleStore s(2000);
+  auto p = s.position();
+  const auto r = random_set(2000, 4.0, 6);
+  std::copy(r.begin(), r.end(), p.begin());
+  CellGrid g;
+  g.build(p, 0.3);
+  s.permute(g.cell_order());
+  g.build(p, 0.3);
+  for (std::size_t i = 1; i < s.size(); ++i) EXPECT_LE(g.cell_of(p[i - 1]), g.cell_of(p[i]));
+}
+
+TEST(NeighbourSearch, NonFinitePositionIsReportedWithItsIndex) {
+  std::vector<Vec2> pos = lattice(5, 5, 1.0);
+  pos[7].x = std::nan("");
+  NeighbourSearch ns;
+  ns.add_radius(2.1);
+  try {
+    ns.rebuild(pos);
+    FAIL() << "no error for a NaN position";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 7"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mpsfsi
