@@ -1,0 +1,89 @@
+// FluidConfig: the typed content of a scene's `physics: - fluid: {...}` section
+// (every key, unit and default is documented in docs/fluid.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/vec.hpp"
+
+namespace mpsfsi {
+
+// Source term of the pressure Poisson equation (fluid/ppe_assembly.hpp).
+enum class PpeSource {
+  classic,  // Koshizuka & Oka (1996): (rho/dt^2) (n* - n0)/n0
+  mixed,    // Tanaka & Masunaga (2010): -(rho/dt) div u* + gamma (rho/dt^2) (n* - n0)/n0
+};
+
+enum class DtMode { fixed, adaptive };
+
+// Eq. (36): the paper prints sin(t/T); linear wave theory uses sin(2 pi t/T).
+enum class PistonPhase { two_pi, paper };
+
+struct MovingWallConfig {
+  std::string region;     // name of a region in the scene (its wall and dummy particles move)
+  int region_index = -1;  // index into SceneSpec::regions
+  Vec2 direction{1.0, 0.0};  // unit direction of the stroke
+  double amplitude = 0.0;    // A0, m
+  double period = 1.0;       // T, s
+  PistonPhase phase = PistonPhase::two_pi;
+  double ramp = 0.0;         // s: amplitude ramped linearly from 0 over this time (0 = none)
+};
+
+struct HydrostaticCheckConfig {
+  bool enabled = false;
+  std::string wall_region;  // region whose wall particles give the profile
+  int wall_region_index = -1;
+  double x_min = -1e300, x_max = 1e300;  // m: wall particles with x in [x_min, x_max] form the profile
+  double bottom_y_min = -1e300, bottom_y_max = -1e300;  // m: band of the bottom wall layer
+  double bottom_x_min = -1e300, bottom_x_max = 1e300;   // m: x range of the bottom pressure
+  double average_from = 0.0;  // s: pressure is averaged over [average_from, end]
+  double tolerance = 0.02;    // on RMS(p - rho g (y_s - y)) / (rho g H)
+};
+
+struct DamBreakCheckConfig {
+  bool enabled = false;
+  std::string reference_file;  // CSV "T,Z" (refdata); relative paths from the scene's folder
+  double column_width = 0.0;   // L, m
+  double wall_x = 0.0;         // m: x of the wall the front is measured from
+  double floor_y = 0.0;        // m: y of the floor surface
+  double t_max = 3.0;          // largest T = t sqrt(2 g / L) compared
+  double tolerance = 0.05;     // on RMS(Z - Z_ref) / RMS(Z_ref)
+};
+
+struct WaveCheckConfig {
+  bool enabled = false;
+  double gauge_x = 0.0;     // m
+  double depth = 0.0;       // h, still-water depth, m
+  double floor_y = 0.0;     // m: y of the bed surface
+  double window_from = 0.0; // s: wave height measured in [window_from, window_to]
+  double window_to = 0.0;
+  double tolerance = 0.10;  // relative, on H
+};
+
+struct FluidConfig {
+  double re_n = 2.1;    // radius of number density and gradient, in spacings
+  double re_lap = 4.0;  // radius of the Laplacian (viscosity, PPE), in spacings
+  double beta = 0.97;   // free surface: n* < beta n0
+  double surface_count_ratio = 0.85;  // ... or fewer than this fraction of the lattice's neighbours
+  PpeSource source = PpeSource::classic;
+  double relaxation = 1.0;    // classic: factor on the source
+  double mixed_gamma = 0.01;  // mixed: gamma of the number-density term
+  std::string solver = "cg_ic";  // cg_ic | cg_diag | cholmod
+  double tolerance = 1e-8;       // relative residual |b - A p| / |b|
+  int max_iterations = 2000;
+  bool warm_start = true;
+  bool clip_negative = true;
+  bool collision = true;
+  double collision_distance = 0.5;   // in spacings
+  double collision_coefficient = 0.2;  // restitution e
+  DtMode dt_mode = DtMode::fixed;
+  double courant = 0.2;         // C of dt <= C l0 / |u|max
+  double viscous_factor = 0.125;  // dt <= factor l0^2 / nu
+  std::vector<MovingWallConfig> moving_walls;
+  HydrostaticCheckConfig hydrostatic;
+  DamBreakCheckConfig dam_break;
+  WaveCheckConfig wave;
+};
+
+}  // namespace mpsfsi

@@ -1,0 +1,122 @@
+#include "fluid/fluid_measure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/kernel.hpp"
+
+namespace mpsfsi {
+
+double leading_edge(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                    double floor_y, double band, int min_neighbours, double l0) {
+  double x = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    if (role[i] != Role::fluid) continue;
+    if (pos[i].y > floor_y + band) continue;
+    if (static_cast<int>(nd.count(i)) < min_neighbours) continue;
+    x = std::max(x, pos[i].x);
+  }
+  return x + 0.5 * l0;
+}
+
+double wave_gauge(std::span<const Role> role, std::span<const Vec2> pos, double x, double l0) {
+  double y = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    if (role[i] == Role::fluid && std::abs(pos[i].x - x) < l0) y = std::max(y, pos[i].y);
+  return y + 0.5 * l0;
+}
+
+double pressure_at_point(std::span<const Role> role, std::span<const Vec2> pos, std::span<const double> p,
+                         Vec2 x, double radius) {
+  double sw = 0.0, swp = 0.0;
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    if (role[i] == Role::dummy) continue;
+    const double r = norm(pos[i] - x);
+    if (r >= radius) continue;
+    // A particle exactly at the point would have w = inf: cap r at 1e-3 radius.
+    const double w = weight(std::max(r, 1e-3 * radius), radius);
+    sw += w;
+    swp += w * p[i];
+  }
+  return sw > 0.0 ? swp / sw : std::numeric_limits<double>::quiet_NaN();
+}
+
+Vec2 wall_force(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                std::span<const double> p, std::span<const std::uint8_t> in_region, double n0, double l0) {
+  const double c = static_cast<double>(kDim) / n0 * l0 * l0;
+  Vec2 f{};
+  for (std::size_t i = 0; i < nd.particles(); ++i) {
+    if (role[i] != Role::fluid) continue;
+    double pmin = p[i];
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+      const std::size_t j = nd.index[k];
+      if (role[j] != Role::dummy) pmin = std::min(pmin, p[j]);
+    }
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+      const std::size_t j = nd.index[k];
+      if (!in_region[j] || role[j] != Role::wall) continue;
+      const double r = nd.distance[k];
+      f += c * (p[j] - pmin) / (r * r) * nd.weight[k] * (pos[j] - pos[i]);
+    }
+  }
+  return f;
+}
+
+double Curve::at(double t) const {
+  if (x.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (t <= x.front()) return y.front();
+  if (t >= x.back()) return y.back();
+  std::size_t k = 1;
+  while (x[k] < t) ++k;
+  const double a = (t - x[k - 1]) / (x[k] - x[k - 1]);
+  return y[k - 1] + a * (y[k] - y[k - 1]);
+}
+
+Curve read_curve_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the reference curve");
+  Curve c;
+  std::string line;
+  bool header = false;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) { header = true; continue; }
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream s(line);
+    double a, b;
+    if (!(s >> a >> b))
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected two numbers 'T,Z'");
+    c.x.push_back(a);
+    c.y.push_back(b);
+  }
+  if (c.x.size() < 2) throw std::runtime_error(path + ": a reference curve needs at least two rows");
+  return c;
+}
+
+double wave_number(double omega, double depth, double g) {
+  // Start from the deep-water k = omega^2/g (or the shallow one, whichever is
+  // larger), then Newton on f(k) = g k tanh(kh) - omega^2.
+  double k = std::max(omega * omega / g, omega / std::sqrt(g * depth));
+  for (int it = 0; it < 100; ++it) {
+    const double th = std::tanh(k * depth);
+    const double f = g * k * th - omega * omega;
+    const double df = g * th + g * k * depth * (1.0 - th * th);
+    const double dk = f / df;
+    k -= dk;
+    if (std::abs(dk) < 1e-14 * k) break;
+  }
+  return k;
+}
+
+double piston_wave_height(double stroke, double omega, double depth, double g) {
+  const double kh = wave_number(omega, depth, g) * depth;
+  return stroke * 2.0 * (std::cosh(2.0 * kh) - 1.0) / (std::sinh(2.0 * kh) + 2.0 * kh);
+}
+
+}  // namespace mpsfsi

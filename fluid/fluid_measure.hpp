@@ -1,0 +1,56 @@
+// Measurements on the fluid state: the probes and checks of the fluid cases.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/neighbour_list.hpp"
+#include "common/vec.hpp"
+#include "fluid/mps_kernels.hpp"
+
+namespace mpsfsi {
+
+// Leading edge of a dam break: the largest x of the fluid particles whose
+// centre lies within `band` (m) above floor_y and that have at least
+// min_neighbours neighbours in `nd` (so a lone splashed particle does not
+// count), plus half a spacing l0/2 (a particle stands for the cell around it).
+// Returns -inf when no particle qualifies.
+double leading_edge(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                    double floor_y, double band, int min_neighbours, double l0);
+
+// Wave gauge: free-surface elevation at x, the largest y of fluid particles
+// with |x_i - x| < l0 (the highest particle of the water column under the
+// gauge), plus l0/2. Returns -inf when the column is empty.
+double wave_gauge(std::span<const Role> role, std::span<const Vec2> pos, double x, double l0);
+
+// Pressure at a point: the average of the pressure of fluid and wall
+// particles within `radius` of x, weighted by w(|x_i - x|) of Eq. (6) with
+// re = radius. Returns NaN when none is within the radius.
+double pressure_at_point(std::span<const Role> role, std::span<const Vec2> pos, std::span<const double> p,
+                         Vec2 x, double radius);
+
+// Force of the fluid on a wall region per unit depth (N/m): minus the sum of
+// the pressure forces the region's wall particles exert on fluid particles,
+// i.e. the reaction to the terms of Eq. (11) whose j is in the region:
+//   F = sum_{i fluid} sum_{j in region} m_i/rho d/n0 (p_j - p^_i)/r_ij^2 (x_j - x_i) w_ij,
+// with m_i/rho = l0^2 (the particle's area). in_region[j] != 0 marks the region.
+Vec2 wall_force(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                std::span<const double> p, std::span<const std::uint8_t> in_region, double n0, double l0);
+
+// A reference curve (T, Z) from a CSV file with '#' comments and a header
+// line; throws std::runtime_error naming the file on a read error.
+struct Curve {
+  std::vector<double> x, y;
+  double at(double t) const;  // linear interpolation, clamped at the ends
+};
+Curve read_curve_csv(const std::string& path);
+
+// Linear wave-maker theory (refdata README): piston stroke S makes waves of
+// height H = S 2 (cosh 2kh - 1)/(sinh 2kh + 2kh), with k from the dispersion
+// relation omega^2 = g k tanh(kh) (solved by Newton's method).
+double wave_number(double omega, double depth, double g);
+double piston_wave_height(double stroke, double omega, double depth, double g);
+
+}  // namespace mpsfsi

@@ -1,0 +1,243 @@
+#include "fluid/mps_fluid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+
+#include "common/kernel.hpp"
+#include "common/operators.hpp"
+#include "fluid/fluid_measure.hpp"
+#include "fluid/moving_wall.hpp"
+
+namespace mpsfsi {
+
+namespace {
+
+int fluid_material(const SceneSpec& scene) {
+  int m = -1;
+  for (const auto& r : scene.regions) {
+    if (r.kind != Kind::fluid) continue;
+    if (r.material_index < 0) continue;
+    if (m >= 0 && r.material_index != m && scene.materials[static_cast<std::size_t>(r.material_index)].name !=
+                                               scene.materials[static_cast<std::size_t>(m)].name)
+      throw SceneError(r.loc, r.key_path + ".material",
+                       "the fluid module supports one fluid material per run; region '" + r.name +
+                           "' uses '" + r.material + "' but another fluid region uses '" +
+                           scene.materials[static_cast<std::size_t>(m)].name + "'");
+    m = r.material_index;
+  }
+  if (m < 0) {
+    for (std::size_t k = 0; k < scene.materials.size(); ++k)
+      if (scene.materials[k].type == MaterialType::fluid) return static_cast<int>(k);
+  }
+  return m;
+}
+
+}  // namespace
+
+MpsFluid::MpsFluid(FluidConfig cfg, const SceneSpec& scene) : cfg_(std::move(cfg)) {
+  l0_ = scene.spacing;
+  g_ = scene.body_force;
+  const int m = fluid_material(scene);
+  if (m < 0)
+    throw SceneError(SourceLoc{scene.file, 0, 0}, "materials",
+                     "the fluid module needs a material of type fluid (density, viscosity)");
+  rho_ = scene.materials[static_cast<std::size_t>(m)].density;
+  nu_ = scene.materials[static_cast<std::size_t>(m)].viscosity;
+  const LatticeConstants cn = square_lattice_constants(l0_, cfg_.re_n * l0_);
+  const LatticeConstants cl = square_lattice_constants(l0_, cfg_.re_lap * l0_);
+  n0_n_ = cn.n0;
+  lattice_neighbours_n_ = cn.neighbours;
+  n0_lap_ = cl.n0;
+  lambda_lap_ = cl.lambda0;
+  solver_ = make_ppe_solver(cfg_.solver, cfg_.tolerance, cfg_.max_iterations);
+  time_end_ = scene.time.end;
+}
+
+std::vector<std::pair<std::string, double>> MpsFluid::radii() const {
+  return {{"fluid.re_n", cfg_.re_n * l0_}, {"fluid.re_lap", cfg_.re_lap * l0_}};
+}
+
+void MpsFluid::setup(RunContext& ctx) {
+  ParticleStore& ps = ctx.particles;
+  ps.add_field<Vec2>("velocity");
+  ps.add_field<double>("pressure");
+  ps.add_field<double>("number_density");
+  ps.add_field<std::uint8_t>("free_surface");
+  if (!cfg_.moving_walls.empty()) {
+    auto x0 = ps.add_field<Vec2>("fluid_wall_origin");
+    auto pos = ps.position();
+    std::copy(pos.begin(), pos.end(), x0.begin());
+  }
+  if (cfg_.hydrostatic.enabled) ps.add_field<double>("fluid_pressure_sum");
+  h_n_ = ctx.neighbours.add_radius(cfg_.re_n * l0_);
+  h_lap_ = ctx.neighbours.add_radius(cfg_.re_lap * l0_);
+  ctx.neighbours.rebuild(ps.position());
+  // Initial number density and surface flags, so that the first frame has them.
+  role_.resize(ps.size());
+  roles_from_kinds(ps.kind(), role_);
+  const NeighbourList& nd = ctx.neighbours.list(h_n_);
+  number_density(nd, ps.field<double>("number_density"));
+  detect_free_surface(nd, role_, ps.field<double>("number_density"), cfg_.beta, n0_n_,
+                      cfg_.surface_count_ratio * lattice_neighbours_n_, ps.field<std::uint8_t>("free_surface"));
+}
+
+double MpsFluid::max_dt(const RunContext& ctx) const {
+  if (cfg_.dt_mode != DtMode::adaptive) return std::numeric_limits<double>::infinity();
+  auto u = ctx.particles.field<Vec2>("velocity");
+  auto kind = ctx.particles.kind();
+  double umax = 0.0;
+  for (std::size_t i = 0; i < u.size(); ++i)
+    if (kind[i] == Kind::fluid) umax = std::max(umax, norm(u[i]));
+  double lim = nu_ > 0.0 ? cfg_.viscous_factor * l0_ * l0_ / nu_ : std::numeric_limits<double>::infinity();
+  if (umax > 0.0) lim = std::min(lim, cfg_.courant * l0_ / umax);
+  return lim;
+}
+
+void MpsFluid::move_walls(RunContext& ctx, double t_end, double dt) {
+  if (cfg_.moving_walls.empty()) return;
+  ParticleStore& ps = ctx.particles;
+  auto pos = ps.position();
+  auto u = ps.field<Vec2>("velocity");
+  auto x0 = ps.field<Vec2>("fluid_wall_origin");
+  auto region = ps.field<std::int32_t>("region");
+  for (const auto& mw : cfg_.moving_walls) {
+    const double a = piston_displacement(mw, t_end);
+    // The wall's velocity over the step: the exact mean (A(t+dt) - A(t))/dt.
+    const double v = (a - piston_displacement(mw, t_end - dt)) / dt;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (region[i] != mw.region_index || role_[i] == Role::fluid) continue;
+      pos[i] = x0[i] + a * mw.direction;
+      u[i] = v * mw.direction;
+    }
+  }
+}
+
+void MpsFluid::step(RunContext& ctx, double dt) {
+  ParticleStore& ps = ctx.particles;
+  const std::size_t n = ps.size();
+  auto pos = ps.position();
+  auto u = ps.field<Vec2>("velocity");
+  auto p = ps.field<double>("pressure");
+  auto nd_field = ps.field<double>("number_density");
+  auto surface = ps.field<std::uint8_t>("free_surface");
+  role_.resize(n);
+  roles_from_kinds(ps.kind(), role_);
+  ustar_.resize(n);
+  grad_.resize(n);
+  source_.resize(n);
+  FluidStepRecord rec;
+  rec.dt = dt;
+  rec.time = ctx.time + dt;
+
+  {
+    auto t = ctx.timers.scope("explicit");
+    // Wall velocities over this step first: they enter the viscous term.
+    move_walls(ctx, ctx.time + dt, dt);
+    if (ctx.neighbours.list(h_lap_).particles() != n) ctx.neighbours.rebuild(pos);
+    explicit_velocity(ctx.neighbours.list(h_lap_), role_, u, nu_, g_, n0_lap_, lambda_lap_, dt, ustar_);
+    const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < m; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      if (role_[i] == Role::fluid) pos[i] += dt * ustar_[i];
+    }
+  }
+  {
+    auto t = ctx.timers.scope("neighbours");
+    ctx.neighbours.rebuild(pos);
+  }
+  const NeighbourList& nd = ctx.neighbours.list(h_n_);
+  const NeighbourList& lap = ctx.neighbours.list(h_lap_);
+  {
+    auto t = ctx.timers.scope("explicit");
+    if (cfg_.collision) {
+      std::copy(ustar_.begin(), ustar_.end(), grad_.begin());  // grad_ as scratch: pre-collision u*
+      rec.collisions = collide(nd, role_, pos, grad_, cfg_.collision_distance * l0_,
+                               cfg_.collision_coefficient, ustar_);
+      const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t ii = 0; ii < m; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        if (role_[i] == Role::fluid) pos[i] += dt * (ustar_[i] - grad_[i]);
+      }
+    }
+    number_density(nd, nd_field);
+    detect_free_surface(nd, role_, nd_field, cfg_.beta, n0_n_, cfg_.surface_count_ratio * lattice_neighbours_n_,
+                        surface);
+  }
+  {
+    auto t = ctx.timers.scope("ppe_assembly");
+    if (cfg_.source == PpeSource::classic)
+      classic_source(nd_field, n0_n_, rho_, dt, cfg_.relaxation, source_);
+    else
+      mixed_source(nd, role_, pos, ustar_, nd_field, n0_n_, rho_, dt, cfg_.mixed_gamma, source_);
+    assemble_ppe(lap, role_, surface, source_, n0_lap_, lambda_lap_, sys_, unknown_);
+    x_.assign(sys_.rows(), 0.0);
+    if (cfg_.warm_start)
+      for (std::size_t i = 0; i < n; ++i)
+        if (unknown_[i] >= 0) x_[static_cast<std::size_t>(unknown_[i])] = p[i];
+  }
+  {
+    auto t = ctx.timers.scope("ppe_solve");
+    const PpeSolveInfo info = solver_->solve(sys_, x_);
+    rec.iterations = info.iterations;
+    rec.residual = info.residual;
+    rec.converged = info.converged;
+    rec.unknowns = sys_.rows();
+    if (!std::isfinite(info.residual))
+      throw std::runtime_error("fluid: step " + std::to_string(ctx.step) + " (t = " + std::to_string(ctx.time) +
+                               " s): the pressure Poisson solve broke down (residual not finite); "
+                               "reduce time.dt or check for particles that overlap");
+  }
+  {
+    auto t = ctx.timers.scope("correction");
+    std::size_t ns = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int32_t r = unknown_[i];
+      double v = r >= 0 ? x_[static_cast<std::size_t>(r)] : 0.0;
+      if (cfg_.clip_negative && v < 0.0) v = 0.0;
+      p[i] = v;
+      ns += surface[i] ? 1 : 0;
+    }
+    rec.surface = ns;
+    pressure_gradient(nd, role_, pos, p, n0_n_, grad_);
+    const double c = dt / rho_;
+    double umax2 = 0.0;
+    const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) reduction(max : umax2)
+    for (std::ptrdiff_t ii = 0; ii < m; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      if (role_[i] != Role::fluid) continue;
+      const Vec2 du = -c * grad_[i];
+      u[i] = ustar_[i] + du;
+      pos[i] += dt * du;
+      umax2 = std::max(umax2, norm2(u[i]));
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (role_[i] == Role::fluid && !(is_finite(pos[i]) && is_finite(u[i])))
+        throw std::runtime_error("fluid: step " + std::to_string(ctx.step) + " (t = " + std::to_string(ctx.time) +
+                                 " s): particle id " + std::to_string(ps.id()[i]) +
+                                 " has a non-finite position or velocity; reduce time.dt (Courant "
+                                 "number) or enable collision");
+    rec.courant = dt * std::sqrt(umax2) / l0_;
+  }
+  // A step that breaks the time-step limits is reported, not silently taken.
+  const double visc = nu_ > 0.0 ? cfg_.viscous_factor * l0_ * l0_ / nu_ : std::numeric_limits<double>::infinity();
+  max_courant_ = std::max(max_courant_, rec.courant);
+  if (rec.courant > cfg_.courant * (1.0 + 1e-9) || dt > visc * (1.0 + 1e-9)) {
+    if (dt_violations_ == 0)
+      std::cerr << "fluid: warning: step " << ctx.step << " (t = " << ctx.time << " s) breaks the time-step limit: "
+                << "Courant number " << rec.courant << " (limit " << cfg_.courant << "), dt " << dt
+                << " s (viscous limit " << visc << " s); use dt: {mode: adaptive} or a smaller time.dt\n";
+    ++dt_violations_;
+  }
+  records_.push_back(rec);
+  accumulate_checks(ctx);
+}
+
+}  // namespace mpsfsi

@@ -1,0 +1,100 @@
+// MpsFluid: the semi-implicit MPS fluid (Koshizuka & Oka 1996; paper §6) as a
+// Physics module. One step (fluid/mps_kernels.hpp for each piece):
+//   1. explicit viscosity and body force with the lambda0 Laplacian -> u*
+//   2. prediction r* = r + dt u*; moving walls to their position at t + dt
+//   3. neighbour rebuild at r*; optional collision model
+//   4. number density n*, free surface (beta n0, neighbour count)
+//   5. PPE (classic or mixed source; walls in, dummies out; p = 0 on the
+//      surface), solved by the scene's solver warm-started from the last p
+//   6. pressure gradient Eq. (11) with the neighbourhood minimum pressure;
+//      correction u = u* - dt/rho grad p, r = r* - dt^2/rho grad p.
+// The neighbour lists are rebuilt once per step, at r*; step 1 of the next
+// step uses them (particles have moved by dt^2/rho |grad p| since, a small
+// fraction of l0; only the weights of the viscous term are affected).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/physics.hpp"
+#include "fluid/fluid_config.hpp"
+#include "fluid/mps_kernels.hpp"
+#include "fluid/ppe_solver.hpp"
+
+namespace mpsfsi {
+
+struct FluidStepRecord {
+  double time = 0.0;  // s, at the end of the step
+  double dt = 0.0;
+  int iterations = 0;
+  double residual = 0.0;
+  bool converged = false;
+  std::size_t unknowns = 0;
+  std::size_t surface = 0;
+  std::size_t collisions = 0;
+  double courant = 0.0;  // dt |u|max / l0 after the step
+};
+
+class MpsFluid final : public Physics {
+ public:
+  // Throws SceneError when the scene has no fluid material or the fluid
+  // regions use different fluid materials (one fluid per run).
+  MpsFluid(FluidConfig cfg, const SceneSpec& scene);
+
+  std::string_view name() const override { return "fluid"; }
+  void setup(RunContext& ctx) override;
+  double max_dt(const RunContext& ctx) const override;
+  void step(RunContext& ctx, double dt) override;
+  std::vector<std::pair<std::string, double>> radii() const override;
+  void checks(const RunContext& ctx, std::vector<Check>& out) const override;
+  void finish(RunContext& ctx) override;
+
+  const FluidConfig& config() const { return cfg_; }
+  const std::vector<FluidStepRecord>& records() const { return records_; }
+  double n0_density() const { return n0_n_; }
+  double n0_laplacian() const { return n0_lap_; }
+  double lambda0() const { return lambda_lap_; }
+  double density() const { return rho_; }
+  double spacing() const { return l0_; }
+  // Front position (dam break) or gauge elevation (wave) per step, when the
+  // corresponding check is enabled: pairs (t, value).
+  const std::vector<std::pair<double, double>>& front_history() const { return front_; }
+  const std::vector<std::pair<double, double>>& gauge_history() const { return gauge_; }
+  // Time-averaged hydrostatic-check quantities (see docs/fluid.md).
+  struct HydrostaticResult {
+    double profile_rms = 0.0;  // RMS(p - rho g (y_s - y)) / (rho g H) over the wall profile
+    double bottom_error = 0.0; // |p_bottom - rho g (y_s - y_b)| / (rho g (y_s - y_b))
+    double bottom_pressure = 0.0, bottom_reference = 0.0;
+    double surface_y = 0.0;    // y_s, mean height of the top fluid row (time-averaged)
+    int samples = 0;
+    int profile_points = 0;
+  };
+  HydrostaticResult hydrostatic_result(const RunContext& ctx) const;
+
+ private:
+  void move_walls(RunContext& ctx, double t_end, double dt);
+  void accumulate_checks(RunContext& ctx);
+
+  FluidConfig cfg_;
+  double l0_ = 0.0, rho_ = 1000.0, nu_ = 1e-6;
+  Vec2 g_{};
+  double n0_n_ = 0.0, n0_lap_ = 0.0, lambda_lap_ = 0.0;
+  int lattice_neighbours_n_ = 0;
+  int h_n_ = -1, h_lap_ = -1;
+  std::unique_ptr<PpeSolver> solver_;
+  std::vector<Role> role_;
+  std::vector<Vec2> ustar_, grad_;
+  std::vector<double> source_, x_;
+  std::vector<std::int32_t> unknown_;
+  PpeSystem sys_;
+  std::vector<FluidStepRecord> records_;
+  std::vector<std::pair<double, double>> front_, gauge_;
+  double surface_sum_ = 0.0;
+  int hydro_samples_ = 0;
+  std::size_t dt_violations_ = 0;
+  double max_courant_ = 0.0;
+  double time_end_ = 0.0;
+};
+
+}  // namespace mpsfsi

@@ -1,0 +1,168 @@
+// MpsFluid: the measurements behind its checks (hydrostatic wall pressure,
+// dam-break front, wave height) and the per-step PPE log.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+
+#include "fluid/fluid_measure.hpp"
+#include "fluid/moving_wall.hpp"
+#include "fluid/mps_fluid.hpp"
+
+namespace mpsfsi {
+
+void MpsFluid::accumulate_checks(RunContext& ctx) {
+  const double t = records_.back().time;
+  ParticleStore& ps = ctx.particles;
+  auto pos = ps.position();
+  if (cfg_.hydrostatic.enabled && t >= cfg_.hydrostatic.average_from) {
+    auto sum = ps.field<double>("fluid_pressure_sum");
+    auto p = ps.field<double>("pressure");
+    auto surface = ps.field<std::uint8_t>("free_surface");
+    for (std::size_t i = 0; i < ps.size(); ++i) sum[i] += p[i];
+    double ys = 0.0;
+    int c = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (role_[i] == Role::fluid && surface[i]) { ys += pos[i].y; ++c; }
+    surface_sum_ += c > 0 ? ys / c : 0.0;
+    ++hydro_samples_;
+  }
+  if (cfg_.dam_break.enabled) {
+    const NeighbourList& nd = ctx.neighbours.list(h_n_);
+    // Band of two spacings above the floor; at least 2 neighbours (not a lone drop).
+    front_.emplace_back(t, leading_edge(nd, role_, pos, cfg_.dam_break.floor_y, 2.0 * l0_, 2, l0_));
+  }
+  if (cfg_.wave.enabled) gauge_.emplace_back(t, wave_gauge(role_, pos, cfg_.wave.gauge_x, l0_));
+}
+
+MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) const {
+  HydrostaticResult r;
+  const auto& hc = cfg_.hydrostatic;
+  if (!hc.enabled || hydro_samples_ == 0) return r;
+  const ParticleStore& ps = ctx.particles;
+  auto pos = ps.position();
+  auto sum = ps.field<double>("fluid_pressure_sum");
+  auto region = ps.field<std::int32_t>("region");
+  auto kind = ps.kind();
+  r.samples = hydro_samples_;
+  r.surface_y = surface_sum_ / hydro_samples_;
+  const double rg = rho_ * norm(g_);
+  double se2 = 0.0, ymin = std::numeric_limits<double>::infinity();
+  double pb = 0.0, yb = 0.0;
+  int nb = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (kind[i] != Kind::wall || region[i] != hc.wall_region_index) continue;
+    const double pm = sum[i] / hydro_samples_;
+    const Vec2 x = pos[i];
+    if (x.x >= hc.x_min && x.x <= hc.x_max && x.y < r.surface_y) {
+      const double e = pm - rg * (r.surface_y - x.y);
+      se2 += e * e;
+      ymin = std::min(ymin, x.y);
+      ++r.profile_points;
+    }
+    if (x.y >= hc.bottom_y_min && x.y <= hc.bottom_y_max && x.x >= hc.bottom_x_min && x.x <= hc.bottom_x_max) {
+      pb += pm;
+      yb += x.y;
+      ++nb;
+    }
+  }
+  if (r.profile_points > 0) r.profile_rms = std::sqrt(se2 / r.profile_points) / (rg * (r.surface_y - ymin));
+  if (nb > 0) {
+    r.bottom_pressure = pb / nb;
+    r.bottom_reference = rg * (r.surface_y - yb / nb);
+    r.bottom_error = std::abs(r.bottom_pressure - r.bottom_reference) / r.bottom_reference;
+  }
+  return r;
+}
+
+void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
+  out.push_back(Check::make("fluid.dt_limit_violations", static_cast<double>(dt_violations_), 0.0, 0.0, false,
+                            "steps whose Courant number (max " + std::to_string(max_courant_) +
+                                ") or dt broke the limits of the fluid section; must be 0"));
+  std::size_t unconverged = 0;
+  for (const auto& r : records_) unconverged += r.converged ? 0 : 1;
+  out.push_back(Check::make("fluid.ppe_unconverged_steps", static_cast<double>(unconverged), 0.0, 0.0, false,
+                            "steps whose PPE did not reach the tolerance within max_iterations"));
+  if (cfg_.hydrostatic.enabled) {
+    const HydrostaticResult h = hydrostatic_result(ctx);
+    out.push_back(Check::make("fluid.hydrostatic.wall_profile_rms", h.profile_rms, 0.0, cfg_.hydrostatic.tolerance,
+                              false,
+                              "RMS over the wall profile of (time-averaged p - rho g (y_s - y)), divided by rho g H; "
+                              "y_s the mean height of the surface particles"));
+    out.push_back(Check::make("fluid.hydrostatic.bottom_pressure", h.bottom_pressure, h.bottom_reference,
+                              cfg_.hydrostatic.tolerance, true,
+                              "time-averaged pressure of the bottom wall layer against rho g (y_s - y_b)"));
+  }
+  if (cfg_.dam_break.enabled && !front_.empty()) {
+    const auto& dc = cfg_.dam_break;
+    Curve ref;
+    std::string note = "RMS(Z - Z_ref)/RMS(Z_ref) for T <= t_max, Z = (front - wall_x)/L, T = t sqrt(2g/L)";
+    double err = std::numeric_limits<double>::quiet_NaN();
+    try {
+      ref = read_curve_csv(dc.reference_file);
+      const double tscale = std::sqrt(2.0 * norm(g_) / dc.column_width);
+      double se = 0.0, sr = 0.0;
+      int c = 0;
+      for (std::size_t k = 0; k < ref.x.size(); ++k) {
+        const double T = ref.x[k];
+        if (T > dc.t_max || T <= 0.0) continue;
+        const double t = T / tscale;
+        if (t > front_.back().first) continue;
+        // Front at time t: linear interpolation in the recorded history.
+        auto it = std::lower_bound(front_.begin(), front_.end(), t,
+                                   [](const auto& a, double v) { return a.first < v; });
+        double x = it->second;
+        if (it != front_.begin()) {
+          const auto& a = *(it - 1);
+          const double s = (t - a.first) / (it->first - a.first);
+          x = a.second + s * (it->second - a.second);
+        }
+        const double z = (x - dc.wall_x) / dc.column_width;
+        se += (z - ref.y[k]) * (z - ref.y[k]);
+        sr += ref.y[k] * ref.y[k];
+        ++c;
+      }
+      if (c > 0) err = std::sqrt(se / sr);
+      note += "; " + std::to_string(c) + " reference points";
+    } catch (const std::exception& e) {
+      note = e.what();
+    }
+    out.push_back(Check::make("fluid.dam_break.front_rms", err, 0.0, dc.tolerance, false, note));
+  }
+  if (cfg_.wave.enabled && !cfg_.moving_walls.empty()) {
+    const auto& wc = cfg_.wave;
+    double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
+    for (const auto& [t, y] : gauge_)
+      if (t >= wc.window_from && t <= wc.window_to) { hi = std::max(hi, y); lo = std::min(lo, y); }
+    const auto& mw = cfg_.moving_walls.front();
+    const double href = piston_wave_height(2.0 * mw.amplitude, piston_omega(mw), wc.depth, norm(g_));
+    out.push_back(Check::make("fluid.wave.height", hi - lo, href, wc.tolerance, true,
+                              "crest-to-trough height at the gauge in the window vs linear piston wave-maker theory"));
+  }
+}
+
+void MpsFluid::finish(RunContext& ctx) {
+  if (ctx.out_dir.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(ctx.out_dir, ec);
+  std::ofstream f(ctx.out_dir / "fluid_ppe.csv");
+  if (!f) return;
+  f << "time,dt,unknowns,surface,iterations,residual,converged,collisions,courant\n";
+  for (const auto& r : records_)
+    f << r.time << ',' << r.dt << ',' << r.unknowns << ',' << r.surface << ',' << r.iterations << ','
+      << r.residual << ',' << (r.converged ? 1 : 0) << ',' << r.collisions << ',' << r.courant << '\n';
+  if (!front_.empty()) {
+    std::ofstream g(ctx.out_dir / "fluid_front.csv");
+    g << "time,front_x\n";
+    for (const auto& [t, x] : front_) g << t << ',' << x << '\n';
+  }
+  if (!gauge_.empty()) {
+    std::ofstream g(ctx.out_dir / "fluid_gauge.csv");
+    g << "time,elevation_y\n";
+    for (const auto& [t, y] : gauge_) g << t << ',' << y << '\n';
+  }
+}
+
+}  // namespace mpsfsi

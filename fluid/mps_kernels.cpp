@@ -1,0 +1,188 @@
+#include "fluid/mps_kernels.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+
+namespace mpsfsi {
+
+namespace {
+
+constexpr double kD = static_cast<double>(kDim);
+
+template <class F>
+inline void for_particles(std::size_t n, F&& body) {
+  const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < m; ++i) body(static_cast<std::size_t>(i));
+}
+
+inline bool in_pressure_set(Role r) { return r != Role::dummy; }
+
+}  // namespace
+
+void roles_from_kinds(std::span<const Kind> kinds, std::span<Role> roles) {
+  for_particles(kinds.size(), [&](std::size_t i) { roles[i] = role_of(kinds[i]); });
+}
+
+void explicit_velocity(const NeighbourList& lap, std::span<const Role> role, std::span<const Vec2> u,
+                       double nu, Vec2 g, double n0, double lambda0, double dt, std::span<Vec2> out) {
+  const double c = 2.0 * kD / (lambda0 * n0);
+  for_particles(lap.particles(), [&](std::size_t i) {
+    if (role[i] != Role::fluid) { out[i] = u[i]; return; }
+    Vec2 s{};
+    for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
+      const std::size_t j = lap.index[k];
+      if (role[j] == Role::dummy) continue;
+      s += (u[j] - u[i]) * lap.weight[k];
+    }
+    out[i] = u[i] + dt * (nu * c * s + g);
+  });
+}
+
+void detect_free_surface(const NeighbourList& nd, std::span<const Role> role, std::span<const double> n,
+                         double beta, double n0, double min_count, std::span<std::uint8_t> surface) {
+  for_particles(nd.particles(), [&](std::size_t i) {
+    if (role[i] == Role::dummy) { surface[i] = 0; return; }
+    const bool low_density = n[i] < beta * n0;
+    const bool few = static_cast<double>(nd.count(i)) < min_count;
+    surface[i] = (low_density || few) ? 1 : 0;
+  });
+}
+
+void classic_source(std::span<const double> n, double n0, double rho, double dt, double relaxation,
+                    std::span<double> source) {
+  const double c = relaxation * rho / (dt * dt);
+  for_particles(n.size(), [&](std::size_t i) { source[i] = c * (n[i] - n0) / n0; });
+}
+
+void mixed_source(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                  std::span<const Vec2> u, std::span<const double> n, double n0, double rho, double dt,
+                  double gamma, std::span<double> source) {
+  const double cd = rho / dt;
+  const double cn = gamma * rho / (dt * dt);
+  for_particles(nd.particles(), [&](std::size_t i) {
+    double s = 0.0;
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+      const std::size_t j = nd.index[k];
+      if (!in_pressure_set(role[j])) continue;
+      const double r = nd.distance[k];
+      s += dot(u[j] - u[i], pos[j] - pos[i]) / (r * r) * nd.weight[k];
+    }
+    const double div = kD * s / n0;  // Eq. (9), (f_j - f_i).t_ij / r_ij = (f_j - f_i).(x_j - x_i)/r^2
+    source[i] = -cd * div + cn * (n[i] - n0) / n0;
+  });
+}
+
+void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
+                  std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
+                  std::vector<std::int32_t>& unknown) {
+  const std::size_t np = lap.particles();
+  unknown.assign(np, -1);
+  std::int32_t rows = 0;
+  for (std::size_t i = 0; i < np; ++i)
+    if (role[i] != Role::dummy && !surface[i]) unknown[i] = rows++;
+  std::vector<std::size_t> row_particle(static_cast<std::size_t>(rows));
+  for (std::size_t i = 0; i < np; ++i)
+    if (unknown[i] >= 0) row_particle[static_cast<std::size_t>(unknown[i])] = i;
+
+  // Counting pass: the diagonal plus every unknown neighbour.
+  sys.row_start.assign(static_cast<std::size_t>(rows) + 1, 0);
+  for_particles(static_cast<std::size_t>(rows), [&](std::size_t r) {
+    const std::size_t i = row_particle[r];
+    std::int64_t c = 1;
+    for (std::size_t k = lap.begin(i); k < lap.end(i); ++k)
+      if (unknown[lap.index[k]] >= 0) ++c;
+    sys.row_start[r + 1] = c;
+  });
+  for (std::size_t r = 0; r < static_cast<std::size_t>(rows); ++r) sys.row_start[r + 1] += sys.row_start[r];
+  const auto nnz = static_cast<std::size_t>(sys.row_start.back());
+  sys.column.resize(nnz);
+  sys.value.resize(nnz);
+  sys.rhs.resize(static_cast<std::size_t>(rows));
+  const double scale = lambda0 * n0 / (2.0 * kD);
+
+  for_particles(static_cast<std::size_t>(rows), [&](std::size_t r) {
+    const std::size_t i = row_particle[r];
+    const auto base = static_cast<std::size_t>(sys.row_start[r]);
+    std::size_t m = base;
+    double diag = 0.0;
+    for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
+      const std::size_t j = lap.index[k];
+      if (!in_pressure_set(role[j])) continue;
+      const double w = lap.weight[k];
+      diag += w;
+      if (unknown[j] >= 0) {
+        sys.column[m] = unknown[j];
+        sys.value[m] = -w;
+        ++m;
+      }
+    }
+    sys.column[m] = static_cast<std::int32_t>(r);
+    sys.value[m] = diag;
+    ++m;
+    // Sort the row by column (insertion sort: rows are short, ~45 entries).
+    for (std::size_t a = base + 1; a < m; ++a) {
+      const std::int32_t c = sys.column[a];
+      const double v = sys.value[a];
+      std::size_t b = a;
+      while (b > base && sys.column[b - 1] > c) {
+        sys.column[b] = sys.column[b - 1];
+        sys.value[b] = sys.value[b - 1];
+        --b;
+      }
+      sys.column[b] = c;
+      sys.value[b] = v;
+    }
+    sys.rhs[r] = scale * source[i];
+  });
+}
+
+void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                       std::span<const double> p, double n0, std::span<Vec2> out) {
+  const double c = kD / n0;
+  for_particles(nd.particles(), [&](std::size_t i) {
+    if (role[i] != Role::fluid) { out[i] = Vec2{}; return; }
+    double pmin = p[i];
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+      const std::size_t j = nd.index[k];
+      if (in_pressure_set(role[j])) pmin = std::min(pmin, p[j]);
+    }
+    Vec2 s{};
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+      const std::size_t j = nd.index[k];
+      if (!in_pressure_set(role[j])) continue;
+      const double r = nd.distance[k];
+      s += (p[j] - pmin) / (r * r) * nd.weight[k] * (pos[j] - pos[i]);
+    }
+    out[i] = c * s;
+  });
+}
+
+std::size_t collide(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                    std::span<const Vec2> u, double distance, double restitution, std::span<Vec2> out) {
+  std::size_t pairs = 0;
+  const auto m = static_cast<std::ptrdiff_t>(nd.particles());
+#pragma omp parallel for schedule(static) reduction(+ : pairs)
+  for (std::ptrdiff_t ii = 0; ii < m; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    Vec2 v = u[i];
+    if (role[i] == Role::fluid) {
+      for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+        const std::size_t j = nd.index[k];
+        if (role[j] == Role::dummy) continue;
+        const double r = nd.distance[k];
+        if (r >= distance || r <= 0.0) continue;
+        const Vec2 e = (pos[j] - pos[i]) / r;
+        const double vn = dot(u[i] - u[j], e);
+        if (vn <= 0.0) continue;  // separating
+        v -= 0.5 * (1.0 + restitution) * vn * e;
+        ++pairs;
+      }
+    }
+    out[i] = v;
+  }
+  return pairs;
+}
+
+}  // namespace mpsfsi

@@ -1,0 +1,88 @@
+// The pieces of one semi-implicit MPS step (Koshizuka & Oka 1996; paper §6),
+// as free functions over neighbour lists and spans, so that each has a unit
+// test with a known answer. MpsFluid (fluid/mps_fluid.hpp) strings them together.
+//
+// Roles: a particle is fluid, wall (Kind::wall or Kind::solid: in the PPE, with
+// a prescribed velocity) or dummy (only in the number density).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "common/neighbour_list.hpp"
+#include "common/particle_store.hpp"
+#include "common/vec.hpp"
+#include "fluid/ppe_solver.hpp"
+
+namespace mpsfsi {
+
+enum class Role : std::uint8_t { fluid = 0, wall = 1, dummy = 2 };
+inline Role role_of(Kind k) {
+  switch (k) {
+    case Kind::fluid: return Role::fluid;
+    case Kind::dummy: return Role::dummy;
+    default: return Role::wall;  // wall, and wetted solid particles
+  }
+}
+void roles_from_kinds(std::span<const Kind> kinds, std::span<Role> roles);
+
+// Explicit part (Koshizuka & Oka 1996, the viscous and body-force terms):
+//   u*_i = u_i + dt (nu <lap u>_i + g),  <lap u>_i = 2d/(lambda0 n0) sum_j (u_j - u_i) w_ij
+// for fluid particles i; j runs over fluid and wall neighbours in `lap` (the
+// Laplacian radius), dummies left out. A wall's velocity (moving walls) enters.
+// Symbols: nu = nu (m^2/s), g = g (m/s^2), n0 = n0 and lambda0 = lambda0 (m^2)
+// of the Laplacian radius. Non-fluid entries of out are copies of u.
+void explicit_velocity(const NeighbourList& lap, std::span<const Role> role, std::span<const Vec2> u,
+                       double nu, Vec2 g, double n0, double lambda0, double dt, std::span<Vec2> out);
+
+// Free surface: particle i (fluid or wall) is on the surface when its number
+// density n*_i < beta n0 (Koshizuka & Oka 1996) or it has fewer than
+// min_count neighbours in `nd` (the number-density radius): a
+// neighbour-count test that also catches splashed particles whose n* is
+// raised by a single close neighbour. Dummies get 0. Writes 1/0 to surface.
+void detect_free_surface(const NeighbourList& nd, std::span<const Role> role, std::span<const double> n,
+                         double beta, double n0, double min_count, std::span<std::uint8_t> surface);
+
+// Classic PPE source (Koshizuka & Oka 1996): the value of -<lap p>_i,
+//   s_i = relaxation * rho/dt^2 * (n*_i - n0)/n0.
+void classic_source(std::span<const double> n, double n0, double rho, double dt, double relaxation,
+                    std::span<double> source);
+
+// Mixed source (Tanaka & Masunaga 2010, "quasi-compressibility"):
+//   s_i = -(rho/dt) <div u*>_i + gamma rho/dt^2 (n*_i - n0)/n0,
+// <div u*>_i by Eq. (9) over fluid and wall neighbours in `nd`, normalised by n0.
+void mixed_source(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                  std::span<const Vec2> u, std::span<const double> n, double n0, double rho, double dt,
+                  double gamma, std::span<double> source);
+
+// Assembles the PPE  -<lap p>_i = s_i  with the Laplacian of Koshizuka & Oka
+// (1996) over `lap`, scaled by lambda0 n0/(2d) so that the matrix entries are
+// the weights: for unknown i (fluid or wall, not on the surface)
+//   A_ii = sum_j w_ij (j fluid or wall),  A_ij = -w_ij (j unknown),
+//   b_i  = lambda0 n0/(2d) s_i.
+// Surface particles are Dirichlet p = 0 (their columns drop out); dummies do
+// not take part. unknown[i] gets the row of particle i or -1.
+void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
+                  std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
+                  std::vector<std::int32_t>& unknown);
+
+// Eq. (11) with the neighbourhood minimum pressure (Koshizuka & Oka 1996):
+//   <grad p>_i = d/n0 sum_j (p_j - p^_i)/r_ij^2 (x_j - x_i) w_ij,
+//   p^_i = min(p_i, min_j p_j),
+// for fluid particles over fluid and wall neighbours in `nd` (dummies left
+// out). Other entries of out are zero.
+void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                       std::span<const double> p, double n0, std::span<Vec2> out);
+
+// Collision model (as in the public MPS code of Koshizuka's group): a fluid
+// particle i closer than `distance` (m) to a fluid or wall particle j that it
+// approaches, (u_i - u_j).e_ij > 0 with e_ij = (x_j - x_i)/r_ij, loses
+//   du_i = -(1 + e)/2 ((u_i - u_j).e_ij) e_ij     (equal masses, restitution e).
+// Gather form over the pre-collision velocities: the result does not depend
+// on the order of particles or threads. Returns the number of colliding pairs.
+// `nd` must contain every pair closer than `distance`.
+std::size_t collide(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                    std::span<const Vec2> u, double distance, double restitution, std::span<Vec2> out);
+
+}  // namespace mpsfsi

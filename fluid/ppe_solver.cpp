@@ -1,0 +1,140 @@
+#include "fluid/ppe_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+
+namespace mpsfsi {
+
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+// Copies the CSR into an Eigen matrix (Eigen needs int offsets; the copy is
+// cheap next to the solve and keeps PpeSystem independent of Eigen).
+SpMat to_eigen(const PpeSystem& s) {
+  const auto n = static_cast<Eigen::Index>(s.rows());
+  SpMat a(n, n);
+  a.resizeNonZeros(static_cast<Eigen::Index>(s.value.size()));
+  int* outer = a.outerIndexPtr();
+  for (std::size_t i = 0; i <= s.rows(); ++i) outer[i] = static_cast<int>(s.row_start[i]);
+  std::copy(s.column.begin(), s.column.end(), a.innerIndexPtr());
+  std::copy(s.value.begin(), s.value.end(), a.valuePtr());
+  return a;
+}
+
+double relative_residual(const SpMat& a, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
+  const double nb = b.norm();
+  const double nr = (b - a * x).norm();
+  return nb > 0.0 ? nr / nb : nr;
+}
+
+template <class Precond>
+class CgSolver final : public PpeSolver {
+ public:
+  CgSolver(std::string name, double tol, int max_it) : name_(std::move(name)), tol_(tol), max_it_(max_it) {}
+  std::string name() const override { return name_; }
+  PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
+    PpeSolveInfo info;
+    const auto n = static_cast<Eigen::Index>(sys.rows());
+    if (n == 0) { info.converged = true; return info; }
+    SpMat a = to_eigen(sys);
+    Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), n);
+    Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
+    Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Precond> cg;
+    cg.setTolerance(tol_);
+    cg.setMaxIterations(max_it_);
+    cg.compute(a);
+    if (cg.info() != Eigen::Success) return info;  // preconditioner failed: not converged
+    Eigen::VectorXd guess = xv;
+    xv = cg.solveWithGuess(b, guess);
+    info.iterations = static_cast<int>(cg.iterations());
+    info.residual = relative_residual(a, xv, b);
+    info.converged = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
+    return info;
+  }
+
+ private:
+  std::string name_;
+  double tol_;
+  int max_it_;
+};
+
+// Incomplete Cholesky works on column-major storage.
+class CgIcSolver final : public PpeSolver {
+ public:
+  CgIcSolver(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
+  std::string name() const override { return "cg_ic"; }
+  PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
+    using ColMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+    PpeSolveInfo info;
+    const auto n = static_cast<Eigen::Index>(sys.rows());
+    if (n == 0) { info.converged = true; return info; }
+    SpMat ar = to_eigen(sys);
+    // Symmetric: the CSR arrays are the CSC arrays of the same matrix.
+    Eigen::Map<const ColMat> a(n, n, ar.nonZeros(), ar.outerIndexPtr(), ar.innerIndexPtr(), ar.valuePtr());
+    Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), n);
+    Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
+    Eigen::ConjugateGradient<ColMat, Eigen::Lower | Eigen::Upper,
+                             Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
+        cg;
+    cg.setTolerance(tol_);
+    cg.setMaxIterations(max_it_);
+    cg.compute(a);
+    if (cg.info() != Eigen::Success) return info;
+    Eigen::VectorXd guess = xv;
+    // solveWithGuess on a row-major product is parallel in Eigen with OpenMP;
+    // the column-major map is used for the preconditioner only.
+    xv = cg.solveWithGuess(b, guess);
+    info.iterations = static_cast<int>(cg.iterations());
+    info.residual = relative_residual(ar, xv, b);
+    info.converged = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
+    return info;
+  }
+
+ private:
+  double tol_;
+  int max_it_;
+};
+
+class CholmodSolver final : public PpeSolver {
+ public:
+  std::string name() const override { return "cholmod"; }
+  PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
+    using ColMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+    PpeSolveInfo info;
+    const auto n = static_cast<Eigen::Index>(sys.rows());
+    if (n == 0) { info.converged = true; return info; }
+    SpMat ar = to_eigen(sys);
+    ColMat a = ar;  // CHOLMOD takes the lower triangle of a column-major matrix
+    Eigen::CholmodSupernodalLLT<ColMat, Eigen::Lower> llt;
+    llt.compute(a);
+    if (llt.info() != Eigen::Success) return info;
+    Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), n);
+    Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
+    xv = llt.solve(b);
+    info.residual = relative_residual(ar, xv, b);
+    // A direct solve is exact to rounding: converged unless it broke down.
+    info.converged = std::isfinite(info.residual) && info.residual < 1e-6;
+    return info;
+  }
+};
+
+}  // namespace
+
+std::vector<std::string> ppe_solver_names() { return {"cg_ic", "cg_diag", "cholmod"}; }
+
+std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations) {
+  if (name == "cg_ic") return std::make_unique<CgIcSolver>(tolerance, max_iterations);
+  if (name == "cg_diag")
+    return std::make_unique<CgSolver<Eigen::DiagonalPreconditioner<double>>>("cg_diag", tolerance,
+                                                                              max_iterations);
+  if (name == "cholmod") return std::make_unique<CholmodSolver>();
+  throw std::invalid_argument("unknown PPE solver '" + name + "'");
+}
+
+}  // namespace mpsfsi

@@ -1,0 +1,50 @@
+// PpeSolver: solves the pressure Poisson equation A p = b assembled by
+// fluid/ppe_assembly.hpp. A is symmetric positive definite (Dirichlet rows of
+// free-surface particles removed). The system is handed over as plain CSR
+// arrays (PpeSystem), so that a distributed implementation (e.g. hypre
+// BoomerAMG over MPI) can implement the same interface later.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mpsfsi {
+
+// A square sparse system in compressed rows. Rows hold the diagonal and every
+// off-diagonal entry (the matrix is symmetric, so CSR = CSC).
+struct PpeSystem {
+  std::vector<std::int64_t> row_start{0};  // rows() + 1
+  std::vector<std::int32_t> column;        // sorted within each row
+  std::vector<double> value;
+  std::vector<double> rhs;
+  std::size_t rows() const { return row_start.size() - 1; }
+};
+
+struct PpeSolveInfo {
+  int iterations = 0;     // Krylov iterations (0 for a direct solve)
+  double residual = 0.0;  // |b - A x| / |b| at exit
+  bool converged = false;
+};
+
+class PpeSolver {
+ public:
+  virtual ~PpeSolver() = default;
+  virtual std::string name() const = 0;
+  // x holds the initial guess on entry (size rows(); warm start) and the
+  // solution on exit.
+  virtual PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) = 0;
+};
+
+// Solvers by name: "cg_ic" (Eigen conjugate gradient, incomplete Cholesky
+// preconditioner), "cg_diag" (conjugate gradient, Jacobi preconditioner),
+// "cholmod" (SuiteSparse CHOLMOD supernodal Cholesky; exact to rounding).
+// tolerance: relative residual; max_iterations for the Krylov ones.
+// Throws std::invalid_argument for an unknown name (the scene reader checks
+// names first; see ppe_solver_names()).
+std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance,
+                                           int max_iterations);
+std::vector<std::string> ppe_solver_names();
+
+}  // namespace mpsfsi

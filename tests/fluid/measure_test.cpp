@@ -1,0 +1,60 @@
+// Known answers of the piston motion (Eq. 36), wave theory and measurements.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fluid/fluid_measure.hpp"
+#include "tests/fluid/fluid_test_util.hpp"
+#include "fluid/moving_wall.hpp"
+
+namespace mpsfsi {
+namespace {
+
+TEST(Piston, BothPhaseFormsOfEq36) {
+  MovingWallConfig m;
+  m.amplitude = 0.01;
+  m.period = 1.0;
+  m.phase = PistonPhase::two_pi;
+  EXPECT_NEAR(piston_displacement(m, 0.25), 0.01, 1e-15);  // sin(2 pi / 4) = 1
+  EXPECT_NEAR(piston_velocity(m, 0.0), 0.01 * 2.0 * std::numbers::pi, 1e-15);
+  m.phase = PistonPhase::paper;  // sin(t/T): the crest comes at t = pi/2 T
+  EXPECT_NEAR(piston_displacement(m, std::numbers::pi / 2.0), 0.01, 1e-15);
+  EXPECT_NEAR(piston_velocity(m, 0.0), 0.01, 1e-15);
+  // Ramp: half amplitude halfway; velocity is the derivative (central difference, O(h^2) ~ 1e-10).
+  m.phase = PistonPhase::two_pi;
+  m.ramp = 2.0;
+  EXPECT_NEAR(piston_displacement(m, 0.25), (0.25 / 2.0) * 0.01, 1e-15);  // a(t) = t/ramp, sin = 1
+  const double h = 1e-5, t = 0.7;
+  const double fd = (piston_displacement(m, t + h) - piston_displacement(m, t - h)) / (2 * h);
+  EXPECT_NEAR(piston_velocity(m, t), fd, 1e-8);
+}
+
+TEST(WaveTheory, DispersionAndRefdataWavelength) {
+  const double g = 9.81, w = 2.0 * std::numbers::pi;  // T = 1 s
+  const double k = wave_number(w, 0.3, g);
+  EXPECT_NEAR(w * w, g * k * std::tanh(k * 0.3), 1e-10);  // Newton to machine precision
+  // refdata README: h = 0.3 m, T = 1 s -> L = 1.3729 m (4 digits given).
+  EXPECT_NEAR(2.0 * std::numbers::pi / k, 1.3729, 5e-5);
+  // Shallow-water limit H/S -> kh (next term O(kh^3)); deep-water limit H/S -> 2.
+  const double ws = 0.01 * std::sqrt(g * 1.0);  // kh ~ 0.01 at h = 1
+  const double kh = wave_number(ws, 1.0, g);
+  EXPECT_NEAR(piston_wave_height(1.0, ws, 1.0, g) / kh, 1.0, 1e-3);  // O(kh^2) = 1e-4 correction
+  EXPECT_NEAR(piston_wave_height(1.0, w, 10.0, g), 2.0, 1e-6);      // kh = 40: exp(-80) corrections
+}
+
+TEST(Measure, FrontGaugeAndPointPressure) {
+  const double l0 = 0.01;
+  auto pos = test::lattice(10, 5, l0);  // x in [0, 0.09], y in [0, 0.04]
+  std::vector<Role> role(pos.size(), Role::fluid);
+  auto nl = test::list_for(pos, 2.1 * l0);
+  EXPECT_NEAR(leading_edge(nl, role, pos, 0.0, 2.0 * l0, 2, l0), 0.095, 1e-12);  // 0.09 + l0/2
+  EXPECT_NEAR(wave_gauge(role, pos, 0.05, l0), 0.045, 1e-12);                    // 0.04 + l0/2
+  // Pressure linear in y: a symmetric weighted average at a lattice row returns the row's value.
+  std::vector<double> p(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) p[i] = 100.0 * pos[i].y;
+  EXPECT_NEAR(pressure_at_point(role, pos, p, {0.045, 0.02}, 2.1 * l0), 2.0, 1e-12);  // symmetric about y=0.02
+}
+
+}  // namespace
+}  // namespace mpsfsi
