@@ -17,7 +17,7 @@ find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
 include(cmake/SuiteSparse.cmake)
 
 # Warnings for our own targets only (third-party headers are SYSTEM includes).

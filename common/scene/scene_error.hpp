@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace mpsfsi {
 
@@ -22,11 +23,15 @@ class SceneError : public std::runtime_error {
 
   static std::string format(const SourceLoc& loc, const std::string& key_path,
                             const std::string& what) {
-    std::string s = loc.file.empty() ? std::string("<scene>") : loc.file;
-    if (loc.line > 0) s += ":" + std::to_string(loc.line);
-    s += ": ";
-    if (!key_path.empty()) s += key_path + ": ";
-    return s + what;
+    // Built with append() only: GCC 12 warns falsely (-Wrestrict) on
+    // operator+ chains of temporaries here.
+    std::string s;
+    s.append(loc.file.empty() ? std::string_view("<scene>") : std::string_view(loc.file));
+    if (loc.line > 0) s.append(":").append(std::to_string(loc.line));
+    s.append(": ");
+    if (!key_path.empty()) s.append(key_path).append(": ");
+    s.append(what);
+    return s;
   }
 };
 

@@ -1,0 +1,150 @@
+#include "app/cli.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/progress.hpp"
+#include "app/registry.hpp"
+#include "common/driver.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/scene/scene_spec.hpp"
+
+namespace mpsfsi {
+
+namespace {
+
+constexpr const char* kFooter = R"(Examples:
+  mpsfsi check cases/default/scene.yaml
+  mpsfsi run cases/default/scene.yaml --out runs/demo
+  mpsfsi run cases/dam_break/scene.yaml --out runs/dam --set spacing=0.005 --threads 2
+
+Exit codes: 0 finished, 1 output or internal error, 2 bad scene or arguments
+(nothing is run), 3 the run blew up (last frame and summary.json written).
+Scene format: docs/scene-format.md. Outputs: docs/outputs.md.)";
+
+struct Args {
+  std::string scene;
+  std::string out;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool overwrite = false;
+  bool quiet = false;
+};
+
+void print_report(const SceneSpec& scene, const SceneReport& r) {
+  std::printf("scene      %s (%s)\n", scene.name.c_str(), scene.file.c_str());
+  if (!scene.description.empty()) std::printf("           %s\n", scene.description.c_str());
+  std::printf("spacing    %g m\n", scene.spacing);
+  std::printf("time       end %g s, dt %g s (%.0f steps at most dt)\n", scene.time.end, scene.time.dt,
+              std::ceil(scene.time.end / scene.time.dt));
+  std::printf("particles  %zu total:", r.total);
+  for (int k = 0; k < kKindCount; ++k)
+    std::printf(" %s %zu", std::string(kind_name(static_cast<Kind>(k))).c_str(), r.counts[static_cast<std::size_t>(k)]);
+  std::printf("\n");
+  if (r.physics.empty()) {
+    std::printf("physics    none: the particles stay at rest\n");
+  } else {
+    std::string p;
+    for (const auto& m : r.physics) p += (p.empty() ? "" : " -> ") + m;
+    std::printf("physics    %s\n", p.c_str());
+  }
+  for (const auto& x : r.radii)
+    std::printf("radius     %s.%s = %g m (%.3g l0): n0 = %.6g, lambda0 = %.6g m^2, %d neighbours\n",
+                x.module.c_str(), x.name.c_str(), x.re, x.re / scene.spacing, x.n0, x.lambda0, x.neighbours);
+  std::printf("probes     %zu, checks %zu\n", scene.probes.size(), scene.checks.size());
+}
+
+int do_check(const Args& a) {
+  const SceneSpec scene = load_scene(a.scene, a.sets);
+  const auto registry = make_registry();
+  const SceneReport r = inspect_scene(scene, registry);
+  print_report(scene, r);
+  std::printf("ok: %s is valid\n", a.scene.c_str());
+  return kExitOk;
+}
+
+int do_run(const Args& a) {
+  const SceneSpec scene = load_scene(a.scene, a.sets);
+  const auto registry = make_registry();
+  RunOptions o;
+  o.out_dir = a.out;
+  o.overwrite = a.overwrite;
+  ProgressReporter progress(stderr, isatty(fileno(stderr)) != 0);
+  if (!a.quiet) o.progress = [&](const ProgressInfo& p) { progress.update(p); };
+  const RunOutcome r = run_scene(scene, registry, o);
+  progress.done();
+  const auto& s = r.summary;
+  std::size_t passed = 0;
+  for (const auto& c : s.checks) passed += c.pass;
+  if (r.exit_code == kExitBlowUp) {
+    std::fprintf(stderr, "mpsfsi: run stopped: %s\n", s.message.c_str());
+    std::fprintf(stderr, "mpsfsi: last frame and summary.json written to %s\n", a.out.c_str());
+    return r.exit_code;
+  }
+  std::printf("%s: %s, %lld steps to t = %g s in %.3g s wall (%d threads)\n", scene.name.c_str(),
+              s.status.c_str(), static_cast<long long>(s.steps), s.physical_time, s.wall_time, s.threads);
+  for (const auto& c : s.checks)
+    std::printf("  check %-28s %s  measured %.6g  reference %.6g  error %.3g (tolerance %.3g)\n",
+                c.name.c_str(), c.pass ? "pass" : "FAIL", c.measured, c.reference, c.error, c.tolerance);
+  if (!s.checks.empty()) std::printf("checks: %zu of %zu pass\n", passed, s.checks.size());
+  std::printf("outputs in %s (open %s.pvd in ParaView)\n", a.out.c_str(), scene.name.c_str());
+  return r.exit_code;
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"mpsfsi: fluid-structure interaction with particles (semi-implicit MPS fluid, "
+               "spring-interpretation elastic and visco-plastic solids)",
+               "mpsfsi"};
+  app.set_version_flag("--version", std::string("mpsfsi ") + MPSFSI_VERSION);
+  app.require_subcommand(1, 1);
+  app.footer(kFooter);
+  Args a;
+
+  auto* run = app.add_subcommand("run", "Run a scene and write VTK frames, probes and summary.json");
+  run->add_option("scene", a.scene, "Scene file (YAML)")->required();
+  run->add_option("--out,-o", a.out, "Output directory (created; must be empty unless --overwrite)")->required();
+  run->add_option("--set", a.sets, "Override a scene key, e.g. --set spacing=0.005 (repeatable)");
+  run->add_option("--threads,-j", a.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  run->add_flag("--overwrite", a.overwrite, "Replace the results of an earlier run in --out");
+  run->add_flag("--quiet,-q", a.quiet, "No progress output");
+
+  auto* check = app.add_subcommand("check", "Validate a scene and print what it would build");
+  check->add_option("scene", a.scene, "Scene file (YAML)")->required();
+  check->add_option("--set", a.sets, "Override a scene key (as for run)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "mpsfsi: %s\nRun 'mpsfsi --help' (or 'mpsfsi run --help') for usage.\n", e.what());
+    return kExitBadInput;
+  }
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+
+  try {
+    return run->parsed() ? do_run(a) : do_check(a);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "mpsfsi: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "mpsfsi: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "mpsfsi: %s\n", e.what());
+    return kExitError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mpsfsi: internal error: %s\nPlease report it with the scene file.\n", e.what());
+    return kExitError;
+  }
+}
+
+}  // namespace mpsfsi
