@@ -1,0 +1,65 @@
+// The assembled static system of Eq. (17), with D and R eliminated.
+//
+// Writing Eq. (15)-(16) as D = Λ Div0 u and R = Λ Curl0 u (Div0, Curl0: the same sums
+// normalised by n^0; Λ = diag(n^0/n_i)), the gradient model of the D term in Eq. (17)
+// (Eq. 12 summed with 2d/n^0) is exactly −Div0ᵀ and that of the R term −Curl0ᵀ, because
+// the bonds are symmetric and t_ji = −t_ij, s_ji = −s_ij. Eq. (17) is therefore
+//     A u = f,   A = −L0(2μ) + Div0ᵀ diag(λ n^0/n_i) Div0 − Curl0ᵀ diag(μ n^0/n_i) Curl0,
+// with L0 the spring (Laplacian) sum of Eq. (14)/(18) and f the external force per unit
+// volume. A is symmetric (equal particle volumes): the paper's model is a symmetric
+// spring network. Unknowns: (u_x, u_y) per solid particle, interleaved (dof 2k, 2k+1).
+// Fixed dofs (Eq. 24 / prescribed functions such as Eq. 31) are eliminated; A_ff is
+// factorised once (CHOLMOD supernodal Cholesky, or UMFPACK LU as fallback or on request)
+// and every new load costs one back-substitution.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Sparse>
+
+#include "solid/bonds.hpp"
+#include "solid/lame.hpp"
+
+namespace mpsfsi {
+
+enum class LinearSolver { cholmod, umfpack };
+
+using SparseMatrixD = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+// Builds A (2N x 2N) of the comment above. dr_zero[k] != 0 forces D_k = R_k = 0
+// (the paper's Eq. 24 read literally for fixed particles); may be empty.
+SparseMatrixD assemble_spring_matrix(const Bonds& bonds, std::span<const Lame> lame,
+                                     std::span<const std::uint8_t> dr_zero);
+
+class SpringSolver {
+ public:
+  SpringSolver();
+  ~SpringSolver();
+  SpringSolver(SpringSolver&&) noexcept;
+  SpringSolver& operator=(SpringSolver&&) noexcept;
+
+  // Factorises (A + shift·I)_ff, the rows and columns of the dofs with fixed[d] == 0.
+  // Throws std::runtime_error if the matrix is singular (a free rigid-body mode).
+  void factorize(const SparseMatrixD& A, std::span<const std::uint8_t> fixed, double shift,
+                 LinearSolver solver);
+  // Solves (A + shift·I) u = b for the free dofs, with u[d] = u_fixed[d] on fixed dofs.
+  // b and u_fixed have 2N entries; u is written in full.
+  void solve(std::span<const double> b, std::span<const double> u_fixed, std::span<double> u) const;
+  LinearSolver used() const { return used_; }
+  std::size_t free_dofs() const { return free_.size(); }
+  double factor_seconds() const { return factor_seconds_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<int> free_;   // free dof -> full dof
+  std::vector<int> fixed_;  // fixed dof list
+  LinearSolver used_ = LinearSolver::cholmod;
+  double factor_seconds_ = 0.0;
+};
+
+}  // namespace mpsfsi
