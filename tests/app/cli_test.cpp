@@ -1,0 +1,193 @@
+// End-to-end tests of the mpsfsi binary: a small scene of particles at rest is
+// run, its .vtu read back with VTK's reader, and bad input is refused.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/progress.hpp"
+
+#ifndef MPSFSI_BINARY
+#error "the mpsfsi binary is needed for these tests"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int rc = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result sh(const std::string& args) {
+  const std::string cmd = std::string(MPSFSI_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("mpsfsi_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  fs::path dir_;
+};
+
+// 11 x 6 = 66 fluid particles (rectangle [0,0.1] x [0,0.05] at 0.01 m, points
+// on the boundary included) and a 4 x 4 = 16 solid block.
+const char* kScene = R"(name: rest
+spacing: 0.01
+domain: {min: [-0.1, -0.1], max: [0.5, 0.5]}
+time: {end: 0.01, dt: 0.001}
+output: {every: 0.005}
+materials:
+  water: {type: fluid}
+  rubber: {type: elastic, density: 1100, young: 1.0e6, poisson: 0.45}
+regions:
+  - {name: water, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [0.1, 0.05]}
+  - {name: block, kind: solid, material: rubber, shape: rectangle, min: [0.3, 0.3], max: [0.33, 0.33]}
+probes:
+  - {name: corner, type: particle, field: position, particle: 0}
+)";
+
+TEST_F(Cli, RunsASceneAtRestAndWritesReadableVtu) {
+  const auto scene = write("rest.yaml", kScene);
+  const auto out = dir_ / "out";
+  const Result r = sh("run " + scene.string() + " --out " + out.string() + " --threads 2");
+  ASSERT_EQ(r.rc, 0) << r.output;
+  // Frames at t = 0, 0.005, 0.01: three .vtu files and a .pvd that lists them.
+  ASSERT_TRUE(fs::exists(out / "rest.pvd"));
+  const std::string pvd = slurp(out / "rest.pvd");
+  EXPECT_NE(pvd.find("vtk/rest_000002.vtu"), std::string::npos) << pvd;
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  reader->SetFileName((out / "vtk" / "rest_000002.vtu").c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->GetNumberOfPoints(), 66 + 16);  // counted by hand above
+  EXPECT_EQ(g->GetNumberOfCells(), 66 + 16);
+  vtkPointData* pd = g->GetPointData();
+  for (const char* f : {"kind", "id", "velocity", "region", "material"})
+    EXPECT_NE(pd->GetArray(f), nullptr) << "field " << f << " missing";
+  ASSERT_NE(pd->GetArray("kind"), nullptr);
+  int solids = 0;
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) solids += pd->GetArray("kind")->GetTuple1(i) == 3;
+  EXPECT_EQ(solids, 16);
+  // At rest: every velocity is exactly zero.
+  ASSERT_NE(pd->GetArray("velocity"), nullptr);
+  EXPECT_EQ(pd->GetArray("velocity")->GetNumberOfComponents(), 3);
+  double vmax = 0;
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) vmax = std::max(vmax, std::abs(pd->GetArray("velocity")->GetTuple3(i)[0]));
+  EXPECT_EQ(vmax, 0.0);
+
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"finished\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"fluid\": 66"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"solid\": 16"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"steps\": 10"), std::string::npos) << summary;  // 0.01 / 0.001
+  EXPECT_TRUE(fs::exists(out / "scene.used.yaml"));
+  EXPECT_TRUE(fs::exists(out / "probes" / "corner.csv"));
+
+  // A second run into the same directory is refused without --overwrite.
+  const Result again = sh("run " + scene.string() + " --out " + out.string());
+  EXPECT_EQ(again.rc, 2) << again.output;
+  EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
+  const Result over = sh("run " + scene.string() + " --out " + out.string() + " --overwrite -q");
+  EXPECT_EQ(over.rc, 0) << over.output;
+}
+
+TEST_F(Cli, SetOverridesAnyKey) {
+  const auto scene = write("rest.yaml", kScene);
+  // spacing 0.005: the rectangle [0,0.1] x [0,0.05] has 21 x 11 = 231 points,
+  // the block [0.3,0.33]^2 has 7 x 7 = 49.
+  const Result r = sh("check " + scene.string() + " --set spacing=0.005");
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("fluid 231"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("solid 49"), std::string::npos) << r.output;
+  const Result m = sh("check " + scene.string() + " --set materials.rubber.poisson=0.5");
+  EXPECT_EQ(m.rc, 2) << m.output;
+  EXPECT_NE(m.output.find("poisson"), std::string::npos) << m.output;
+}
+
+TEST_F(Cli, BadSceneIsRefusedWithFileLineAndNothingWritten) {
+  std::string text = kScene;
+  text.replace(text.find("spacing: 0.01"), 13, "spacing: -0.01");
+  const auto scene = write("bad.yaml", text);
+  const auto out = dir_ / "out";
+  const Result r = sh("run " + scene.string() + " --out " + out.string());
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:2:"), std::string::npos) << r.output;  // spacing is on line 2
+  EXPECT_NE(r.output.find("spacing"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "a refused scene must not create its output directory";
+}
+
+TEST_F(Cli, UnknownPhysicsAndMissingFile) {
+  std::string text = kScene;
+  text += "physics:\n  - plasma: {}\n";
+  const auto scene = write("plasma.yaml", text);
+  const Result r = sh("check " + scene.string());
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(r.output.find("plasma"), std::string::npos) << r.output;
+  const Result m = sh("check " + (dir_ / "nope.yaml").string());
+  EXPECT_EQ(m.rc, 2) << m.output;
+  EXPECT_NE(m.output.find("nope.yaml"), std::string::npos) << m.output;
+}
+
+TEST_F(Cli, VersionHelpAndUsageErrors) {
+  const Result v = sh("--version");
+  EXPECT_EQ(v.rc, 0);
+  EXPECT_NE(v.output.find(MPSFSI_VERSION), std::string::npos) << v.output;
+  const Result h = sh("--help");
+  EXPECT_EQ(h.rc, 0);
+  EXPECT_NE(h.output.find("run"), std::string::npos);
+  EXPECT_NE(h.output.find("Exit codes"), std::string::npos);
+  const Result u = sh("run");  // no scene, no --out
+  EXPECT_EQ(u.rc, 2) << u.output;
+  const Result t = sh("run x.yaml --out y --threads 0");
+  EXPECT_EQ(t.rc, 2) << t.output;
+}
+
+TEST(Progress, LineShowsTimeRateAndEta) {
+  const mpsfsi::ProgressInfo p{0.25, 1.0, 100, 2.0};
+  const std::string s = mpsfsi::ProgressReporter::line(p, true);
+  EXPECT_NE(s.find("25.0%"), std::string::npos) << s;
+  EXPECT_NE(s.find("50.0 steps/s"), std::string::npos) << s;  // 100 steps in 2 s
+  EXPECT_NE(s.find("ETA 00:06"), std::string::npos) << s;     // 2 s for 25 %: 6 s left
+  EXPECT_NE(s.find("[#######."), std::string::npos) << s;     // 30 * 0.25 = 7 marks
+}
+
+}  // namespace
