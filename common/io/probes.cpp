@@ -59,7 +59,10 @@ std::string where(const ProbeSpec& p) {
   std::string s = "probe '" + p.name + "'";
   if (!p.loc.file.empty()) {
     s += " (" + p.loc.file;
-    if (p.loc.line > 0) s += ":" + std::to_string(p.loc.line);
+    if (p.loc.line > 0) {
+      s += ':';
+      s += std::to_string(p.loc.line);
+    }
     s += ")";
   }
   return s;
@@ -76,10 +79,19 @@ FieldView view_of(const ParticleStore& store, const ProbeSpec& spec, const std::
 }
 
 // Out of line, so that SceneError's inline message code is compiled once.
+// GCC 12 reports a false -Wrestrict inside std::string's operator+ as used by
+// SceneError::format (GCC bug 105329); it is silenced here only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 [[noreturn, gnu::noinline]] void throw_scene_error(const SourceLoc& loc, const std::string& key,
                                                    const std::string& what) {
   throw SceneError(loc, key, what);
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 }  // namespace
 

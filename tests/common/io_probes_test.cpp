@@ -16,12 +16,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("mpsfsi_io_probes_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// Each test gets fresh scratch directories, removed when it ends.
+class Probes : public ::testing::Test {
+ protected:
+  fs::path scratch(const std::string& name) {
+    const fs::path d =
+        fs::temp_directory_path() / ("mpsfsi_io_probes_" + std::to_string(::getpid()) + "_" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    dirs_.push_back(d);
+    return d;
+  }
+  void TearDown() override {
+    for (const auto& d : dirs_) fs::remove_all(d);
+  }
+
+ private:
+  std::vector<fs::path> dirs_;
+};
 
 std::vector<std::string> lines(const fs::path& p) {
   std::ifstream in(p);
@@ -73,7 +85,7 @@ ProbeSpec point(const std::string& name, const std::string& field, Vec2 at, doub
   return p;
 }
 
-TEST(Probes, PointAverageOfALinearFieldIsExactAtSymmetricPoints) {
+TEST_F(Probes, PointAverageOfALinearFieldIsExactAtSymmetricPoints) {
   ParticleStore s;
   lattice(s);
   ProbeSet ps(scene_with({point("cell", "xcoord", {1.05, 1.05}), point("site", "velocity", {10 * kL0, 7 * kL0})}),
@@ -89,7 +101,7 @@ TEST(Probes, PointAverageOfALinearFieldIsExactAtSymmetricPoints) {
   EXPECT_THROW(ps.last_value("cell", 1), std::out_of_range);  // scalar field has no y
 }
 
-TEST(Probes, PointAverageUsesTheMpsWeightAndSkipsDummies) {
+TEST_F(Probes, PointAverageUsesTheMpsWeightAndSkipsDummies) {
   ParticleStore s(3);
   auto pos = s.position();
   auto kind = s.kind();
@@ -110,7 +122,7 @@ TEST(Probes, PointAverageUsesTheMpsWeightAndSkipsDummies) {
   EXPECT_EQ(l[1].substr(l[1].size() - 2), ",2");  // two particles in range, the dummy not counted
 }
 
-TEST(Probes, NoParticleInRangeGivesAnEmptyValueNotNaN) {
+TEST_F(Probes, NoParticleInRangeGivesAnEmptyValueNotNaN) {
   ParticleStore s;
   lattice(s);
   const fs::path d = scratch("empty");
@@ -124,7 +136,7 @@ TEST(Probes, NoParticleInRangeGivesAnEmptyValueNotNaN) {
   EXPECT_EQ(l[1], "0,,,0");
 }
 
-TEST(Probes, LineProbeSamplesEquallySpacedPoints) {
+TEST_F(Probes, LineProbeSamplesEquallySpacedPoints) {
   ParticleStore s;
   lattice(s);
   ProbeSpec p;
@@ -153,7 +165,7 @@ TEST(Probes, LineProbeSamplesEquallySpacedPoints) {
   EXPECT_NEAR(v[3], 1.55, 1e-12);
 }
 
-TEST(Probes, ParticleProbeFollowsTheIdThroughReordering) {
+TEST_F(Probes, ParticleProbeFollowsTheIdThroughReordering) {
   ParticleStore s;
   lattice(s);
   ProbeSpec p;
@@ -174,7 +186,7 @@ TEST(Probes, ParticleProbeFollowsTheIdThroughReordering) {
   EXPECT_EQ(ps.rows("tip"), 2u);
 }
 
-TEST(Probes, BodyProbeSumsAndAveragesOverTheRegion) {
+TEST_F(Probes, BodyProbeSumsAndAveragesOverTheRegion) {
   ParticleStore s;
   lattice(s);
   ProbeSpec p;
@@ -194,7 +206,7 @@ TEST(Probes, BodyProbeSumsAndAveragesOverTheRegion) {
   EXPECT_EQ(l[1], "0,105,-210,1,-2,105");
 }
 
-TEST(Probes, EveryThinsTheSamplesAndForceAddsTheLast) {
+TEST_F(Probes, EveryThinsTheSamplesAndForceAddsTheLast) {
   ParticleStore s;
   lattice(s);
   ProbeSpec p = point("p", "xcoord", {1.05, 1.05});
@@ -214,7 +226,7 @@ TEST(Probes, EveryThinsTheSamplesAndForceAddsTheLast) {
   EXPECT_EQ(ps.rows("q"), 54u);
 }
 
-TEST(Probes, MissingFieldNamesProbeFieldAndTheFieldsThatExist) {
+TEST_F(Probes, MissingFieldNamesProbeFieldAndTheFieldsThatExist) {
   ParticleStore s(4);
   ProbeSpec p = point("gauge", "pressure", {0.0, 0.0});
   p.loc = {"dam.yaml", 42, 3};
@@ -230,17 +242,18 @@ TEST(Probes, MissingFieldNamesProbeFieldAndTheFieldsThatExist) {
   }
 }
 
-TEST(Probes, SceneMistakesThrowSceneError) {
+TEST_F(Probes, SceneMistakesThrowSceneError) {
   ProbeSpec body;
   body.name = "b";
   body.type = ProbeType::body;
   body.field = "force";
   body.region = "nowhere";
-  EXPECT_THROW(ProbeSet(scene_with({body}), "out"), SceneError);
-  EXPECT_THROW(ProbeSet(scene_with({point("a", "x", {}), point("a", "y", {})}), "out"), SceneError);
+  const fs::path d = scratch("scene");  // never written: construction fails first
+  EXPECT_THROW(ProbeSet(scene_with({body}), d), SceneError);
+  EXPECT_THROW(ProbeSet(scene_with({point("a", "x", {}), point("a", "y", {})}), d), SceneError);
 }
 
-TEST(Probes, FlushWithoutSamplesWritesNothingAndBadOutThrowsIoError) {
+TEST_F(Probes, FlushWithoutSamplesWritesNothingAndBadOutThrowsIoError) {
   ParticleStore s;
   lattice(s);
   const fs::path d = scratch("flush");
@@ -252,14 +265,21 @@ TEST(Probes, FlushWithoutSamplesWritesNothingAndBadOutThrowsIoError) {
   EXPECT_THROW(ps.flush(), IoError);
 }
 
-TEST(Probes, EvaluateChecksUsesTheLastValues) {
+TEST_F(Probes, EvaluateChecksUsesTheLastValues) {
   ParticleStore s;
   lattice(s);
   SceneSpec sc = scene_with({point("cell", "xcoord", {1.05, 1.05})});
-  CheckSpec good{"x_at_cell", {}, "cell", 0, 1.05, 1e-9, true};
-  CheckSpec bad{"x_wrong", {}, "cell", 0, 2.0, 0.01, false};
-  CheckSpec missing{"no_probe", {}, "nope", 0, 1.0, 0.1, true};
-  sc.checks = {good, bad, missing};
+  auto check = [](const std::string& name, const std::string& probe, double ref, double tol, bool rel) {
+    CheckSpec c;
+    c.name = name;
+    c.probe = probe;
+    c.reference = ref;
+    c.tolerance = tol;
+    c.relative = rel;
+    return c;
+  };
+  sc.checks = {check("x_at_cell", "cell", 1.05, 1e-9, true), check("x_wrong", "cell", 2.0, 0.01, false),
+               check("no_probe", "nope", 1.0, 0.1, true)};
   ProbeSet ps(sc, scratch("checks"));
   ps.sample(0.0, s);
   const auto checks = evaluate_checks(sc, ps);
