@@ -82,6 +82,22 @@ TEST(AtomicFile, ParentThatIsAFileThrowsIoError) {
   fs::remove_all(d);
 }
 
+TEST(AtomicFile, DirectoryThatRefusesWritesThrowsIoError) {
+  // sysfs refuses new files even for root (where permission bits do not stop
+  // writes), so this covers CI containers that run as root.
+  const fs::path sys = "/sys";
+  if (!fs::is_directory(sys)) GTEST_SKIP() << "no /sys on this machine";
+  const fs::path f = sys / "mpsfsi_io_test.json";
+  try {
+    write_file_atomic(f, "{}");
+    fs::remove(f);
+    GTEST_SKIP() << "/sys accepted a new file here; nothing refuses writes";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(f));
+}
+
 TEST(AtomicFile, ReadOnlyDirectoryThrowsIoErrorAndLeavesNoFile) {
   if (::geteuid() == 0) GTEST_SKIP() << "running as root: permission bits do not stop root from writing";
   const fs::path d = scratch("readonly");
