@@ -38,7 +38,9 @@ class SceneReader {
  public:
   // node: a YAML map (or null, read as empty); file: for messages; path: the
   // key path of this map ("" at top level, "regions[2]", "physics[0].fluid").
-  SceneReader(YAML::Node node, std::string file, std::string path);
+  // fallback: where to point messages when the node has no position in the
+  // file (a default or a --set value); optional.
+  SceneReader(YAML::Node node, std::string file, std::string path, SourceLoc fallback = {});
 
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
@@ -59,6 +61,10 @@ class SceneReader {
   std::vector<Vec2> get_vec2_list(const std::string& key, std::size_t min_count);
   std::vector<double> get_double_list(const std::string& key, std::optional<std::vector<double>> def,
                                       Bounds b = {});
+  // A list of strings; allowed as in get_string (extension, backward compatible).
+  std::vector<std::string> get_string_list(const std::string& key,
+                                           std::optional<std::vector<std::string>> def,
+                                           const std::vector<std::string>& allowed = {});
 
   // A nested map (created empty if absent and optional).
   SceneReader child(const std::string& key, bool required = false);
@@ -80,11 +86,15 @@ class SceneReader {
  private:
   YAML::Node value(const std::string& key) const;
   void mark(const std::string& key);
+  [[noreturn]] void missing(const std::string& key, const std::string& expected) const;
+  double to_double(const YAML::Node& v, const std::string& key, const std::string& elem_path,
+                   const Bounds& b, const std::string& unit) const;
 
   YAML::Node node_;
   std::string file_;
   std::string path_;
   std::vector<std::string> read_;
+  SourceLoc fallback_;
 };
 
 }  // namespace mpsfsi
