@@ -62,7 +62,7 @@ struct ProbeSpec {
   ProbeType type = ProbeType::point;
   std::string field;           // particle field to sample, e.g. "pressure", "velocity"
   Vec2 at{};                   // point
-  double radius = 0.0;         // point: averaging radius, m (0 = 2.1 spacing)
+  double radius = 0.0;         // point, line: averaging radius, m (0 = 2.1 spacing)
   Vec2 from{}, to{};           // line
   int samples = 20;            // line: number of sample points
   std::int32_t particle = -1;  // particle: its id (creation index)

@@ -192,7 +192,7 @@ ProbeSpec read_probe(SceneReader& r, std::size_t k, const SceneSpec& scene) {
   static const Strings all = {"at", "radius", "from", "to", "samples", "particle", "region"};
   Strings keys;
   if (type == "point") { p.type = ProbeType::point; keys = {"at", "radius"}; }
-  else if (type == "line") { p.type = ProbeType::line; keys = {"from", "to", "samples"}; }
+  else if (type == "line") { p.type = ProbeType::line; keys = {"from", "to", "samples", "radius"}; }
   else if (type == "particle") { p.type = ProbeType::particle; keys = {"particle"}; }
   else { p.type = ProbeType::body; keys = {"region"}; }
   reject_inapplicable(r, all, keys, "a probe of type '" + type + "'");
@@ -206,6 +206,7 @@ ProbeSpec read_probe(SceneReader& r, std::size_t k, const SceneSpec& scene) {
       p.from = r.get_vec2("from", std::nullopt, Bounds::any(), "m");
       p.to = r.get_vec2("to", std::nullopt, Bounds::any(), "m");
       p.samples = r.get_int("samples", 20, 2, 1000000);
+      p.radius = r.get_double("radius", 0.0, Bounds::non_negative(), "m");
       break;
     case ProbeType::particle:
       p.particle = r.get_int("particle", std::nullopt, 0);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "common/scene/scene_spec.hpp"
@@ -186,6 +187,41 @@ TEST(SceneParse, MinimalSceneHasNoRegionsOrPhysics) {
   EXPECT_TRUE(s.regions.empty());
   EXPECT_TRUE(s.physics.empty());
   EXPECT_EQ(s.file, "m.yaml");
+}
+
+}  // namespace
+}  // namespace mpsfsi
+
+namespace mpsfsi {
+namespace {
+
+// The example in docs/scene-format.md is the test scene, and builds the
+// particle counts the document states.
+TEST(SceneDocs, ExampleMatchesTheTestSceneAndItsCounts) {
+  std::ifstream in(std::string(MPSFSI_SOURCE_DIR) + "/docs/scene-format.md");
+  ASSERT_TRUE(in) << "docs/scene-format.md is missing";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const std::size_t a = doc.find("```yaml\n");
+  ASSERT_NE(a, std::string::npos);
+  const std::size_t b = doc.find("```\n", a + 8);
+  const std::string block = doc.substr(a + 8, b - a - 8);
+  std::ifstream f(kExample);
+  std::stringstream fs;
+  fs << f.rdbuf();
+  EXPECT_NE(fs.str().find(block), std::string::npos) << "the docs example and " << kExample << " differ";
+  const SceneSpec s = parse_scene(block, "docs/scene-format.md");
+  ParticleStore store;
+  build_particles(s, store);
+  // The counts stated under the example, by hand: fluid 21 x 41 = 861; tank
+  // wall ring 47 + 47 + 61 = 155, dummy rings (48 + 48 + 63) + (49 + 49 + 65) = 322;
+  // disk r = 5 l0 about a lattice point: a^2 + b^2 <= 25 -> 81 points; wedge
+  // (30,30)-(40,30)-(35,38) l0, rows from the base: 11+9+7+7+5+3+3+1+1 = 47; 81 + 47 = 128.
+  EXPECT_EQ(store.count(Kind::fluid), 861u);
+  EXPECT_EQ(store.count(Kind::wall), 155u);
+  EXPECT_EQ(store.count(Kind::dummy), 322u);
+  EXPECT_EQ(store.count(Kind::solid), 128u);
 }
 
 }  // namespace

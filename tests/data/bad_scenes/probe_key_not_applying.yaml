@@ -1,4 +1,4 @@
-# expect: 'radius' does not apply to a probe of type 'line'
+# expect: 'at' does not apply to a probe of type 'line'
 # line: 17
 spacing: 0.1
 domain: {min: [-1, -1], max: [2, 2]}
@@ -14,4 +14,4 @@ probes:
     field: pressure
     from: [0, 0]
     to: [1, 0]
-    radius: 0.1
+    at: [0.5, 0]

@@ -1,6 +1,6 @@
 # A complete example scene: every top-level key, one of each region shape,
 # probe type and a check. Used by tests/common/scene_*_test.cpp and shown in
-# docs/scene-format.md.
+# docs/scene-format.md (keep the two identical).
 name: dam_break_example
 description: water column in a tank with an elastic disk
 spacing: 0.01                 # l0, m
@@ -56,32 +56,12 @@ regions:
     shape: polygon
     points: [[0.3, 0.3], [0.4, 0.3], [0.35, 0.38]]
 probes:
-  - name: p_wall
-    type: point
-    field: pressure
-    at: [0.6, 0.01]
-  - name: front
-    type: line
-    field: velocity
-    from: [0, 0.005]
-    to: [0.6, 0.005]
-    samples: 61
-  - name: tip
-    type: particle
-    field: position
-    particle: 0
-  - name: ball_force
-    type: body
-    field: force
-    region: ball
-    every: 0.001
+  - {name: p_wall, type: point, field: pressure, at: [0.6, 0.01]}
+  - {name: front, type: line, field: velocity, from: [0, 0.005], to: [0.6, 0.005], samples: 61}
+  - {name: tip, type: particle, field: position, particle: 0}
+  - {name: ball_force, type: body, field: force, region: ball, every: 0.001}
 checks:
-  - name: ball_drop
-    probe: tip
-    component: 1
-    reference: 0.0
-    tolerance: 0.01
-    relative: false
+  - {name: ball_drop, probe: tip, component: 1, reference: 0.0, tolerance: 0.01, relative: false}
 physics:
   - fluid:
       solver: cg
