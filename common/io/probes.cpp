@@ -113,7 +113,7 @@ struct ProbeSet::Probe {
   // Schedule.
   double t_first = 0.0;
   double next = 0.0;
-  long long k = 0;
+  std::int64_t k = 0;
   double last_t = kNaN;
 
   // The latest row without its time: the values in column order.
@@ -362,6 +362,46 @@ void ProbeSet::flush() const {
     text += p.header;
     text += p.rows_text;
     write_file_atomic(p.file, text);
+  }
+}
+
+std::vector<ProbeState> ProbeSet::state() const {
+  std::vector<ProbeState> out;
+  out.reserve(probes_.size());
+  for (const Probe& p : probes_) {
+    ProbeState st;
+    st.name = p.spec.name;
+    st.resolved = p.resolved;
+    st.components = p.components;
+    st.header = p.header;
+    st.rows_text = p.rows_text;
+    st.rows = p.rows;
+    st.t_first = p.t_first;
+    st.k = p.k;
+    st.next = p.next;
+    st.last_t = p.last_t;
+    st.last_row = p.last_row;
+    out.push_back(std::move(st));
+  }
+  return out;
+}
+
+void ProbeSet::restore(const std::vector<ProbeState>& states) {
+  for (const ProbeState& st : states)
+    if (!has(st.name)) throw std::invalid_argument("cannot restore probe '" + st.name + "': the scene has no such probe");
+  for (const ProbeState& st : states) {
+    Probe& p = get(st.name);
+    p.resolved = st.resolved;
+    p.components = st.components;
+    p.header = st.header;
+    p.rows_text = st.rows_text;
+    p.rows = st.rows;
+    p.t_first = st.t_first;
+    p.k = st.k;
+    p.next = st.next;
+    p.last_t = st.last_t;
+    p.last_row = st.last_row;
+    p.cached_index = 0;
   }
 }
 

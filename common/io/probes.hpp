@@ -32,7 +32,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,23 @@
 #include "common/scene/scene_spec.hpp"
 
 namespace mpsfsi {
+
+// The complete state of one probe (rows so far and schedule), for
+// checkpoints: a ProbeSet restored from state() writes the same CSV bytes and
+// samples at the same times as the one it was taken from.
+struct ProbeState {
+  std::string name;           // the probe's name (restore matches by name)
+  bool resolved = false;      // sampled at least once: header and columns known
+  int components = 1;         // of the probe's field
+  std::string header;         // the CSV header line, with '\n'
+  std::string rows_text;      // the CSV rows so far
+  std::size_t rows = 0;
+  double t_first = 0.0;       // time of the first row
+  std::int64_t k = 0;         // next row is due at t_first + k * every
+  double next = 0.0;
+  double last_t = std::numeric_limits<double>::quiet_NaN();  // time of the last row
+  std::vector<double> last_row;  // its values (what last_value() reads)
+};
 
 class ProbeSet {
  public:
@@ -68,6 +87,12 @@ class ProbeSet {
   std::size_t rows(const std::string& probe) const;
   // The CSV that flush() writes for this probe.
   std::filesystem::path file(const std::string& probe) const;
+
+  // Checkpoint support: the state of every probe, in scene order, and its
+  // restoration (by name; a probe of this set without a state keeps its own).
+  // restore() throws std::invalid_argument for a name this set does not have.
+  std::vector<ProbeState> state() const;
+  void restore(const std::vector<ProbeState>& states);
 
   // The latest sampled value, for checks: point -> the value, particle -> the
   // value, body -> the sum, line -> the mean over the samples that have a

@@ -226,6 +226,50 @@ TEST_F(Probes, EveryThinsTheSamplesAndForceAddsTheLast) {
   EXPECT_EQ(ps.rows("q"), 54u);
 }
 
+TEST_F(Probes, RestoredStateContinuesWithTheSameBytes) {
+  ParticleStore s;
+  lattice(s);
+  ProbeSpec p = point("p", "velocity", {1.05, 1.05});
+  p.every = 0.1;
+  ProbeSpec b;
+  b.name = "load";
+  b.type = ProbeType::body;
+  b.field = "force";
+  b.region = "block";
+  const SceneSpec sc = scene_with({p, b});
+  const fs::path whole = scratch("whole"), split = scratch("split");
+  ProbeSet uninterrupted(sc, whole);
+  std::vector<ProbeState> saved;
+  {
+    ProbeSet first(sc, split);
+    for (int k = 0; k <= 25; ++k) {
+      uninterrupted.sample(0.01 * k, s);
+      first.sample(0.01 * k, s);
+    }
+    saved = first.state();
+  }
+  ProbeSet second(sc, split);  // as after a restart
+  second.restore(saved);
+  for (int k = 26; k <= 40; ++k) {
+    uninterrupted.sample(0.01 * k, s);
+    second.sample(0.01 * k, s);
+  }
+  uninterrupted.flush();
+  second.flush();
+  for (const char* name : {"p.csv", "load.csv"}) {
+    std::ifstream a(whole / "probes" / name), c(split / "probes" / name);
+    std::stringstream sa, sc2;
+    sa << a.rdbuf();
+    sc2 << c.rdbuf();
+    EXPECT_EQ(sa.str(), sc2.str()) << name;  // byte-identical: same rows at the same times
+  }
+  EXPECT_EQ(second.rows("p"), 5u);  // t = 0, 0.1, 0.2, 0.3, 0.4
+  EXPECT_EQ(second.last_value("load", 1), -210.0);  // restored last row, then resampled: exact sum
+  ProbeState stranger;
+  stranger.name = "nope";
+  EXPECT_THROW(second.restore({stranger}), std::invalid_argument);
+}
+
 TEST_F(Probes, MissingFieldNamesProbeFieldAndTheFieldsThatExist) {
   ParticleStore s(4);
   ProbeSpec p = point("gauge", "pressure", {0.0, 0.0});
