@@ -206,9 +206,10 @@ TEST(VtuWriter, HundredThousandParticlesAreFast) {
   const auto t0 = std::chrono::steady_clock::now();
   write_vtu(d / "big.vtu", s);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // Target is well under 0.5 s (about 0.05 s measured on an idle core); the
-  // bound is 4x the target so a loaded 2-core CI machine passes, while an
-  // ASCII or otherwise pathological writer (seconds) still fails.
+  // Target is well under 0.5 s: measured 0.05-0.09 s per frame (10.7 MB),
+  // 0.25 s for a process's first frame on a machine with load 8 on 2 cores.
+  // The bound is 4x the target so a loaded CI machine passes, while an ASCII
+  // or otherwise pathological writer (seconds) still fails.
   EXPECT_LT(sec, 2.0) << "write_vtu of 1e5 particles took " << sec << " s";
   fs::remove_all(d);
 }
