@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 #include <vector>
+#include <filesystem>
 
 #include "app/progress.hpp"
 #include "app/registry.hpp"
@@ -19,13 +20,18 @@ namespace mpsfsi {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr const char* kFooter = R"(Examples:
   mpsfsi check cases/default/scene.yaml
   mpsfsi run cases/default/scene.yaml --out runs/demo
   mpsfsi run cases/dam_break/scene.yaml --out runs/dam --set spacing=0.005 --threads 2
+  mpsfsi run cases/dam_break/scene.yaml --out runs/dam --checkpoint-every 0.1
+  mpsfsi run --restart runs/dam          (continue from runs/dam/checkpoint/)
 
 Exit codes: 0 finished, 1 output or internal error, 2 bad scene or arguments
-(nothing is run), 3 the run blew up (last frame and summary.json written).
+(nothing is run), 3 the run blew up (last frame, summary.json and
+checkpoint/blowup.ckpt written).
 Scene format: docs/scene-format.md. Outputs: docs/outputs.md.)";
 
 struct Args {
@@ -35,6 +41,9 @@ struct Args {
   int threads = 0;
   bool overwrite = false;
   bool quiet = false;
+  std::string restart;            // run directory to continue
+  double checkpoint_every = -1.0; // s of physical time; <0: not given
+  double max_courant = 1.0;
 };
 
 void print_report(const SceneSpec& scene, const SceneReport& r) {
@@ -69,12 +78,30 @@ int do_check(const Args& a) {
   return kExitOk;
 }
 
-int do_run(const Args& a) {
+int do_run(Args a) {
+  if (!a.restart.empty()) {
+    if (!a.out.empty() && fs::path(a.out).lexically_normal() != fs::path(a.restart).lexically_normal())
+      throw UsageError("--restart continues the run in its own directory '" + a.restart +
+                       "'; drop --out or give the same directory");
+    if (a.overwrite) throw UsageError("--restart continues a run and --overwrite starts one; use only one");
+    a.out = a.restart;
+    std::error_code ec;
+    if (!fs::is_directory(a.restart, ec))
+      throw UsageError("--restart '" + a.restart + "' is not a run directory; give the --out of an earlier run");
+    // Without a scene, the run's own copy (every default and --set filled in).
+    if (a.scene.empty()) a.scene = (fs::path(a.restart) / "scene.used.yaml").string();
+  } else {
+    if (a.scene.empty()) throw UsageError("run needs a scene file (or --restart DIR to continue a run)");
+    if (a.out.empty()) throw UsageError("run needs --out DIR (where the results go)");
+  }
   const SceneSpec scene = load_scene(a.scene, a.sets);
   const auto registry = make_registry();
   RunOptions o;
   o.out_dir = a.out;
   o.overwrite = a.overwrite;
+  o.restart = !a.restart.empty();
+  o.checkpoint_every = a.checkpoint_every;
+  o.max_courant = a.max_courant;
   ProgressReporter progress(stderr, isatty(fileno(stderr)) != 0);
   if (!a.quiet) o.progress = [&](const ProgressInfo& p) { progress.update(p); };
   const RunOutcome r = run_scene(scene, registry, o);
@@ -84,7 +111,9 @@ int do_run(const Args& a) {
   for (const auto& c : s.checks) passed += c.pass;
   if (r.exit_code == kExitBlowUp) {
     std::fprintf(stderr, "mpsfsi: run stopped: %s\n", s.message.c_str());
-    std::fprintf(stderr, "mpsfsi: last frame and summary.json written to %s\n", a.out.c_str());
+    std::fprintf(stderr,
+                 "mpsfsi: last frame, summary.json and the failed state (checkpoint/blowup.ckpt) written to %s\n",
+                 a.out.c_str());
     return r.exit_code;
   }
   std::printf("%s: %s, %lld steps to t = %g s in %.3g s wall (%d threads)\n", scene.name.c_str(),
@@ -109,13 +138,24 @@ int run_cli(int argc, char** argv) {
   Args a;
 
   auto* run = app.add_subcommand("run", "Run a scene and write VTK frames, probes and summary.json");
-  run->add_option("scene", a.scene, "Scene file (YAML)")->required();
-  run->add_option("--out,-o", a.out, "Output directory (created; must be empty unless --overwrite)")->required();
+  run->add_option("scene", a.scene, "Scene file (YAML); with --restart, default DIR/scene.used.yaml");
+  run->add_option("--out,-o", a.out, "Output directory (created; must be empty unless --overwrite)");
   run->add_option("--set", a.sets, "Override a scene key, e.g. --set spacing=0.005 (repeatable)");
   run->add_option("--threads,-j", a.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
   run->add_flag("--overwrite", a.overwrite, "Replace the results of an earlier run in --out");
   run->add_flag("--quiet,-q", a.quiet, "No progress output");
+  run->add_option("--checkpoint-every", a.checkpoint_every,
+                  "Write a checkpoint every SECONDS of physical (simulated) time into OUT/checkpoint/ "
+                  "(0: none; with --restart the default is the interval of the interrupted run)")
+      ->check(CLI::Range(0.0, 1e300));
+  run->add_option("--restart", a.restart,
+                  "Continue the run in DIR from its latest checkpoint (bitwise identical to an "
+                  "uninterrupted run of the same scene)");
+  run->add_option("--max-courant", a.max_courant,
+                  "Stop the run (exit 3) when a particle moves more than this many spacings in one step "
+                  "(0: no limit)")
+      ->check(CLI::Range(0.0, 1e300));
 
   auto* check = app.add_subcommand("check", "Validate a scene and print what it would build");
   check->add_option("scene", a.scene, "Scene file (YAML)")->required();

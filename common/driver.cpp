@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "common/cell_grid.hpp"
+#include "common/checkpoint/checkpoint.hpp"
+#include "common/checkpoint/probe_log.hpp"
 #include "common/io/atomic_file.hpp"
 #include "common/io/probes.hpp"
 #include "common/io/pvd_series.hpp"
@@ -58,7 +60,8 @@ void prepare_out_dir(const fs::path& out, bool overwrite) {
       for (const auto& e : fs::directory_iterator(out, ec)) {
         const auto name = e.path().filename().string();
         const auto ext = e.path().extension().string();
-        if (name == "vtk" || name == "probes" || name == "summary.json" || name == "scene.used.yaml" ||
+        if (name == "vtk" || name == "probes" || name == "checkpoint" || name == "summary.json" ||
+            name == "scene.used.yaml" ||
             ext == ".pvd" || name.starts_with("."))
           fs::remove_all(e.path(), ec);
       }
@@ -82,36 +85,51 @@ std::string describe_particle(const SceneSpec& scene, const ParticleStore& s, st
 }
 
 // After each step: every position and velocity finite, every particle inside
-// the domain. Throws BlowUp naming the step, the time, the particle and the
-// likely cause.
-void check_health(const RunContext& ctx) {
+// the domain, no particle faster than max_courant spacings per step. Throws
+// BlowUp naming the step, the time, the particle and the likely cause. The
+// particle named is the lowest index that fails, whatever the thread count.
+void check_health(const RunContext& ctx, double dt, double max_courant) {
   const auto& s = ctx.particles;
   const auto pos = s.position();
   const bool has_v = s.has_field("velocity");
   const auto vel = has_v ? s.field<Vec2>("velocity") : std::span<const Vec2>{};
   const Vec2 lo = ctx.scene.domain_min, hi = ctx.scene.domain_max;
+  const double vmax = max_courant > 0.0 && dt > 0.0 ? max_courant * ctx.scene.spacing / dt : 0.0;
+  const double vmax2 = vmax * vmax;
+  const bool check_speed = has_v && vmax > 0.0;
   const auto n = static_cast<std::ptrdiff_t>(s.size());
-  std::ptrdiff_t bad_nan = n, bad_out = n;
-#pragma omp parallel for schedule(static) reduction(min : bad_nan, bad_out)
+  std::ptrdiff_t bad_nan = n, bad_out = n, bad_fast = n;
+#pragma omp parallel for schedule(static) reduction(min : bad_nan, bad_out, bad_fast)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!is_finite(pos[i]) || (has_v && !is_finite(vel[i]))) bad_nan = std::min(bad_nan, i);
     else if (pos[i].x < lo.x || pos[i].x > hi.x || pos[i].y < lo.y || pos[i].y > hi.y)
       bad_out = std::min(bad_out, i);
+    else if (check_speed && norm2(vel[i]) > vmax2)
+      bad_fast = std::min(bad_fast, i);
   }
-  if (bad_nan == n && bad_out == n) return;
+  if (bad_nan == n && bad_out == n && bad_fast == n) return;
   std::ostringstream m;
+  m.precision(9);
   m << "step " << ctx.step << ", t = " << ctx.time << " s: ";
   if (bad_nan < n) {
     const auto i = static_cast<std::size_t>(bad_nan);
     m << describe_particle(ctx.scene, s, i) << " has a non-finite position or velocity; likely cause: "
       << "the time step is too large for the stiffness or the velocity (reduce time.dt), or the "
          "solver diverged";
-  } else {
+  } else if (bad_out < n) {
     const auto i = static_cast<std::size_t>(bad_out);
     m << describe_particle(ctx.scene, s, i) << " left the domain at (" << pos[i].x << ", " << pos[i].y
       << "), domain [" << lo.x << ", " << hi.x << "] x [" << lo.y << ", " << hi.y
       << "]; likely cause: a time step too large for the velocity (Courant number), a wall too thin "
          "(more layers), or a domain too small for the motion (enlarge domain)";
+  } else {
+    const auto i = static_cast<std::size_t>(bad_fast);
+    const double speed = norm(vel[i]);
+    m << describe_particle(ctx.scene, s, i) << " at (" << pos[i].x << ", " << pos[i].y << ") moves at "
+      << speed << " m/s, " << speed * dt / ctx.scene.spacing << " particle spacings per step (limit "
+      << max_courant << "); likely cause: runaway kinetic energy: a time step too large for the "
+         "velocity or the stiffness (reduce time.dt), a pressure or solid solve that diverged, or "
+         "particles pushed through a wall";
   }
   throw BlowUp(m.str());
 }
@@ -132,6 +150,25 @@ class FrameWriter {
   }
   double last_time() const { return last_; }
   int frames() const { return frame_; }
+  const std::vector<std::pair<double, std::string>>& series() const { return pvd_.frames(); }
+  // Continues a series written before a restart (rewrites the .pvd).
+  void resume(int frames, const std::vector<std::pair<double, std::string>>& series) {
+    pvd_ = PvdSeries(out_ / (scene_.name + ".pvd"));
+    for (const auto& [t, rel] : series) pvd_.add(t, rel);
+    frame_ = frames;
+    last_ = series.empty() ? -1.0 : series.back().first;
+    // Frames the interrupted run wrote after its checkpoint are written again
+    // (same names); any beyond that would not be, so they go now.
+    std::error_code ec;
+    const std::string prefix = scene_.name + "_";
+    for (const auto& e : fs::directory_iterator(out_ / "vtk", ec)) {
+      const std::string f = e.path().filename().string();
+      if (!f.starts_with(prefix) || !f.ends_with(".vtu")) continue;
+      const std::string num = f.substr(prefix.size(), f.size() - prefix.size() - 4);
+      if (num.empty() || num.size() > 12 || num.find_first_not_of("0123456789") != std::string::npos) continue;
+      if (std::stoll(num) >= frames) fs::remove(e.path(), ec);
+    }
+  }
 
  private:
   const SceneSpec& scene_;
@@ -175,6 +212,76 @@ SceneReport inspect_scene(const SceneSpec& scene, const PhysicsRegistry& registr
   return r;
 }
 
+namespace {
+
+// The time-loop state that is not in the particles or the modules.
+struct LoopState {
+  double time_carry = 0.0;  // Kahan compensation: t = sum of dt without drift
+  double next_frame = 0.0;
+  double checkpoint_every = 0.0;
+  double next_checkpoint = 0.0;
+};
+
+CheckpointData capture(const SceneSpec& scene, const RunContext& ctx, const LoopState& loop,
+                       const FrameWriter& frames, const ProbeLog& probes,
+                       const std::vector<std::unique_ptr<Physics>>& modules) {
+  CheckpointData d;
+  d.scene = scene.name;
+  d.time = ctx.time;
+  d.step = ctx.step;
+  d.time_carry = loop.time_carry;
+  d.next_frame = loop.next_frame;
+  d.frames = frames.frames();
+  d.pvd = frames.series();
+  d.checkpoint_every = loop.checkpoint_every;
+  d.next_checkpoint = loop.next_checkpoint;
+  d.particles = ctx.particles.size();
+  d.fields = capture_fields(ctx.particles);
+  StateWriter pw;
+  probes.save(pw);
+  d.probes = pw.take();
+  for (const auto& m : modules) {
+    StateWriter w;
+    m->save_state(w);
+    d.modules.emplace_back(std::string(m->name()), w.take());
+  }
+  return d;
+}
+
+// Puts a checkpoint's state into a freshly set-up run. Throws CheckpointError.
+void restore(const CheckpointData& d, const SceneSpec& scene, RunContext& ctx, LoopState& loop,
+             FrameWriter& frames, ProbeLog& probes, std::vector<std::unique_ptr<Physics>>& modules,
+             const std::string& what) {
+  if (d.scene != scene.name)
+    throw CheckpointError(what + " is of scene '" + d.scene + "', not '" + scene.name +
+                          "'; restart with the scene the run was started with");
+  if (d.modules.size() != modules.size())
+    throw CheckpointError(what + " has " + std::to_string(d.modules.size()) + " physics modules, the scene " +
+                          std::to_string(modules.size()));
+  for (std::size_t i = 0; i < modules.size(); ++i)
+    if (d.modules[i].first != modules[i]->name())
+      throw CheckpointError(what + ": physics " + std::to_string(i) + " is '" + d.modules[i].first +
+                            "' in the checkpoint and '" + std::string(modules[i]->name()) + "' in the scene");
+  restore_fields(d.fields, d.particles, ctx.particles);
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    StateReader r(d.modules[i].second, what + ": module '" + d.modules[i].first + "'");
+    modules[i]->load_state(r);
+    r.expect_end();
+  }
+  StateReader pr(d.probes, what + ": probes");
+  probes.load(pr);
+  pr.expect_end();
+  ctx.time = d.time;
+  ctx.step = d.step;
+  loop.time_carry = d.time_carry;
+  loop.next_frame = d.next_frame;
+  loop.checkpoint_every = d.checkpoint_every;
+  loop.next_checkpoint = d.next_checkpoint;
+  frames.resume(d.frames, d.pvd);
+}
+
+}  // namespace
+
 RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, const RunOptions& options) {
   const auto wall0 = Clock::now();
   RunOutcome out;
@@ -193,22 +300,47 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   for (auto& m : modules) m->setup(ctx);
   validate_output_fields(scene, store);
   for (int k = 0; k < kKindCount; ++k) sum.counts[static_cast<std::size_t>(k)] = store.count(static_cast<Kind>(k));
-  ProbeSet probes(scene, options.out_dir);
+  ProbeLog probes(scene, options.out_dir);
 
-  prepare_out_dir(options.out_dir, options.overwrite);
-  write_used_scene(options.out_dir / "scene.used.yaml", scene);
+  const double end = scene.time.end;
+  const double every = scene.output.every;
+  LoopState loop;
+  loop.next_frame = every > 0.0 ? every : end;
+  loop.checkpoint_every = std::max(0.0, options.checkpoint_every);
+  loop.next_checkpoint = loop.checkpoint_every;
+
   FrameWriter frames(scene, options.out_dir);
-  {
+  std::int64_t first_step = 0;
+  if (options.restart) {
+    CheckpointData d;
+    fs::path used;
+    try {
+      d = read_latest_checkpoint(options.out_dir, &used);
+      restore(d, scene, ctx, loop, frames, probes, modules, "checkpoint '" + used.string() + "'");
+    } catch (const CheckpointError& e) {
+      throw UsageError(std::string("cannot restart: ") + e.what());
+    }
+    if (options.checkpoint_every >= 0.0 && options.checkpoint_every != loop.checkpoint_every) {
+      // A new interval: the next multiple of it after the restart time.
+      loop.checkpoint_every = options.checkpoint_every;
+      loop.next_checkpoint = 0.0;
+      if (loop.checkpoint_every > 0.0)
+        while (loop.next_checkpoint <= ctx.time * (1.0 + 1e-9)) loop.next_checkpoint += loop.checkpoint_every;
+    }
+    first_step = ctx.step;
+    sum.extra.emplace_back("restarted_from", json_string(used.string()));
+    sum.extra.emplace_back("restarted_at_step", std::to_string(ctx.step));
+    std::error_code ec;
+    fs::remove(options.out_dir / "summary.json", ec);  // the killed run's, if any: not finished
+  } else {
+    prepare_out_dir(options.out_dir, options.overwrite);
+    write_used_scene(options.out_dir / "scene.used.yaml", scene);
     auto t = timers.scope("output");
     frames.write(0.0, store);
     probes.sample(0.0, store);
   }
 
-  const double end = scene.time.end;
-  const double every = scene.output.every;
-  double next_frame = every > 0.0 ? every : end;
   const auto loop0 = Clock::now();
-  double time_carry = 0.0;  // Kahan compensation: t = sum of dt without drift
   try {
     while (ctx.time < end * (1.0 - 1e-12)) {
       double dt = std::min(scene.time.dt, end - ctx.time);
@@ -221,20 +353,26 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
       }
       for (auto& m : modules) m->step(ctx, dt);
       // Compensated sum of the steps; land exactly on the end time.
-      const double y = dt - time_carry;
+      const double y = dt - loop.time_carry;
       const double t = ctx.time + y;
-      time_carry = (t - ctx.time) - y;
+      loop.time_carry = (t - ctx.time) - y;
       ctx.time = (end - t < 1e-12 * end) ? end : t;
       ++ctx.step;
-      check_health(ctx);
+      check_health(ctx, dt, options.max_courant);
       {
         auto t = timers.scope("output");
         probes.sample(ctx.time, store);
-        if (ctx.time >= next_frame * (1.0 - 1e-9)) {
+        if (ctx.time >= loop.next_frame * (1.0 - 1e-9)) {
           frames.write(ctx.time, store);
           probes.flush();
-          while (next_frame <= ctx.time * (1.0 + 1e-9)) next_frame += every > 0.0 ? every : end;
+          while (loop.next_frame <= ctx.time * (1.0 + 1e-9)) loop.next_frame += every > 0.0 ? every : end;
         }
+      }
+      if (loop.checkpoint_every > 0.0 && ctx.time >= loop.next_checkpoint * (1.0 - 1e-9) && ctx.time < end) {
+        auto t = timers.scope("checkpoint");
+        while (loop.next_checkpoint <= ctx.time * (1.0 + 1e-9)) loop.next_checkpoint += loop.checkpoint_every;
+        probes.flush();  // the checkpoint holds the probe files' current text
+        write_checkpoint(options.out_dir, capture(scene, ctx, loop, frames, probes, modules));
       }
       if (options.progress) options.progress({ctx.time, end, ctx.step, seconds_since(loop0)});
     }
@@ -251,9 +389,19 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
     probes.flush();
   }
   if (out.exit_code == kExitOk) {
+    std::error_code ec;
+    fs::remove_all(options.out_dir / ".probes-work", ec);  // ProbeLog's scratch files
+  }
+  if (out.exit_code == kExitBlowUp) {
+    // The state at the failure, for diagnosis (mpsfsi's checkpoint reader or a debugger).
+    write_checkpoint_file(blowup_checkpoint_file(options.out_dir),
+                          capture(scene, ctx, loop, frames, probes, modules));
+    sum.extra.emplace_back("blowup_checkpoint", json_string(blowup_checkpoint_file(options.out_dir).string()));
+  }
+  if (out.exit_code == kExitOk) {
     for (auto& m : modules) m->finish(ctx);
     for (const auto& m : modules) m->checks(ctx, sum.checks);
-    auto c = evaluate_checks(scene, probes);
+    auto c = probes.checks();
     sum.checks.insert(sum.checks.end(), c.begin(), c.end());
   }
   sum.steps = ctx.step;
@@ -261,6 +409,7 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   sum.phases = timers.entries();
   sum.wall_time = seconds_since(wall0);
   sum.extra.emplace_back("frames", std::to_string(frames.frames()));
+  if (first_step > 0) sum.extra.emplace_back("steps_this_session", std::to_string(ctx.step - first_step));
   write_summary_json(options.out_dir / "summary.json", sum);
   return out;
 }

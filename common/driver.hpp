@@ -40,6 +40,18 @@ struct RunOptions {
   std::filesystem::path out_dir;
   bool overwrite = false;  // replace the outputs of an earlier run in out_dir
   std::function<void(const ProgressInfo&)> progress;  // after every step (throttle it yourself)
+  // Write a checkpoint (out_dir/checkpoint/, see common/checkpoint/checkpoint.hpp)
+  // every this many seconds of physical time; 0: none. Negative: as the
+  // checkpoint being restarted from says (or none for a fresh run).
+  double checkpoint_every = -1.0;
+  // Continue the run in out_dir from its latest checkpoint instead of starting
+  // it: the outputs are continued in place (frames and probe rows from before
+  // the checkpoint are kept, later ones rewritten). With the same scene, the
+  // results are bitwise identical to those of an uninterrupted run.
+  bool restart = false;
+  // Runaway check: a particle whose speed times the step exceeds max_courant
+  // particle spacings stops the run (exit 3). 0 disables it.
+  double max_courant = 1.0;
 };
 
 // A user error in how the run was asked for (the output directory, ...): exit 2.
@@ -47,10 +59,8 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The run stopped because the state became unphysical: exit 3.
-struct BlowUp : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// BlowUp (the run stopped because the state became unphysical: exit 3) is
+// declared in common/physics.hpp, so that modules can throw it too.
 
 struct RunOutcome {
   int exit_code = kExitOk;
@@ -58,9 +68,14 @@ struct RunOutcome {
 };
 
 // Runs the scene. Throws SceneError / UsageError before anything is written
-// (exit 2); IoError when an output cannot be written. A blow-up during the run
-// is not thrown: the last frame and summary.json (status "failed", message)
-// are written and exit_code is kExitBlowUp.
+// (exit 2; also for a restart without a usable checkpoint or one that does not
+// fit the scene); IoError when an output cannot be written. A blow-up during
+// the run is not thrown: the last frame, summary.json (status "failed",
+// message) and out_dir/checkpoint/blowup.ckpt (the state at the failure, for
+// diagnosis) are written and exit_code is kExitBlowUp. Deterministic: the same
+// scene gives bitwise identical outputs (summary.json's timings aside) on any
+// number of threads, provided the physics modules are (gather loops, no
+// floating-point reductions whose order depends on the threads).
 RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, const RunOptions& options);
 
 // What a run would build, without running (mpsfsi check).

@@ -10,12 +10,14 @@
 #include <limits>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "common/check.hpp"
+#include "common/checkpoint/state_stream.hpp"
 #include "common/neighbour_search.hpp"
 #include "common/particle_store.hpp"
 #include "common/phase_timer.hpp"
@@ -32,6 +34,15 @@ struct RunContext {
   std::filesystem::path out_dir;  // empty when nothing is written (mpsfsi check)
   double time = 0.0;              // s, at the start of the current step
   std::int64_t step = 0;
+};
+
+// The run stopped because the state became unphysical (exit code 3). The
+// driver throws it from its health checks; a module throws it for what only it
+// can see (a pressure Poisson equation or a coupling iteration that does not
+// converge, a runaway energy), with a message naming the step, the time, the
+// particle if there is one, and the likely cause.
+struct BlowUp : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 class Physics {
@@ -57,6 +68,19 @@ class Physics {
   // (solid bonds, wall lists) remaps them here. Neighbour lists are rebuilt by
   // the driver right after.
   virtual void permuted(std::span<const std::uint32_t> /*new_to_old*/) {}
+
+  // Checkpoints (common/checkpoint/checkpoint.hpp). The driver saves every
+  // ParticleStore field itself; a module saves here whatever else it keeps
+  // that the next step depends on and that setup() does not rebuild
+  // identically: solid bonds and broken bonds, visco-plastic strains per bond,
+  // solver warm starts, coupling relaxation factors, counters. On restart the
+  // driver calls setup() and then load_state() with what save_state() wrote
+  // (same order; StateReader throws on a mismatch). A module whose state is all
+  // in particle fields needs neither. For a restarted run to be bitwise
+  // identical to an uninterrupted one, everything that influences later steps
+  // must be saved here or in fields.
+  virtual void save_state(StateWriter& /*out*/) const {}
+  virtual void load_state(StateReader& /*in*/) {}
 };
 
 class PhysicsRegistry {
