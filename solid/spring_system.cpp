@@ -1,6 +1,8 @@
 #include "solid/spring_system.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include <Eigen/CholmodSupport>
@@ -65,19 +67,28 @@ SparseMatrixD assemble_spring_matrix(const Bonds& b, std::span<const Lame> lame,
   return A;
 }
 
+namespace {
+// Gives access to CHOLMOD's factor for the reciprocal condition estimate.
+struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrixD> {
+  double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : 0.0; }
+};
+}  // namespace
+
 struct SpringSolver::Impl {
   SparseMatrixD Aff, Afc;
-  Eigen::CholmodSupernodalLLT<SparseMatrixD> llt;
+  CholmodLLT llt;
   Eigen::UmfPackLU<SparseMatrixD> lu;
 };
 
-SpringSolver::SpringSolver() : impl_(std::make_unique<Impl>()) {}
+SpringSolver::SpringSolver() : impl_(std::make_unique<Impl>()) {
+  impl_->llt.cholmod().print = 0;  // failures are reported as exceptions, not on stdout
+}
 SpringSolver::~SpringSolver() = default;
 SpringSolver::SpringSolver(SpringSolver&&) noexcept = default;
 SpringSolver& SpringSolver::operator=(SpringSolver&&) noexcept = default;
 
-void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_t> fixed, double shift,
-                             LinearSolver solver) {
+void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_t> fixed,
+                             std::span<const double> shift, LinearSolver solver) {
   const auto t0 = std::chrono::steady_clock::now();
   const int nd = static_cast<int>(A.rows());
   free_.clear();
@@ -98,8 +109,8 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
       else tc.emplace_back(map[r], cmap[c], it.value());
     }
   const int nf = static_cast<int>(free_.size());
-  if (shift != 0.0)
-    for (int k = 0; k < nf; ++k) tf.emplace_back(k, k, shift);
+  if (!shift.empty())
+    for (int k = 0; k < nf; ++k) tf.emplace_back(k, k, shift[free_[k]]);
   impl_->Aff.resize(nf, nf);
   impl_->Aff.setFromTriplets(tf.begin(), tf.end());
   impl_->Afc.resize(nf, static_cast<int>(fixed_.size()));
@@ -109,11 +120,33 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
   if (solver == LinearSolver::cholmod) {
     impl_->llt.compute(impl_->Aff);
     ok = impl_->llt.info() == Eigen::Success;
-    if (!ok) used_ = LinearSolver::umfpack;  // not positive definite: fall back to LU
+    if (ok) {
+      // A singular positive semi-definite matrix (a free rigid-body mode) may factorise
+      // with tiny pivots: CHOLMOD's estimate (min/max diagonal of L)² exposes it. A well
+      // posed 1e5-particle solid stays far above 1e-14.
+      if (!(impl_->llt.rcond() > 1e-14)) {
+        factor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        throw std::runtime_error(
+            "the solid's stiffness matrix is singular: some part of the solid can move as a rigid "
+            "body (add a fixed boundary, or constrain the free rotation)");
+      }
+    }
+    // A is symmetric positive semi-definite by construction (spring_system.hpp), so a
+    // failed Cholesky means a singular matrix: ok stays false and the error below is thrown.
   }
-  if (used_ == LinearSolver::umfpack) {
+  if (solver == LinearSolver::umfpack) {
     impl_->lu.compute(impl_->Aff);
     ok = impl_->lu.info() == Eigen::Success;
+    if (ok && nf > 0) {
+      // Condition estimate: κ >= |x| |A| / |b| for A x = b; a rigid-body mode makes it huge.
+      const Eigen::VectorXd bb = Eigen::VectorXd::Ones(nf);
+      const Eigen::VectorXd x = impl_->lu.solve(bb);
+      double anorm = 0.0;
+      for (int c = 0; c < nf; ++c)
+        for (SparseMatrixD::InnerIterator it(impl_->Aff, c); it; ++it) anorm = std::max(anorm, std::abs(it.value()));
+      const double kappa = x.lpNorm<Eigen::Infinity>() * anorm * 30.0;
+      if (!std::isfinite(kappa) || kappa > 1e13) ok = false;
+    }
   }
   factor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!ok)

@@ -42,11 +42,12 @@ class SpringSolver {
   SpringSolver(SpringSolver&&) noexcept;
   SpringSolver& operator=(SpringSolver&&) noexcept;
 
-  // Factorises (A + shift·I)_ff, the rows and columns of the dofs with fixed[d] == 0.
-  // Throws std::runtime_error if the matrix is singular (a free rigid-body mode).
-  void factorize(const SparseMatrixD& A, std::span<const std::uint8_t> fixed, double shift,
-                 LinearSolver solver);
-  // Solves (A + shift·I) u = b for the free dofs, with u[d] = u_fixed[d] on fixed dofs.
+  // Factorises (A + diag(shift))_ff, the rows and columns of the dofs with fixed[d] == 0
+  // (shift: one entry per dof, or empty for none). Throws std::runtime_error if the
+  // matrix is singular (a free rigid-body mode).
+  void factorize(const SparseMatrixD& A, std::span<const std::uint8_t> fixed,
+                 std::span<const double> shift, LinearSolver solver);
+  // Solves (A + diag(shift)) u = b for the free dofs, with u[d] = u_fixed[d] on fixed dofs.
   // b and u_fixed have 2N entries; u is written in full.
   void solve(std::span<const double> b, std::span<const double> u_fixed, std::span<double> u) const;
   LinearSolver used() const { return used_; }

@@ -1,0 +1,22 @@
+// Loads on boundary particles: tractions on an edge, as forces per particle.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "common/vec.hpp"
+
+namespace mpsfsi {
+
+// Forces (per unit thickness) on the particles at positions x that form one straight
+// edge: F_k = t(x_k) ℓ_k, with ℓ_k the trapezoid tributary length along the edge (half
+// the distance to each neighbour on the edge). If `resultant` is given, the forces are
+// scaled so that their sum has exactly that component along the dominant direction of
+// the traction (the discrete resultant then equals the continuous one). The order of
+// the result is the order of x. Fewer than two particles: ℓ = fallback_length.
+std::vector<Vec2> edge_forces(std::span<const Vec2> x, const std::function<Vec2(const Vec2&)>& traction,
+                              double fallback_length, std::optional<Vec2> resultant = std::nullopt);
+
+}  // namespace mpsfsi

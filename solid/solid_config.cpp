@@ -1,0 +1,205 @@
+#include "solid/solid_config.hpp"
+
+#include <filesystem>
+
+#include "common/scene/scene_reader.hpp"
+
+namespace mpsfsi {
+
+namespace {
+
+Selection read_selection(SceneReader& r, const SceneSpec& scene) {
+  Selection s;
+  s.key_path = r.path();
+  s.loc = r.loc();
+  int given = 0;
+  if (r.has("region")) {
+    ++given;
+    const std::string name = r.get_string("region", std::nullopt);
+    s.region = scene.region_index(name);
+    if (s.region < 0) {
+      std::string known;
+      for (const auto& g : scene.regions) known += (known.empty() ? "" : ", ") + g.name;
+      r.fail("region", "no region named '" + name + "'; expected one of: " + known);
+    }
+    s.describe = "region " + name;
+  }
+  if (r.has("box")) {
+    ++given;
+    SceneReader b = r.child("box");
+    s.has_box = true;
+    s.box_min = b.get_vec2("min", std::nullopt, {}, "m");
+    s.box_max = b.get_vec2("max", std::nullopt, {}, "m");
+    if (s.box_max.x < s.box_min.x || s.box_max.y < s.box_min.y)
+      b.fail("max", "box max must be >= min in both components");
+    b.finish();
+    s.describe = "box";
+  }
+  if (r.has("at")) {
+    ++given;
+    s.has_at = true;
+    s.at = r.get_vec2("at", std::nullopt, {}, "m");
+    s.describe = "the particle nearest to 'at'";
+  }
+  if (given != 1)
+    r.fail("", "give exactly one particle selection: region: NAME, box: {min: [x, y], max: [x, y]} or "
+               "at: [x, y]");
+  return s;
+}
+
+void read_boundary(SceneReader& r, const SceneSpec& scene, SolidConfig& cfg) {
+  BoundarySpec b;
+  const std::string type = r.get_string(
+      "type", std::nullopt, {"fixed", "prescribed", "traction", "point_load", "body_force"});
+  if (type == "body_force" && !r.has("region") && !r.has("box") && !r.has("at")) {
+    b.select.describe = "all solid particles";
+  } else {
+    b.select = read_selection(r, scene);
+  }
+  b.until = r.get_double("until", -1.0, {}, "s");
+  if (type == "fixed") {
+    b.type = BoundaryType::fixed;
+    const std::string c = r.get_string("components", std::string("xy"), {"xy", "x", "y"});
+    b.fix_x = c != "y";
+    b.fix_y = c != "x";
+    b.value = r.get_vec2("value", Vec2{}, {}, "m");
+  } else if (type == "prescribed") {
+    b.type = BoundaryType::prescribed;
+    b.function = r.get_string("function", std::nullopt, {"timoshenko"});
+    b.P = r.get_double("P", std::nullopt, {}, "N per unit thickness");
+    b.L = r.get_double("L", std::nullopt, Bounds::positive(), "m");
+    b.h = r.get_double("h", std::nullopt, Bounds::positive(), "m");
+    b.origin = r.get_vec2("origin", Vec2{}, {}, "m");
+  } else if (type == "traction") {
+    b.type = BoundaryType::traction;
+    b.value = r.get_vec2("value", std::nullopt, {}, "stress");
+    b.parabolic = r.get_string("profile", std::string("uniform"), {"uniform", "parabolic"}) == "parabolic";
+    if (r.has("resultant")) b.resultant = r.get_vec2("resultant", std::nullopt, {}, "force");
+  } else if (type == "point_load") {
+    b.type = BoundaryType::point_load;
+    b.value = r.get_vec2("force", std::nullopt, {}, "force per unit thickness");
+  } else {
+    b.type = BoundaryType::body_force;
+    b.value = r.get_vec2("value", std::nullopt, {}, "m/s^2");
+  }
+  r.finish();
+  cfg.boundaries.push_back(std::move(b));
+}
+
+void read_checks(SceneReader& c, const SceneSpec& scene, SolidConfig& cfg) {
+  if (c.has("timoshenko")) {
+    SceneReader t = c.child("timoshenko");
+    auto& k = cfg.timoshenko;
+    k.enabled = true;
+    k.P = t.get_double("P", std::nullopt, {}, "force");
+    k.L = t.get_double("L", std::nullopt, Bounds::positive(), "m");
+    k.h = t.get_double("h", std::nullopt, Bounds::positive(), "m");
+    k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
+    k.tolerance = t.get_double("tolerance", 0.01, Bounds::positive(), "1");
+    k.stress_tolerance = t.get_double("stress_tolerance", 0.05, Bounds::positive(), "1");
+    k.stress_x = t.get_double("stress_x", 0.5 * k.L, {}, "m");
+    k.edge_margin = t.get_double("edge_margin", 2.0, Bounds::non_negative(), "spacings");
+    t.finish();
+  }
+  if (c.has("fe_reference")) {
+    SceneReader t = c.child("fe_reference");
+    auto& k = cfg.fe_reference;
+    k.enabled = true;
+    std::filesystem::path f = t.get_string("file", std::nullopt);
+    if (f.is_relative()) f = std::filesystem::path(scene.file).parent_path() / f;
+    if (!std::filesystem::exists(f))
+      t.fail("file", "file '" + f.string() + "' does not exist; give a CSV 'y,ux,uy' (path relative to the scene)");
+    k.file = f.string();
+    k.x = t.get_double("x", std::nullopt, {}, "m");
+    k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
+    k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");
+    t.finish();
+  }
+  if (c.has("creep_bar")) {
+    SceneReader t = c.child("creep_bar");
+    auto& k = cfg.creep_bar;
+    k.enabled = true;
+    k.length = t.get_double("length", std::nullopt, Bounds::positive(), "m");
+    k.stress = t.get_double("stress", std::nullopt, {}, "stress");
+    k.yield_stress = t.get_double("yield_stress", std::nullopt, Bounds::non_negative(), "stress");
+    k.at = t.get_vec2("at", std::nullopt, {}, "m");
+    k.component = t.get_string("component", std::string("y"), {"x", "y"}) == "x" ? 0 : 1;
+    k.tolerance = t.get_double("tolerance", 0.01, Bounds::positive(), "1");
+    t.finish();
+  }
+  if (c.has("frequency")) {
+    SceneReader t = c.child("frequency");
+    auto& k = cfg.frequency;
+    k.enabled = true;
+    k.L = t.get_double("L", std::nullopt, Bounds::positive(), "m");
+    k.h = t.get_double("h", std::nullopt, Bounds::positive(), "m");
+    k.at = t.get_vec2("at", std::nullopt, {}, "m");
+    k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");
+    k.energy_tolerance = t.get_double("energy_tolerance", 0.01, Bounds::positive(), "1");
+    t.finish();
+  }
+  if (c.has("creep_crack")) {
+    SceneReader t = c.child("creep_crack");
+    auto& k = cfg.creep_crack;
+    k.enabled = true;
+    k.a = t.get_vec2("a", std::nullopt, {}, "m");
+    k.b = t.get_vec2("b", std::nullopt, {}, "m");
+    t.finish();
+  }
+  c.finish();
+}
+
+}  // namespace
+
+SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& scene) {
+  SceneReader r(section.config, scene.file, section.key_path, section.loc);
+  SolidConfig cfg;
+  cfg.re_spacings = r.get_double("re", 3.0, {}, "spacings");
+  if (!(cfg.re_spacings >= 1.0))
+    r.fail("re", "re = " + std::to_string(cfg.re_spacings) +
+                     " spacings leaves particles without bonds; use re >= 1 (the paper uses 3.0)");
+  cfg.plane = r.get_string("plane", std::string("stress"), {"stress", "strain"}) == "strain" ? Plane::strain
+                                                                                          : Plane::stress;
+  const std::string scheme = r.get_string("scheme", std::string("static"), {"static", "explicit", "newmark"});
+  cfg.scheme = scheme == "static" ? SolidScheme::static_
+               : scheme == "explicit" ? SolidScheme::explicit_ : SolidScheme::newmark;
+  cfg.solver = r.get_string("solver", std::string("cholmod"), {"cholmod", "umfpack"}) == "umfpack"
+                   ? LinearSolver::umfpack : LinearSolver::cholmod;
+  cfg.damping = r.get_double("damping", 0.0, Bounds::non_negative(), "1/s");
+  cfg.cfl = r.get_double("cfl", 0.9, {0.0, 1.0, true, false}, "1");
+  if (r.has("newmark")) {
+    SceneReader n = r.child("newmark");
+    cfg.gamma = n.get_double("gamma", 0.5, Bounds::closed(0.5, 1.0), "1");
+    cfg.beta = n.get_double("beta", 0.25, {0.0, 0.5, true, false}, "1");
+    if (cfg.beta < 0.25 * (0.5 + cfg.gamma) * (0.5 + cfg.gamma) - 1e-12)
+      n.fail("beta", "beta < (gamma + 1/2)^2 / 4 is only conditionally stable; use beta = 0.25, gamma = 0.5");
+    n.finish();
+  }
+  cfg.zero_dr_at_fixed = r.get_bool("zero_dr_at_fixed", false);
+  cfg.move_particles = r.get_bool("move_particles", false);
+  cfg.initial_static = r.get_string("initial", std::string("rest"), {"rest", "static"}) == "static";
+  for (std::size_t k = 0, n = r.sequence_size("boundaries"); k < n; ++k) {
+    SceneReader b = r.item("boundaries", k);
+    read_boundary(b, scene, cfg);
+  }
+  for (std::size_t k = 0, n = r.sequence_size("cracks"); k < n; ++k) {
+    SceneReader c = r.item("cracks", k);
+    CrackSegment s;
+    s.a = c.get_vec2("from", std::nullopt, {}, "m");
+    s.b = c.get_vec2("to", std::nullopt, {}, "m");
+    if (norm2(s.b - s.a) == 0.0) c.fail("to", "a crack needs two different end points");
+    c.finish();
+    cfg.cracks.push_back(s);
+  }
+  if (r.has("fracture")) {
+    SceneReader f = r.child("fracture");
+    cfg.fracture_strain = f.get_double("max_strain", std::nullopt, Bounds::positive(), "1");
+    f.finish();
+  }
+  SceneReader c = r.child("checks");
+  read_checks(c, scene, cfg);
+  r.finish();
+  return cfg;
+}
+
+}  // namespace mpsfsi

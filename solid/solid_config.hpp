@@ -1,0 +1,107 @@
+// SolidConfig: the validated `physics: - solid:` section of a scene (docs/solid.md).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/scene/scene_spec.hpp"
+#include "common/vec.hpp"
+#include "solid/bonds.hpp"
+#include "solid/lame.hpp"
+#include "solid/spring_system.hpp"
+
+namespace mpsfsi {
+
+enum class SolidScheme { static_, explicit_, newmark };
+
+// Which particles a boundary entry applies to (one of region / box / at).
+struct Selection {
+  int region = -1;                  // index into scene.regions
+  bool has_box = false;
+  Vec2 box_min{}, box_max{};        // inclusive, m
+  bool has_at = false;
+  Vec2 at{};                        // the solid particle nearest to this point
+  std::string describe;             // for messages
+  std::string key_path;
+  SourceLoc loc;
+};
+
+enum class BoundaryType { fixed, prescribed, traction, point_load, body_force };
+
+struct BoundarySpec {
+  BoundaryType type = BoundaryType::fixed;
+  Selection select;
+  bool fix_x = true, fix_y = true;  // fixed: components
+  Vec2 value{};                     // fixed: displacement; traction: stress (peak for parabolic);
+                                    // point_load: total force; body_force: acceleration
+  std::string function;             // prescribed: "timoshenko" (Eq. 31)
+  double P = 0.0, L = 0.0, h = 0.0; // prescribed timoshenko: load, length, depth (x from the support)
+  Vec2 origin{};                    // prescribed: support point (x = 0, y = 0 of the beam)
+  bool parabolic = false;           // traction profile 1 − ((s − s_mid)/half)²
+  std::optional<Vec2> resultant;    // traction: scale to this total force
+  double until = -1.0;              // loads: removed after this time (s); < 0 = always
+};
+
+struct TimoshenkoCheck {
+  bool enabled = false;
+  double P = 0.0, L = 0.0, h = 0.0;
+  Vec2 origin{};
+  double tolerance = 0.01, stress_tolerance = 0.05, stress_x = 0.0, edge_margin = 0.0;
+};
+
+struct FeReferenceCheck {
+  bool enabled = false;
+  std::string file;
+  double x = 0.0;       // edge where the reference applies, m
+  Vec2 origin{};        // reference point (centre), displacements relative to it
+  double tolerance = 0.03;
+};
+
+struct CreepBarCheck {
+  bool enabled = false;
+  double length = 0.0, stress = 0.0, yield_stress = 0.0;
+  Vec2 at{};
+  int component = 1;
+  double tolerance = 0.01;
+};
+
+struct FrequencyCheck {
+  bool enabled = false;
+  double expected = 0.0;  // Hz; 0 = Euler-Bernoulli clamped-free from L, h
+  double L = 0.0, h = 0.0;
+  Vec2 at{};
+  double tolerance = 0.03;
+  double energy_tolerance = 0.01;  // allowed relative growth of the total energy
+};
+
+struct CreepCrackCheck {
+  bool enabled = false;
+  Vec2 a{}, b{};  // the two points whose distance is ζ (Fig. 14: opening across the crack)
+};
+
+struct SolidConfig {
+  double re_spacings = 3.0;
+  Plane plane = Plane::stress;
+  SolidScheme scheme = SolidScheme::static_;
+  LinearSolver solver = LinearSolver::cholmod;
+  double damping = 0.0;
+  double cfl = 0.9;
+  double beta = 0.25, gamma = 0.5;
+  bool zero_dr_at_fixed = false;
+  bool move_particles = false;
+  bool initial_static = false;   // dynamic: start from the static solution under the loads
+  std::vector<BoundarySpec> boundaries;
+  std::vector<CrackSegment> cracks;
+  double fracture_strain = 0.0;  // 0 = no fracture
+  TimoshenkoCheck timoshenko;
+  FeReferenceCheck fe_reference;
+  CreepBarCheck creep_bar;
+  FrequencyCheck frequency;
+  CreepCrackCheck creep_crack;
+};
+
+// Reads and validates the section; throws SceneError.
+SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& scene);
+
+}  // namespace mpsfsi

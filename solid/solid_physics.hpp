@@ -1,0 +1,63 @@
+// SolidPhysics: the "solid" module of a scene (docs/solid.md). Wraps SolidModel:
+// builds the bonds of the Kind::solid particles at setup, applies the scene's
+// boundaries and loads, steps the static / explicit / Newmark / visco-plastic model,
+// writes its fields and computes the checks the section asks for.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/physics.hpp"
+#include "solid/solid_config.hpp"
+#include "solid/solid_model.hpp"
+
+namespace mpsfsi {
+
+class SolidPhysics : public Physics {
+ public:
+  SolidPhysics(SolidConfig cfg, const PhysicsSection& section);
+  std::string_view name() const override { return "solid"; }
+  void setup(RunContext& ctx) override;
+  void step(RunContext& ctx, double dt) override;
+  std::vector<std::pair<std::string, double>> radii() const override;
+  void checks(const RunContext& ctx, std::vector<Check>& out) const override;
+  void finish(RunContext& ctx) override;
+  void permuted(std::span<const std::uint32_t> new_to_old) override;
+
+  const SolidModel& model() const { return *model_; }
+  SolidModel& model() { return *model_; }
+  const SolidConfig& config() const { return cfg_; }
+  // Time series recorded by the checks: (t, value) pairs.
+  const std::vector<std::pair<double, double>>& probe_series() const { return series_; }
+  std::optional<double> fracture_time() const { return fracture_time_; }
+  int substeps_last() const { return substeps_last_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const;
+  std::vector<std::size_t> select(const Selection& s, const ParticleStore& p) const;
+  std::size_t nearest(const Vec2& x) const;
+  void apply_loads(double t);
+  void write_fields(RunContext& ctx);
+  void record(double t);
+  void static_solve_with_fracture(double t, double dt);
+
+  SolidConfig cfg_;
+  PhysicsSection section_;
+  std::unique_ptr<SolidModel> model_;
+  std::vector<const MaterialSpec*> mat_;       // per local particle
+  std::vector<std::vector<std::size_t>> sel_;  // per boundary: local indices
+  double l0_ = 0.0;
+  Vec2 body_force_{};
+  bool viscoplastic_ = false;
+  bool newmark_ready_ = false;
+  double newmark_dt_ = 0.0;
+  int substeps_last_ = 0;
+  std::optional<double> fracture_time_;
+  std::size_t probe_k_ = 0, probe_b_ = 0;
+  std::vector<std::pair<double, double>> series_;   // probe value over time
+  std::vector<std::pair<double, double>> energy_;   // total energy over time
+};
+
+}  // namespace mpsfsi
