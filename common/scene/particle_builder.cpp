@@ -159,16 +159,57 @@ void fill_region(const SceneSpec& s, std::size_t r, Built& out) {
                      "(lattice_origin + (a, b) * spacing); make it larger or move it");
 }
 
+[[noreturn]] void throw_overlap(const SceneSpec& s, const Built& b, std::size_t first,
+                               std::size_t second) {
+  const RegionSpec& ra = s.regions[static_cast<std::size_t>(b.region[first])];
+  const RegionSpec& rb = s.regions[static_cast<std::size_t>(b.region[second])];
+  throw SceneError({s.file, rb.loc.line, rb.loc.column}, rb.key_path,
+                   "regions '" + ra.name + "' (" + s.file + ":" + std::to_string(ra.loc.line) +
+                       ") and '" + rb.name + "' (" + s.file + ":" + std::to_string(rb.loc.line) +
+                       ") overlap at " + point_text(b.pos[second]) + "; move one or shrink it");
+}
+
+// For particles spread so far apart that a cell grid of the spacing would not
+// fit in memory: every particle is a lattice point, so two particles closer
+// than spacing / 2 have the same lattice indices. Sorting by them finds the
+// pairs in O(N log N); reported like the grid search (smallest later index).
+void check_overlaps_sorted(const SceneSpec& s, const Built& b) {
+  struct Key {
+    long long a, c;
+    std::size_t i;
+  };
+  std::vector<Key> keys(b.pos.size());
+  for (std::size_t i = 0; i < b.pos.size(); ++i)
+    keys[i] = {std::llround((b.pos[i].x - s.lattice_origin.x) / s.spacing),
+               std::llround((b.pos[i].y - s.lattice_origin.y) / s.spacing), i};
+  std::sort(keys.begin(), keys.end(), [](const Key& l, const Key& r) {
+    return l.a != r.a ? l.a < r.a : l.c != r.c ? l.c < r.c : l.i < r.i;
+  });
+  std::size_t best_first = 0, best_second = b.pos.size();
+  for (std::size_t k = 1; k < keys.size(); ++k) {
+    const Key& p = keys[k - 1];
+    const Key& q = keys[k];
+    if (p.a != q.a || p.c != q.c) continue;
+    // Same lattice point: the earliest particle there against this one.
+    std::size_t k0 = k - 1;
+    while (k0 > 0 && keys[k0 - 1].a == q.a && keys[k0 - 1].c == q.c) --k0;
+    if (b.region[keys[k0].i] != b.region[q.i] && q.i < best_second) {
+      best_first = keys[k0].i;
+      best_second = q.i;
+    }
+  }
+  if (best_second < b.pos.size()) throw_overlap(s, b, best_first, best_second);
+}
+
 // First pair of particles of different regions closer than spacing / 2.
 void check_overlaps(const SceneSpec& s, const Built& b) {
   const double re = 0.5 * s.spacing;
   CellGrid grid;
   try {
     grid.build(b.pos, s.spacing);
-  } catch (const std::runtime_error& e) {
-    throw SceneError({s.file, 0, 0}, "regions",
-                     std::string("the regions spread over too large an area for the overlap "
-                                 "check (") + e.what() + "); bring them closer or use a larger spacing");
+  } catch (const std::runtime_error&) {
+    check_overlaps_sorted(s, b);  // too many cells for the particles' extent
+    return;
   }
   const auto sorted = grid.sorted();
   for (std::size_t i = 0; i < b.pos.size(); ++i) {
@@ -184,13 +225,7 @@ void check_overlaps(const SceneSpec& s, const Built& b) {
         }
       }
     }
-    if (best == i) continue;
-    const RegionSpec& ra = s.regions[static_cast<std::size_t>(b.region[best])];
-    const RegionSpec& rb = s.regions[static_cast<std::size_t>(b.region[i])];
-    throw SceneError({s.file, rb.loc.line, rb.loc.column}, rb.key_path,
-                     "regions '" + ra.name + "' (" + s.file + ":" + std::to_string(ra.loc.line) +
-                         ") and '" + rb.name + "' (" + s.file + ":" + std::to_string(rb.loc.line) +
-                         ") overlap at " + point_text(p) + "; move one or shrink it");
+    if (best != i) throw_overlap(s, b, best, i);
   }
 }
 

@@ -4,7 +4,16 @@
 // is filled into the node, so the node afterwards is the scene "as used" (this
 // is what scene.used.yaml writes). finish() rejects keys nobody read. Every
 // failure is a SceneError "file:line: key.path: what is wrong; expected ...".
-// Physics modules read their own scene sections with this class.
+// Physics modules read their own scene sections with this class:
+//
+//   SceneReader r(section.config, scene.file, section.key_path, section.loc);
+//   const double re = r.get_double("re", 3.0, Bounds{1.0, 10.0, true, false}, "spacings");
+//   SceneReader sub = r.child("solver");   // a nested map; its own finish()
+//   r.finish();                            // unknown keys -> SceneError with a suggestion
+//
+// Messages point at the key's line; for a value that came from a default or a
+// --set override (no position in the file) at the enclosing map's line, and
+// for a missing required key at the first line of the map that lacks it.
 #pragma once
 
 #include <limits>

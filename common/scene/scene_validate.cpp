@@ -223,6 +223,20 @@ ProbeSpec read_probe(SceneReader& r, std::size_t k, const SceneSpec& scene) {
     }
   }
   p.every = r.get_double("every", 0.0, Bounds::non_negative(), "s");
+  const auto inside = [&](const char* key, const Vec2& x) {
+    if (x.x < scene.domain_min.x || x.x > scene.domain_max.x || x.y < scene.domain_min.y ||
+        x.y > scene.domain_max.y)
+      r.fail(key, "(" + format_number(x.x) + ", " + format_number(x.y) +
+                      ") is outside the domain (" + format_number(scene.domain_min.x) + ", " +
+                      format_number(scene.domain_min.y) + ") - (" +
+                      format_number(scene.domain_max.x) + ", " + format_number(scene.domain_max.y) +
+                      "): no particle can be there; move the probe inside");
+  };
+  if (p.type == ProbeType::point) inside("at", p.at);
+  if (p.type == ProbeType::line) {
+    inside("from", p.from);
+    inside("to", p.to);
+  }
   r.finish();
   return p;
 }

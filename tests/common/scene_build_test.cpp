@@ -204,3 +204,36 @@ TEST(SceneBuild, ManyParticlesAreBuiltWithTheCellGrid) {
 
 }  // namespace
 }  // namespace mpsfsi
+
+namespace mpsfsi {
+namespace {
+
+// Particles spread over more cells than a cell grid of the spacing allows
+// (1000 m / 0.01 m squared = 1e10 cells): the overlap check falls back to
+// sorting lattice indices and must find the same pair as the grid would.
+TEST(SceneBuild, FarApartRegionsUseTheSortedOverlapCheck) {
+  const std::string head =
+      "spacing: 0.01\ndomain: {min: [-1, -1], max: [1001, 1001]}\ntime: {end: 1, dt: 0.01}\n"
+      "materials: {w: {type: fluid}, s: {type: elastic, young: 1.0e6, poisson: 0.3}}\n"
+      "regions:\n"
+      "  - {name: near, kind: fluid, material: w, shape: rectangle, min: [0, 0], max: [0.02, 0.02]}\n"
+      "  - {name: far, kind: fluid, material: w, shape: rectangle, min: [1000, 1000], max: [1000.02, 1000.02]}\n";
+  const SceneSpec ok = parse_scene(head, "far.yaml");
+  ParticleStore store;
+  build_particles(ok, store);
+  EXPECT_EQ(store.size(), 18u);  // two 3 x 3 blocks
+  const std::string m = error_of([&] {
+    const SceneSpec bad = parse_scene(
+        head + "  - {name: ball, kind: solid, material: s, shape: disk, center: [0.03, 0.02], radius: 0.01}\n",
+        "far.yaml");
+    ParticleStore st;
+    build_particles(bad, st);
+  });
+  // ball's points, lowest row first: (0.03, 0.01) is free, (0.02, 0.02) is the first
+  // that hits 'near' (line 6); ball is on line 8.
+  EXPECT_EQ(m, "far.yaml:8: regions[2]: regions 'near' (far.yaml:6) and 'ball' (far.yaml:8) "
+               "overlap at (0.02, 0.02); move one or shrink it");
+}
+
+}  // namespace
+}  // namespace mpsfsi

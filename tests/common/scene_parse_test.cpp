@@ -111,7 +111,7 @@ TEST(SceneParse, PhysicsSections) {
   ASSERT_EQ(s.physics.size(), 3u);
   EXPECT_EQ(s.physics[0].name, "fluid");
   EXPECT_EQ(s.physics[0].key_path, "physics[0].fluid");
-  EXPECT_EQ(s.physics[0].config["solver"].as<std::string>(), "cg");
+  EXPECT_EQ(s.physics[0].config["solver"].as<std::string>(), "cg_ic");
   EXPECT_EQ(s.physics[1].name, "solid");  // a bare name
   EXPECT_TRUE(s.physics[1].config.IsMap());
   EXPECT_EQ(s.physics[1].config.size(), 0u);

@@ -64,6 +64,6 @@ checks:
   - {name: ball_drop, probe: tip, component: 1, reference: 0.0, tolerance: 0.01, relative: false}
 physics:
   - fluid:
-      solver: cg
+      solver: cg_ic
   - solid
   - coupling:
