@@ -103,6 +103,7 @@ double SolidModel::critical_dt() const {
 
 void SolidModel::prepare_explicit() {
   assemble();
+  fvp_valid_ = false;
   const std::vector<double> x = flat_u();
   Eigen::Map<const Eigen::VectorXd> xu(x.data(), static_cast<int>(x.size()));
   const Eigen::VectorXd Au = A_ * xu;
@@ -113,18 +114,25 @@ void SolidModel::prepare_explicit() {
 
 void SolidModel::explicit_step(double dt) {
   const std::size_t n = size();
+  const int nd = static_cast<int>(2 * n);
+  if (xbuf_.size() != nd) { xbuf_.resize(nd); abuf_.resize(nd); }
+  // The visco-plastic load does not change within the sub-steps of one call sequence.
+  if (!fvp_valid_) {
+    std::vector<double> z(2 * n, 0.0);
+    eigen_load(z);
+    fvp_ = Eigen::Map<Eigen::VectorXd>(z.data(), nd);
+    fvp_valid_ = true;
+  }
   for (std::size_t k = 0; k < n; ++k) {
     v_[k] += 0.5 * dt * a_[k];
     u_[k] += dt * v_[k];
   }
   apply_prescribed();
-  std::vector<double> b = f_;
-  eigen_load(b);
-  const std::vector<double> x = flat_u();
-  Eigen::Map<const Eigen::VectorXd> xu(x.data(), static_cast<int>(x.size()));
-  const Eigen::VectorXd Au = A_ * xu;
+  for (std::size_t k = 0; k < n; ++k) { xbuf_[2 * k] = u_[k].x; xbuf_[2 * k + 1] = u_[k].y; }
+  abuf_.noalias() = A_ * xbuf_;
   for (std::size_t k = 0; k < n; ++k) {
-    a_[k] = Vec2{b[2 * k] - Au[2 * k], b[2 * k + 1] - Au[2 * k + 1]} / rho_[k] - damping_ * v_[k];
+    a_[k] = Vec2{f_[2 * k] + fvp_[2 * k] - abuf_[2 * k], f_[2 * k + 1] + fvp_[2 * k + 1] - abuf_[2 * k + 1]} / rho_[k] -
+            damping_ * v_[k];
     v_[k] += 0.5 * dt * a_[k];
   }
   apply_prescribed();

@@ -131,6 +131,9 @@ class SolidModel {
   SpringSolver solver_;
   double damping_ = 0.0;
   double assembly_seconds_ = 0.0;
+  // Buffers of the explicit step (no allocation per sub-step).
+  Eigen::VectorXd xbuf_, abuf_, fvp_;
+  bool fvp_valid_ = false;
   // Newmark
   double nm_dt_ = 0.0, nm_beta_ = 0.25, nm_gamma_ = 0.5;
 };

@@ -11,7 +11,7 @@ double p_wave_speed(const Lame& l, double density) {
 void divergence_rotation(const Bonds& b, std::span<const Vec2> u, std::span<double> D,
                          std::span<double> R) {
   const std::size_t n = b.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 20000)
   for (std::size_t i = 0; i < n; ++i) {
     double d = 0.0, r = 0.0;
     for (std::size_t e = b.offset[i]; e < b.offset[i + 1]; ++e) {
@@ -55,7 +55,7 @@ void internal_force(const Bonds& b, std::span<const Lame> lame, std::span<const 
                     std::span<const Sym2> eig, std::span<Vec2> F) {
   const std::size_t n = b.size();
   const double c0 = 2.0 * kDim / b.n0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 20000)
   for (std::size_t i = 0; i < n; ++i) {
     Vec2 f{};
     for (std::size_t e = b.offset[i]; e < b.offset[i + 1]; ++e) {
@@ -71,7 +71,7 @@ void particle_stress(const Bonds& b, std::span<const Lame> lame, std::span<const
                      std::span<const double> D, std::span<const double> R,
                      std::span<const Sym2> eig, std::span<Sym2> stress) {
   const std::size_t n = b.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 20000)
   for (std::size_t i = 0; i < n; ++i) {
     // Unknowns (σx, σy, τxy); rows [tx, 0, ty] -> g.x and [0, ty, tx] -> g.y.
     double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
