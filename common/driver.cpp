@@ -327,6 +327,15 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
       if (loop.checkpoint_every > 0.0)
         while (loop.next_checkpoint <= ctx.time * (1.0 + 1e-9)) loop.next_checkpoint += loop.checkpoint_every;
     }
+    // Temporaries of atomic writes that a killed run left behind.
+    for (const fs::path& d : {options.out_dir, options.out_dir / "vtk", options.out_dir / "probes",
+                              checkpoint_dir(options.out_dir)}) {
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(d, ec)) {
+        const std::string f = e.path().filename().string();
+        if (f.starts_with(".") && f.find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
+      }
+    }
     first_step = ctx.step;
     sum.extra.emplace_back("restarted_from", json_string(used.string()));
     sum.extra.emplace_back("restarted_at_step", std::to_string(ctx.step));
