@@ -132,6 +132,12 @@ void fill_region(const SceneSpec& s, std::size_t r, Built& out) {
                          " particles at spacing " + format_number(h) +
                          " m; check 'spacing' and the region's size");
   const std::size_t first = out.pos.size();
+  if (g.shape != Shape::wall) {  // the box bounds the count (fewer page faults for 10^6 points)
+    const auto n = static_cast<std::size_t>(n_box);
+    out.pos.reserve(first + n);
+    out.kind.reserve(first + n);
+    out.region.reserve(first + n);
+  }
   const double tol = kLatticeTol * h;
   for (long long b = b0; b <= b1; ++b) {
     for (long long a = a0; a <= a1; ++a) {

@@ -48,7 +48,17 @@ std::size_t first_invalid_utf8(const std::string& s) {
   return std::string::npos;
 }
 
-void check_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path) {
+// Rejects keys repeated in one map and aliases that make the tree cyclic
+// (`a: &x [*x]`: yaml-cpp builds a node that contains itself).
+void check_tree(const YAML::Node& n, const std::string& file, const std::string& path,
+                std::vector<YAML::Node>& parents) {
+  if (!n.IsMap() && !n.IsSequence()) return;
+  for (const YAML::Node& p : parents)
+    if (p.is(n))
+      throw SceneError(loc_of(n, file, {}), path,
+                       "a YAML alias (*name) refers to a node that contains it, so the scene "
+                       "would be infinitely deep; replace the alias by a copy of the values");
+  parents.push_back(n);
   if (n.IsMap()) {
     std::vector<std::pair<std::string, int>> seen;
     for (auto it = n.begin(); it != n.end(); ++it) {
@@ -60,32 +70,55 @@ void check_duplicate_keys(const YAML::Node& n, const std::string& file, const st
                            "key '" + k + "' appears twice in this map (first at line " +
                                std::to_string(line) + "); keep only one");
       seen.emplace_back(k, l.line);
-      check_duplicate_keys(it->second, file, path.empty() ? k : path + "." + k);
+      check_tree(it->second, file, path.empty() ? k : path + "." + k, parents);
     }
-  } else if (n.IsSequence()) {
+  } else {
     for (std::size_t i = 0; i < n.size(); ++i)
-      check_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]");
+      check_tree(n[i], file, path + "[" + std::to_string(i) + "]", parents);
   }
+  parents.pop_back();
 }
 
 // A copy of a node without positions (so messages about a --set value point
 // at the enclosing map of the file, not at "line 1" of the override text).
-YAML::Node without_marks(const YAML::Node& n) {
+// depth: nesting so far; a value that refers to itself through an alias is
+// cut off (returns false) instead of recursing forever.
+bool without_marks(const YAML::Node& n, YAML::Node& out, int depth = 0);
+
+YAML::Node without_marks_or_throw(const YAML::Node& n, const SourceLoc& loc, const std::string& who) {
+  YAML::Node out;
+  if (!without_marks(n, out))
+    throw SceneError(loc, who, "the value is nested more than 64 levels deep or refers to itself "
+                               "through an alias; give plain values");
+  return out;
+}
+
+bool without_marks(const YAML::Node& n, YAML::Node& out, int depth) {
+  if (depth > 64) return false;
   switch (n.Type()) {
-    case YAML::NodeType::Scalar: return YAML::Node(n.Scalar());
+    case YAML::NodeType::Scalar: out = YAML::Node(n.Scalar()); return true;
     case YAML::NodeType::Sequence: {
       YAML::Node s(YAML::NodeType::Sequence);
-      for (std::size_t i = 0; i < n.size(); ++i) s.push_back(without_marks(n[i]));
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        YAML::Node e;
+        if (!without_marks(n[i], e, depth + 1)) return false;
+        s.push_back(e);
+      }
       s.SetStyle(YAML::EmitterStyle::Flow);
-      return s;
+      out = s;
+      return true;
     }
     case YAML::NodeType::Map: {
       YAML::Node m(YAML::NodeType::Map);
-      for (auto it = n.begin(); it != n.end(); ++it)
-        m[it->first.Scalar()] = without_marks(it->second);
-      return m;
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        YAML::Node v;
+        if (!without_marks(it->second, v, depth + 1)) return false;
+        m[it->first.Scalar()] = v;
+      }
+      out = m;
+      return true;
     }
-    default: return YAML::Node();
+    default: out = YAML::Node(); return true;
   }
 }
 
@@ -131,7 +164,8 @@ YAML::Node parse_scene_yaml(const std::string& text, const std::string& file) {
     throw SceneError(loc_of(root, file, {file, 1, 0}), "",
                      "the top level of a scene must be a map of 'key: value' lines, got " +
                          node_kind(root));
-  check_duplicate_keys(root, file, "");
+  std::vector<YAML::Node> parents;
+  check_tree(root, file, "", parents);
   return root;
 }
 
@@ -158,13 +192,14 @@ void apply_override(YAML::Node root, const std::string& text, const std::string&
     if (p.empty())
       throw SceneError(none, who, "the key path '" + path + "' has an empty part; expected "
                                   "names separated by single dots, e.g. time.end");
-  YAML::Node value;
+  YAML::Node parsed;
   try {
-    value = without_marks(YAML::Load(value_text));
+    parsed = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
     throw SceneError(none, who, "the value '" + value_text + "' is not valid YAML (" + e.msg +
                                     "); quote it or fix the brackets");
   }
+  const YAML::Node value = without_marks_or_throw(parsed, none, who);
 
   YAML::Node cur = root;
   std::string where;  // the path walked so far
