@@ -12,59 +12,103 @@ namespace mpsfsi {
 
 SparseMatrixD assemble_spring_matrix(const Bonds& b, std::span<const Lame> lame,
                                      std::span<const std::uint8_t> dr_zero) {
-  const int n = static_cast<int>(b.size());
-  using T = Eigen::Triplet<double, int>;
-  std::vector<T> tl, td, tc;
-  tl.reserve(b.bond_count() * 4);
-  td.reserve(b.bond_count() * 4);
-  tc.reserve(b.bond_count() * 4);
+  // Row-by-row (Gustavson) assembly of A = −L0 + Div0ᵀ Λλ Div0 − Curl0ᵀ Λμ Curl0 in 2x2
+  // blocks. Particle k's Div0 stencil is c_kj = (d/n0) w_kj/r_kj t_kj for its partners and
+  // c_kk = −Σ_j c_kj (Curl0: the same with s_kj). Row block i collects, for every k in
+  // {i} ∪ N(i), λ'_k c_ki ⊗ c_kj − μ'_k e_ki ⊗ e_kj over j in {k} ∪ N(k), plus the springs.
+  // A is symmetric, so the CSR arrays built here are also its CSC arrays.
+  const std::size_t n = b.size();
   const double c0 = kDim / b.n0;
-  for (int i = 0; i < n; ++i) {
-    double diag_l = 0.0;
-    double di_x = 0.0, di_y = 0.0, ci_x = 0.0, ci_y = 0.0;
-    for (std::size_t e = b.offset[i]; e < b.offset[i + 1]; ++e) {
+  std::vector<Vec2> cself(n), eself(n);
+  std::vector<double> lam(n), mu(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    Vec2 cs{}, es{};
+    for (std::size_t e = b.offset[k]; e < b.offset[k + 1]; ++e) {
       if (!b.alive[e]) continue;
-      const int j = static_cast<int>(b.j[e]);
-      const Vec2 t = b.t[e], s = perp(t);
-      // Eq. (14)/(18): 2μ_ij (u_j − u_i)/r² · 2d/n0 · w; A holds −L0.
-      const double kl = (lame[i].mu + lame[j].mu) * 2.0 * c0 * b.w[e] / (b.r[e] * b.r[e]);
-      tl.emplace_back(2 * i, 2 * j, -kl);
-      tl.emplace_back(2 * i + 1, 2 * j + 1, -kl);
-      diag_l += kl;
-      // Eq. (15)/(16) with n0: (u_j − u_i)·t / r · d/n0 · w.
       const double c = c0 * b.w[e] / b.r[e];
-      td.emplace_back(i, 2 * j, c * t.x);
-      td.emplace_back(i, 2 * j + 1, c * t.y);
-      tc.emplace_back(i, 2 * j, c * s.x);
-      tc.emplace_back(i, 2 * j + 1, c * s.y);
-      di_x -= c * t.x; di_y -= c * t.y;
-      ci_x -= c * s.x; ci_y -= c * s.y;
+      cs -= c * b.t[e];
+      es -= c * perp(b.t[e]);
     }
-    tl.emplace_back(2 * i, 2 * i, diag_l);
-    tl.emplace_back(2 * i + 1, 2 * i + 1, diag_l);
-    td.emplace_back(i, 2 * i, di_x);
-    td.emplace_back(i, 2 * i + 1, di_y);
-    tc.emplace_back(i, 2 * i, ci_x);
-    tc.emplace_back(i, 2 * i + 1, ci_y);
+    cself[k] = cs;
+    eself[k] = es;
+    const bool zero = (!dr_zero.empty() && dr_zero[k]) || !(b.n[k] > 0.0);
+    const double sc = zero ? 0.0 : b.n0 / b.n[k];
+    lam[k] = sc * lame[k].lambda;
+    mu[k] = sc * lame[k].mu;
   }
-  SparseMatrixD L(2 * n, 2 * n), Div(n, 2 * n), Curl(n, 2 * n);
-  L.setFromTriplets(tl.begin(), tl.end());
-  Div.setFromTriplets(td.begin(), td.end());
-  Curl.setFromTriplets(tc.begin(), tc.end());
-  Eigen::VectorXd ld(n), md(n);
-  for (int i = 0; i < n; ++i) {
-    const bool zero = (!dr_zero.empty() && dr_zero[i]) || !(b.n[i] > 0.0);
-    const double lam = zero ? 0.0 : b.n0 / b.n[i];
-    ld[i] = lam * lame[i].lambda;
-    md[i] = lam * lame[i].mu;
+  struct Block { double xx = 0, xy = 0, yx = 0, yy = 0; };
+  std::vector<std::vector<std::pair<std::uint32_t, Block>>> rows(n);
+#pragma omp parallel if (n > 20000)
+  {
+    std::vector<Block> acc(n);
+    std::vector<std::uint8_t> seen(n, 0);
+    std::vector<std::uint32_t> touched;
+    auto add = [&](std::uint32_t j, const Vec2& a, const Vec2& c, double f) {
+      if (!seen[j]) { seen[j] = 1; touched.push_back(j); acc[j] = Block{}; }
+      Block& B = acc[j];
+      B.xx += f * a.x * c.x; B.xy += f * a.x * c.y; B.yx += f * a.y * c.x; B.yy += f * a.y * c.y;
+    };
+#pragma omp for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      touched.clear();
+      // k = i and k in N(i): coefficient of u_i in k's stencil, then all of k's stencil.
+      auto visit_k = [&](std::size_t k, const Vec2& ci, const Vec2& ei) {
+        if (lam[k] != 0.0 || mu[k] != 0.0) {
+          add(static_cast<std::uint32_t>(k), ci, cself[k], lam[k]);
+          add(static_cast<std::uint32_t>(k), ei, eself[k], -mu[k]);
+          for (std::size_t e = b.offset[k]; e < b.offset[k + 1]; ++e) {
+            if (!b.alive[e]) continue;
+            const double c = c0 * b.w[e] / b.r[e];
+            add(b.j[e], ci, c * b.t[e], lam[k]);
+            add(b.j[e], ei, c * perp(b.t[e]), -mu[k]);
+          }
+        }
+      };
+      visit_k(i, cself[i], eself[i]);
+      double diag = 0.0;
+      for (std::size_t e = b.offset[i]; e < b.offset[i + 1]; ++e) {
+        if (!b.alive[e]) continue;
+        const std::size_t k = b.j[e];
+        const double c = c0 * b.w[e] / b.r[e];
+        // Bond k -> i has t_ki = −t_ik.
+        visit_k(k, -c * b.t[e], -c * perp(b.t[e]));
+        // Eq. (14)/(18) springs: −L0 has −k_ij off the diagonal and Σ k_ij on it.
+        const double kl = (lame[i].mu + lame[k].mu) * 2.0 * c0 * b.w[e] / (b.r[e] * b.r[e]);
+        if (!seen[k]) { seen[k] = 1; touched.push_back(static_cast<std::uint32_t>(k)); acc[k] = Block{}; }
+        acc[k].xx -= kl;
+        acc[k].yy -= kl;
+        diag += kl;
+      }
+      if (!seen[i]) { seen[i] = 1; touched.push_back(static_cast<std::uint32_t>(i)); acc[i] = Block{}; }
+      acc[i].xx += diag;
+      acc[i].yy += diag;
+      std::sort(touched.begin(), touched.end());
+      auto& row = rows[i];
+      row.reserve(touched.size());
+      for (auto j : touched) { row.emplace_back(j, acc[j]); seen[j] = 0; }
+    }
   }
-  SparseMatrixD A = L;
-  SparseMatrixD dt = Div.transpose();
-  SparseMatrixD ct = Curl.transpose();
-  A += SparseMatrixD(dt * ld.asDiagonal() * Div);
-  A -= SparseMatrixD(ct * md.asDiagonal() * Curl);
-  A.prune(0.0);
-  return A;
+  // Scalar CSR (= CSC by symmetry): row 2i holds (xx, xy) per block, row 2i+1 (yx, yy).
+  std::vector<int> outer(2 * n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    outer[2 * i + 1] = outer[2 * i] + static_cast<int>(2 * rows[i].size());
+    outer[2 * i + 2] = outer[2 * i + 1] + static_cast<int>(2 * rows[i].size());
+  }
+  std::vector<int> inner(static_cast<std::size_t>(outer.back()));
+  std::vector<double> val(inner.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    int p0 = outer[2 * i], p1 = outer[2 * i + 1];
+    for (const auto& [j, B] : rows[i]) {
+      inner[p0] = static_cast<int>(2 * j); val[p0++] = B.xx;
+      inner[p0] = static_cast<int>(2 * j + 1); val[p0++] = B.xy;
+      inner[p1] = static_cast<int>(2 * j); val[p1++] = B.yx;
+      inner[p1] = static_cast<int>(2 * j + 1); val[p1++] = B.yy;
+    }
+  }
+  const int nd = static_cast<int>(2 * n);
+  // Row r of the CSR is column r of the (symmetric) matrix.
+  Eigen::Map<const SparseMatrixD> M(nd, nd, static_cast<int>(inner.size()), outer.data(), inner.data(), val.data());
+  return SparseMatrixD(M);
 }
 
 namespace {
@@ -98,23 +142,35 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     if (fixed[d]) { cmap[d] = static_cast<int>(fixed_.size()); fixed_.push_back(d); }
     else { map[d] = static_cast<int>(free_.size()); free_.push_back(d); }
   }
-  using T = Eigen::Triplet<double, int>;
-  std::vector<T> tf, tc;
-  tf.reserve(A.nonZeros());
-  for (int c = 0; c < nd; ++c)
+  // Split A into A_ff and A_fc column by column (CSC, rows stay sorted: the maps are monotone).
+  const int nf = static_cast<int>(free_.size()), nc = static_cast<int>(fixed_.size());
+  std::vector<int> fo(nf + 1, 0), co(nc + 1, 0), fi, ci;
+  std::vector<double> fv, cv;
+  fi.reserve(A.nonZeros());
+  fv.reserve(A.nonZeros());
+  for (int c = 0; c < nd; ++c) {
+    const bool fcol = map[c] >= 0;
+    bool diag_done = shift.empty() || !fcol;
     for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
       const int r = static_cast<int>(it.row());
       if (map[r] < 0) continue;
-      if (map[c] >= 0) tf.emplace_back(map[r], map[c], it.value());
-      else tc.emplace_back(map[r], cmap[c], it.value());
+      if (fcol) {
+        double v = it.value();
+        if (r == c && !shift.empty()) { v += shift[c]; diag_done = true; }
+        if (!diag_done && r > c) {  // the diagonal entry is structurally absent: insert the shift
+          fi.push_back(map[c]); fv.push_back(shift[c]); diag_done = true;
+        }
+        fi.push_back(map[r]); fv.push_back(v);
+      } else {
+        ci.push_back(map[r]); cv.push_back(it.value());
+      }
     }
-  const int nf = static_cast<int>(free_.size());
-  if (!shift.empty())
-    for (int k = 0; k < nf; ++k) tf.emplace_back(k, k, shift[free_[k]]);
-  impl_->Aff.resize(nf, nf);
-  impl_->Aff.setFromTriplets(tf.begin(), tf.end());
-  impl_->Afc.resize(nf, static_cast<int>(fixed_.size()));
-  impl_->Afc.setFromTriplets(tc.begin(), tc.end());
+    if (!diag_done) { fi.push_back(map[c]); fv.push_back(shift[c]); }
+    if (fcol) fo[map[c] + 1] = static_cast<int>(fi.size());
+    else co[cmap[c] + 1] = static_cast<int>(ci.size());
+  }
+  impl_->Aff = Eigen::Map<const SparseMatrixD>(nf, nf, static_cast<int>(fi.size()), fo.data(), fi.data(), fv.data());
+  impl_->Afc = Eigen::Map<const SparseMatrixD>(nf, nc, static_cast<int>(ci.size()), co.data(), ci.data(), cv.data());
   used_ = solver;
   bool ok = false;
   if (solver == LinearSolver::cholmod) {

@@ -1,0 +1,112 @@
+// Solid static benchmark (issue 3, "Speed"): the cantilever at 4257 particles (assembly +
+// factorisation + solve < 0.2 s), a back-substitution for a new load (< 1/10 of the
+// factorisation), and a static solid of 1e5 particles (< 20 s, < 4 GiB).
+// Usage: bench_solid_static [--skip-large]. Prints one line per measurement.
+#include <sys/resource.h>
+
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+#include <vector>
+
+#include "solid/analytic.hpp"
+#include "solid/loads.hpp"
+#include "solid/solid_model.hpp"
+
+using namespace mpsfsi;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double cpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double max_rss_gib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);  // ru_maxrss in KiB
+}
+
+// A beam [0, L] x [-h/2, h/2] at spacing l0, clamped at x = 0, parabolic shear at x = L.
+struct Case {
+  std::unique_ptr<SolidModel> model;
+  std::vector<std::size_t> edge;
+  std::vector<Vec2> edge_f;
+  double build_s = 0.0;
+};
+
+Case make_beam(double L, double h, double l0) {
+  Case c;
+  const double t0 = now();
+  const int nx = static_cast<int>(std::lround(L / l0)) + 1, ny = static_cast<int>(std::lround(h / l0)) + 1;
+  std::vector<Vec2> p;
+  p.reserve(static_cast<std::size_t>(nx) * ny);
+  for (int b = 0; b < ny; ++b)
+    for (int a = 0; a < nx; ++a) p.push_back({a * l0, -0.5 * h + b * l0});
+  std::vector<std::uint32_t> m(p.size());
+  std::iota(m.begin(), m.end(), 0u);
+  Bonds bonds = build_bonds(p, m, 3.0 * l0, l0, {});
+  const std::size_t n = p.size();
+  c.model = std::make_unique<SolidModel>(std::move(bonds), std::vector<Lame>(n, lame_constants(1e7, 0.3, Plane::stress)),
+                                         std::vector<double>(n, 1.0), std::vector<ViscoPlastic>(n), Plane::stress,
+                                         std::vector<double>(n, 0.3));
+  const TimoshenkoBeam beam{1000.0, L, h, 1e7, 0.3, Plane::stress};
+  std::vector<Vec2> xe;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p[k].x < 1e-9) {
+      const Vec2 g = beam.displacement(0.0, p[k].y);
+      c.model->fix(k, 0, g.x);
+      c.model->fix(k, 1, g.y);
+    }
+    if (std::abs(p[k].x - L) < 1e-9) { c.edge.push_back(k); xe.push_back(p[k]); }
+  }
+  c.edge_f = edge_forces(xe, [&](const Vec2& x) { return Vec2{0.0, beam.tau_xy(x.y)}; }, l0, Vec2{0.0, 1000.0});
+  c.build_s = now() - t0;
+  return c;
+}
+
+void run(const char* label, double L, double h, double l0) {
+  Case c = make_beam(L, h, l0);
+  for (std::size_t q = 0; q < c.edge.size(); ++q) c.model->add_point_force(c.edge[q], c.edge_f[q]);
+  const double t0 = now(), c0 = cpu();
+  c.model->prepare_static(LinearSolver::cholmod);
+  const double t1 = now();
+  c.model->solve_static();
+  const double t2 = now();
+  // A new load: back-substitution only (average of 10).
+  const int reps = 10;
+  for (int r = 0; r < reps; ++r) {
+    c.model->add_point_force(c.edge[0], Vec2{0.0, 1.0});
+    c.model->solve_static();
+  }
+  const double t3 = now(), c3 = cpu();
+  const double assembly = c.model->assembly_seconds(), factor = c.model->solver().factor_seconds();
+  const double back = (t3 - t2) / reps;
+  std::printf("%s: particles %zu, dofs %zu, nnz(A) %lld\n", label, c.model->size(), c.model->solver().free_dofs(),
+              static_cast<long long>(c.model->matrix().nonZeros()));
+  std::printf("  bonds build %.3f s | assembly %.4f s | factorisation %.4f s | first solve %.4f s\n", c.build_s,
+              assembly, factor, t2 - t1);
+  std::printf("  assembly + factorisation + solve = %.4f s\n", (t1 - t0) + (t2 - t1));
+  std::printf("  back-substitution (new load) %.5f s = %.3f of the factorisation\n", back, back / factor);
+  std::printf("  CPU time of all the above %.4f s (wall %.4f s; the machine is shared)\n", c3 - c0, t3 - t0);
+  std::printf("  max RSS so far %.3f GiB\n", max_rss_gib());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool skip_large = argc > 1 && std::strcmp(argv[1], "--skip-large") == 0;
+  run("cantilever 4257", 4.0, 1.0, 1.0 / 32.0);
+  if (!skip_large) run("static solid 1e5 (beam 40 x 2.5, spacing 1/32)", 40.0, 2.5, 1.0 / 32.0);
+  return 0;
+}
