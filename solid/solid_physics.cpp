@@ -11,6 +11,7 @@
 #include "solid/analytic.hpp"
 #include "solid/loads.hpp"
 #include "solid/register_solid.hpp"
+#include "solid/svg_plot.hpp"
 
 namespace mpsfsi {
 
@@ -214,8 +215,16 @@ void SolidPhysics::apply_loads(double t) {
 
 void SolidPhysics::static_solve_with_fracture(double t, double dt) {
   if (fracture_time_) return;  // a separated solid holds its last state
-  if (viscoplastic_) model_->viscoplastic_step(dt);  // Eqs. (25)-(29)
-  else model_->solve_static();
+  if (viscoplastic_) {
+    // Eqs. (25)-(29), sub-cycled: the update uses the stress of the elastic calculation
+    // (explicit in σ), stable for dt E γ < 2; sub-steps keep dt E γ <= 1.
+    double eg = 0.0;
+    for (std::size_t k = 0; k < model_->size(); ++k) eg = std::max(eg, mat_[k]->young * mat_[k]->fluidity);
+    const int n = eg > 0.0 ? std::max(1, static_cast<int>(std::ceil(dt * eg - 1e-12))) : 1;
+    for (int k = 0; k < n; ++k) model_->viscoplastic_step(dt / n);
+  } else {
+    model_->solve_static();
+  }
   if (!(cfg_.fracture_strain > 0.0)) return;
   // Fracture: break every bond above the critical strain, re-factorise, re-solve, until
   // no bond breaks; a solid that can no longer carry its load has failed at t.
@@ -264,6 +273,8 @@ void SolidPhysics::step(RunContext& ctx, double dt) {
       substeps_last_ = 1;
       break;
   }
+  // After fracture the solid holds its last equilibrium (the failing solve is none).
+  if (fracture_time_) return;
   model_->update_stress();
   write_fields(ctx);
   record(t1);
@@ -278,8 +289,11 @@ void SolidPhysics::record(double t) {
     series_.emplace_back(t, u[probe_k_].y);
     energy_.emplace_back(t, model_->kinetic_energy() + model_->elastic_energy());
   } else if (cfg_.creep_crack.enabled) {
+    // ζ: the opening of the two probe particles along the line a -> b (Fig. 14 reading:
+    // crack opening displacement at the crack centre).
     const auto& x0 = model_->bonds().x0;
-    series_.emplace_back(t, norm((x0[probe_b_] + u[probe_b_]) - (x0[probe_k_] + u[probe_k_])));
+    const Vec2 d = x0[probe_b_] - x0[probe_k_];
+    series_.emplace_back(t, dot(u[probe_b_] - u[probe_k_], d / norm(d)));
   }
 }
 
@@ -432,10 +446,16 @@ void SolidPhysics::finish(RunContext& ctx) {
   if (cfg_.creep_crack.enabled) {
     const double tf = fracture_time_ ? *fracture_time_ : series_.back().first;
     const double z0 = series_.front().second;
-    os << "# creep crack: zeta = distance of the probe points a, b; Phi = 0.25 (zeta - zeta0)/zeta0 (Eq. 35)\n";
+    os << "# creep crack: zeta = opening of the probe particles a, b along a->b; zeta0 = the elastic value "
+          "at the first step; Phi = 0.25 (zeta - zeta0)/zeta0 (Eq. 35); t_f = fracture time\n";
     os << "t,t_over_tf,zeta,Phi\n";
     for (const auto& [t, z] : series_) os << t << ',' << t / tf << ',' << z << ',' << 0.25 * (z - z0) / z0 << '\n';
     write_file_atomic(ctx.out_dir / "solid_creep_crack.csv", os.str());
+    std::vector<std::pair<double, double>> pts;
+    for (const auto& [t, z] : series_) pts.emplace_back(t / tf, 0.25 * (z - z0) / z0);
+    write_file_atomic(ctx.out_dir / "solid_creep_crack.svg",
+                      svg_line_plot("creep crack: normalised opening (Eq. 35) against t/t_f", "t / t_f",
+                                    "Phi = 0.25 (zeta - zeta0)/zeta0", pts));
   } else {
     os << "t,value\n";
     for (const auto& [t, v] : series_) os << t << ',' << v << '\n';

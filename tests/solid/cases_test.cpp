@@ -81,3 +81,24 @@ TEST(Cases, ViscoplasticBar) {
 
 }  // namespace
 }  // namespace mpsfsi
+
+namespace mpsfsi {
+namespace {
+
+TEST(Cases, CreepCrackFailsAtFiniteTime) {
+  auto r = test::run_case(std::string(MPSFSI_SOURCE_DIR) + "/cases/creep_crack/scene.yaml");
+  print(*r);
+  const auto tf = r->solid().fracture_time();
+  const auto& s = r->solid().probe_series();
+  ASSERT_GE(s.size(), 3u);
+  std::printf("  t_f = %g h, zeta0 = %g, zeta(last) = %g, broken bonds %zu of %zu\n", tf ? *tf : -1.0, s.front().second,
+              s.back().second, r->solid().model().bonds().bond_count() - r->solid().model().bonds().alive_count(),
+              r->solid().model().bonds().bond_count());
+  ASSERT_TRUE(tf.has_value()) << "no fracture within the run";
+  // Deformation grows under constant load: the opening increases monotonically until t_f.
+  for (std::size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k].second, s[k - 1].second - 1e-12 * std::abs(s[k].second));
+  EXPECT_GT(s.back().second, 1.5 * s.front().second);  // creep more than half the elastic opening
+}
+
+}  // namespace
+}  // namespace mpsfsi
