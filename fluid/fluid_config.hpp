@@ -35,6 +35,7 @@ struct HydrostaticCheckConfig {
   std::string wall_region;  // region whose wall particles give the profile
   int wall_region_index = -1;
   double x_min = -1e300, x_max = 1e300;  // m: wall particles with x in [x_min, x_max] form the profile
+  double y_min = -1e300;  // m: profile particles with y >= y_min (leave out the corner)
   double bottom_y_min = -1e300, bottom_y_max = -1e300;  // m: band of the bottom wall layer
   double bottom_x_min = -1e300, bottom_x_max = 1e300;   // m: x range of the bottom pressure
   double average_from = 0.0;  // s: pressure is averaged over [average_from, end]
@@ -65,7 +66,7 @@ struct FluidConfig {
   double re_n = 2.1;    // radius of number density and gradient, in spacings
   double re_lap = 4.0;  // radius of the Laplacian (viscosity, PPE), in spacings
   double beta = 0.97;   // free surface: n* < beta n0
-  double surface_count_ratio = 0.85;  // ... or fewer than this fraction of the lattice's neighbours
+  double surface_count_ratio = 0.5;   // ... or fewer than this fraction of the lattice's neighbours
   PpeSource source = PpeSource::classic;
   double relaxation = 1.0;    // classic: factor on the source
   double mixed_gamma = 0.01;  // mixed: gamma of the number-density term

@@ -132,6 +132,11 @@ void MpsFluid::step(RunContext& ctx, double dt) {
   source_.resize(n);
   FluidStepRecord rec;
   rec.dt = dt;
+  // The limit is judged on the state the step starts from (what max_dt sees).
+  double umax0 = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (role_[i] == Role::fluid) umax0 = std::max(umax0, norm(u[i]));
+  const double courant0 = dt * umax0 / l0_;
   rec.time = ctx.time + dt;
 
   {
@@ -218,6 +223,17 @@ void MpsFluid::step(RunContext& ctx, double dt) {
       pos[i] += dt * du;
       umax2 = std::max(umax2, norm2(u[i]));
     }
+    const Vec2 lo = ctx.scene.domain_min, hi = ctx.scene.domain_max;
+    const bool check_domain = hi.x > lo.x && hi.y > lo.y;
+    for (std::size_t i = 0; i < n; ++i)
+      if (role_[i] == Role::fluid && check_domain &&
+          (pos[i].x < lo.x || pos[i].x > hi.x || pos[i].y < lo.y || pos[i].y > hi.y) && is_finite(pos[i]))
+        throw std::runtime_error("fluid: step " + std::to_string(ctx.step) + " (t = " + std::to_string(ctx.time) +
+                                 " s): particle id " + std::to_string(ps.id()[i]) + " left the domain at (" +
+                                 std::to_string(pos[i].x) + ", " + std::to_string(pos[i].y) +
+                                 ") with speed " + std::to_string(norm(u[i])) +
+                                 " m/s: the run blew up; reduce time.dt or the fluid's relaxation, or use "
+                                 "dt: {mode: adaptive}");
     for (std::size_t i = 0; i < n; ++i)
       if (role_[i] == Role::fluid && !(is_finite(pos[i]) && is_finite(u[i])))
         throw std::runtime_error("fluid: step " + std::to_string(ctx.step) + " (t = " + std::to_string(ctx.time) +
@@ -228,11 +244,11 @@ void MpsFluid::step(RunContext& ctx, double dt) {
   }
   // A step that breaks the time-step limits is reported, not silently taken.
   const double visc = nu_ > 0.0 ? cfg_.viscous_factor * l0_ * l0_ / nu_ : std::numeric_limits<double>::infinity();
-  max_courant_ = std::max(max_courant_, rec.courant);
-  if (rec.courant > cfg_.courant * (1.0 + 1e-9) || dt > visc * (1.0 + 1e-9)) {
+  max_courant_ = std::max(max_courant_, courant0);
+  if (courant0 > cfg_.courant * (1.0 + 1e-9) || dt > visc * (1.0 + 1e-9)) {
     if (dt_violations_ == 0)
       std::cerr << "fluid: warning: step " << ctx.step << " (t = " << ctx.time << " s) breaks the time-step limit: "
-                << "Courant number " << rec.courant << " (limit " << cfg_.courant << "), dt " << dt
+                << "Courant number " << courant0 << " (limit " << cfg_.courant << "), dt " << dt
                 << " s (viscous limit " << visc << " s); use dt: {mode: adaptive} or a smaller time.dt\n";
     ++dt_violations_;
   }

@@ -33,7 +33,8 @@ struct FluidStepRecord {
   std::size_t unknowns = 0;
   std::size_t surface = 0;
   std::size_t collisions = 0;
-  double courant = 0.0;  // dt |u|max / l0 after the step
+  double courant = 0.0;  // dt |u|max / l0 with the velocities after the step (the
+                         // limit check uses those at its start)
 };
 
 class MpsFluid final : public Physics {

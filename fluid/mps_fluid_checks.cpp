@@ -40,6 +40,7 @@ void MpsFluid::accumulate_checks(RunContext& ctx) {
 MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) const {
   HydrostaticResult r;
   const auto& hc = cfg_.hydrostatic;
+  r.profile_rms = r.bottom_error = std::numeric_limits<double>::quiet_NaN();  // fails unless measured
   if (!hc.enabled || hydro_samples_ == 0) return r;
   const ParticleStore& ps = ctx.particles;
   auto pos = ps.position();
@@ -47,7 +48,9 @@ MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) 
   auto region = ps.field<std::int32_t>("region");
   auto kind = ps.kind();
   r.samples = hydro_samples_;
-  r.surface_y = surface_sum_ / hydro_samples_;
+  // Each particle carries the l0 x l0 square around it, so the water reaches
+  // half a spacing above the centres of the surface particles.
+  r.surface_y = surface_sum_ / hydro_samples_ + 0.5 * l0_;
   const double rg = rho_ * norm(g_);
   double se2 = 0.0, ymin = std::numeric_limits<double>::infinity();
   double pb = 0.0, yb = 0.0;
@@ -56,7 +59,7 @@ MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) 
     if (kind[i] != Kind::wall || region[i] != hc.wall_region_index) continue;
     const double pm = sum[i] / hydro_samples_;
     const Vec2 x = pos[i];
-    if (x.x >= hc.x_min && x.x <= hc.x_max && x.y < r.surface_y) {
+    if (x.x >= hc.x_min && x.x <= hc.x_max && x.y >= hc.y_min && x.y < r.surface_y) {
       const double e = pm - rg * (r.surface_y - x.y);
       se2 += e * e;
       ymin = std::min(ymin, x.y);
@@ -69,6 +72,7 @@ MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) 
     }
   }
   if (r.profile_points > 0) r.profile_rms = std::sqrt(se2 / r.profile_points) / (rg * (r.surface_y - ymin));
+  if (nb == 0) r.bottom_pressure = r.bottom_reference = std::numeric_limits<double>::quiet_NaN();
   if (nb > 0) {
     r.bottom_pressure = pb / nb;
     r.bottom_reference = rg * (r.surface_y - yb / nb);
@@ -90,7 +94,7 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
     out.push_back(Check::make("fluid.hydrostatic.wall_profile_rms", h.profile_rms, 0.0, cfg_.hydrostatic.tolerance,
                               false,
                               "RMS over the wall profile of (time-averaged p - rho g (y_s - y)), divided by rho g H; "
-                              "y_s the mean height of the surface particles"));
+                              "y_s the mean height of the surface particles + l0/2"));
     out.push_back(Check::make("fluid.hydrostatic.bottom_pressure", h.bottom_pressure, h.bottom_reference,
                               cfg_.hydrostatic.tolerance, true,
                               "time-averaged pressure of the bottom wall layer against rho g (y_s - y_b)"));

@@ -46,7 +46,12 @@ void detect_free_surface(const NeighbourList& nd, std::span<const Role> role, st
     if (role[i] == Role::dummy) { surface[i] = 0; return; }
     const bool low_density = n[i] < beta * n0;
     const bool few = static_cast<double>(nd.count(i)) < min_count;
-    surface[i] = (low_density || few) ? 1 : 0;
+    bool dry = false;  // a wall particle with no fluid neighbour stands in air
+    if (role[i] == Role::wall) {
+      dry = true;
+      for (std::size_t k = nd.begin(i); k < nd.end(i) && dry; ++k) dry = role[nd.index[k]] != Role::fluid;
+    }
+    surface[i] = (low_density || few || dry) ? 1 : 0;
   });
 }
 

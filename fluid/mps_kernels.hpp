@@ -40,7 +40,12 @@ void explicit_velocity(const NeighbourList& lap, std::span<const Role> role, std
 // density n*_i < beta n0 (Koshizuka & Oka 1996) or it has fewer than
 // min_count neighbours in `nd` (the number-density radius): a
 // neighbour-count test that also catches splashed particles whose n* is
-// raised by a single close neighbour. Dummies get 0. Writes 1/0 to surface.
+// raised by a single close neighbour. A wall particle without any fluid
+// neighbour in `nd` is "dry" and also gets p = 0: otherwise the walls above the
+// water line would take part in the PPE with the negative source of their
+// incomplete neighbourhoods and pull the pressure of the fluid beside them
+// down (a spurious flow at the corners of the free surface). Dummies get 0.
+// Writes 1/0 to surface.
 void detect_free_surface(const NeighbourList& nd, std::span<const Role> role, std::span<const double> n,
                          double beta, double n0, double min_count, std::span<std::uint8_t> surface);
 

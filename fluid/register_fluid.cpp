@@ -1,0 +1,138 @@
+#include "fluid/register_fluid.hpp"
+
+#include <filesystem>
+
+#include "common/scene/scene_reader.hpp"
+#include "fluid/mps_fluid.hpp"
+#include "fluid/ppe_solver.hpp"
+
+namespace mpsfsi {
+
+namespace {
+
+int region_or_fail(SceneReader& r, const std::string& key, const SceneSpec& scene, std::string& name) {
+  name = r.get_string(key, std::nullopt);
+  const int k = scene.region_index(name);
+  if (k < 0) {
+    std::string known;
+    for (const auto& g : scene.regions) known += (known.empty() ? "" : ", ") + g.name;
+    r.fail(key, "no region named '" + name + "'; expected one of: " + known);
+  }
+  return k;
+}
+
+void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
+  const double big = 1e300;
+  if (c.has("hydrostatic")) {
+    SceneReader h = c.child("hydrostatic");
+    auto& hc = cfg.hydrostatic;
+    hc.enabled = true;
+    hc.wall_region_index = region_or_fail(h, "wall_region", scene, hc.wall_region);
+    hc.x_min = h.get_double("x_min", -big, {}, "m");
+    hc.x_max = h.get_double("x_max", big, {}, "m");
+    hc.y_min = h.get_double("y_min", -big, {}, "m");
+    hc.bottom_y_min = h.get_double("bottom_y_min", -big, {}, "m");
+    hc.bottom_y_max = h.get_double("bottom_y_max", -big, {}, "m");
+    hc.bottom_x_min = h.get_double("bottom_x_min", -big, {}, "m");
+    hc.bottom_x_max = h.get_double("bottom_x_max", big, {}, "m");
+    hc.average_from = h.get_double("average_from", 0.0, Bounds::non_negative(), "s");
+    hc.tolerance = h.get_double("tolerance", 0.02, Bounds::positive(), "1");
+    h.finish();
+  }
+  if (c.has("dam_break")) {
+    SceneReader d = c.child("dam_break");
+    auto& dc = cfg.dam_break;
+    dc.enabled = true;
+    std::filesystem::path ref = d.get_string("reference", std::nullopt);
+    if (ref.is_relative()) ref = std::filesystem::path(scene.file).parent_path() / ref;
+    if (!std::filesystem::exists(ref))
+      d.fail("reference", "file '" + ref.string() + "' does not exist; give a CSV 'T,Z' (path relative to the scene)");
+    dc.reference_file = ref.string();
+    dc.column_width = d.get_double("column_width", std::nullopt, Bounds::positive(), "m");
+    dc.wall_x = d.get_double("wall_x", 0.0, {}, "m");
+    dc.floor_y = d.get_double("floor_y", 0.0, {}, "m");
+    dc.t_max = d.get_double("t_max", 3.0, Bounds::positive(), "1");
+    dc.tolerance = d.get_double("tolerance", 0.05, Bounds::positive(), "1");
+    d.finish();
+  }
+  if (c.has("wave")) {
+    SceneReader w = c.child("wave");
+    auto& wc = cfg.wave;
+    wc.enabled = true;
+    wc.gauge_x = w.get_double("gauge_x", std::nullopt, {}, "m");
+    wc.depth = w.get_double("depth", std::nullopt, Bounds::positive(), "m");
+    wc.floor_y = w.get_double("floor_y", 0.0, {}, "m");
+    wc.window_from = w.get_double("window_from", std::nullopt, Bounds::non_negative(), "s");
+    wc.window_to = w.get_double("window_to", std::nullopt, Bounds::positive(), "s");
+    if (wc.window_to <= wc.window_from) w.fail("window_to", "must be larger than window_from");
+    wc.tolerance = w.get_double("tolerance", 0.10, Bounds::positive(), "1");
+    w.finish();
+    if (cfg.moving_walls.empty())
+      c.fail("wave", "the wave check needs a moving wall (moving_walls: [{region: ..., motion: piston, ...}])");
+  }
+  c.finish();
+}
+
+}  // namespace
+
+FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& scene) {
+  SceneReader r(section.config, scene.file, section.key_path, section.loc);
+  FluidConfig cfg;
+  cfg.re_n = r.get_double("re_n", 2.1, Bounds{1.0, 10.0, true, false}, "spacings");
+  cfg.re_lap = r.get_double("re_lap", 4.0, Bounds{1.0, 10.0, true, false}, "spacings");
+  cfg.beta = r.get_double("beta", 0.97, Bounds{0.0, 1.0, true, true}, "1");
+  cfg.surface_count_ratio = r.get_double("surface_count_ratio", 0.5, Bounds::closed(0.0, 1.0), "1");
+  const std::string src = r.get_string("source", std::string("classic"), {"classic", "mixed"});
+  cfg.source = src == "mixed" ? PpeSource::mixed : PpeSource::classic;
+  cfg.relaxation = r.get_double("relaxation", 1.0, Bounds{0.0, 2.0, true, false}, "1");
+  cfg.mixed_gamma = r.get_double("mixed_gamma", 0.01, Bounds::closed(0.0, 1.0), "1");
+  cfg.solver = r.get_string("solver", std::string("cg_ic"), ppe_solver_names());
+  cfg.tolerance = r.get_double("tolerance", 1e-8, Bounds{0.0, 1.0, true, true}, "1");
+  cfg.max_iterations = r.get_int("max_iterations", 2000, 1, 1000000);
+  cfg.warm_start = r.get_bool("warm_start", true);
+  cfg.clip_negative = r.get_bool("clip_negative", true);
+  {
+    SceneReader c = r.child("collision");
+    cfg.collision = c.get_bool("enabled", true);
+    cfg.collision_distance = c.get_double("distance", 0.5, Bounds{0.0, 2.1, true, false}, "spacings");
+    cfg.collision_coefficient = c.get_double("coefficient", 0.2, Bounds::closed(0.0, 1.0), "1");
+    c.finish();
+  }
+  {
+    SceneReader d = r.child("dt");
+    cfg.dt_mode = d.get_string("mode", std::string("fixed"), {"fixed", "adaptive"}) == "adaptive" ? DtMode::adaptive
+                                                                                               : DtMode::fixed;
+    cfg.courant = d.get_double("courant", 0.2, Bounds{0.0, 1.0, true, false}, "1");
+    cfg.viscous_factor = d.get_double("viscous", 0.125, Bounds{0.0, 1.0, true, false}, "1");
+    d.finish();
+  }
+  const std::size_t nw = r.sequence_size("moving_walls");
+  for (std::size_t k = 0; k < nw; ++k) {
+    SceneReader w = r.item("moving_walls", k);
+    MovingWallConfig m;
+    m.region_index = region_or_fail(w, "region", scene, m.region);
+    w.get_string("motion", std::string("piston"), {"piston"});
+    m.amplitude = w.get_double("amplitude", std::nullopt, Bounds::any(), "m");
+    m.period = w.get_double("period", std::nullopt, Bounds::positive(), "s");
+    m.phase = w.get_string("phase", std::string("two_pi"), {"two_pi", "paper"}) == "paper" ? PistonPhase::paper
+                                                                                          : PistonPhase::two_pi;
+    m.direction = w.get_vec2("direction", Vec2{1.0, 0.0}, {}, "1");
+    if (norm(m.direction) == 0.0) w.fail("direction", "must not be the zero vector; e.g. [1, 0]");
+    m.direction /= norm(m.direction);
+    m.ramp = w.get_double("ramp", 0.0, Bounds::non_negative(), "s");
+    w.finish();
+    cfg.moving_walls.push_back(m);
+  }
+  SceneReader c = r.child("checks");
+  read_checks(c, scene, cfg);
+  r.finish();
+  return cfg;
+}
+
+void register_fluid(PhysicsRegistry& r) {
+  r.add("fluid", [](const PhysicsSection& section, const SceneSpec& scene) -> std::unique_ptr<Physics> {
+    return std::make_unique<MpsFluid>(read_fluid_config(section, scene), scene);
+  });
+}
+
+}  // namespace mpsfsi

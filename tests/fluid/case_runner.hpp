@@ -1,0 +1,55 @@
+// Runs a fluid case scene directly (load_scene + build_particles + MpsFluid),
+// without the CLI, for the regression tests.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/neighbour_search.hpp"
+#include "common/particle_store.hpp"
+#include "common/phase_timer.hpp"
+#include "common/physics.hpp"
+#include "common/scene/scene_spec.hpp"
+#include "fluid/mps_fluid.hpp"
+#include "fluid/register_fluid.hpp"
+
+namespace mpsfsi::test {
+
+struct CaseRun {
+  SceneSpec scene;
+  ParticleStore particles;
+  NeighbourSearch neighbours;
+  PhaseTimers timers;
+  std::unique_ptr<MpsFluid> fluid;
+  std::unique_ptr<RunContext> ctx;
+
+  // Loads the scene (path relative to the source tree) with --set overrides.
+  explicit CaseRun(const std::string& rel, const std::vector<std::string>& overrides = {}) {
+    scene = load_scene(std::string(MPSFSI_SOURCE_DIR) + "/" + rel, overrides);
+    build_particles(scene, particles);
+    const PhysicsSection* sec = nullptr;
+    for (const auto& s : scene.physics)
+      if (s.name == "fluid") sec = &s;
+    if (sec == nullptr) throw std::runtime_error(rel + ": no fluid section");
+    fluid = std::make_unique<MpsFluid>(read_fluid_config(*sec, scene), scene);
+    ctx = std::make_unique<RunContext>(RunContext{scene, particles, neighbours, timers, {}, 0.0, 0});
+    fluid->setup(*ctx);
+  }
+
+  // Steps to `end` (s) with the scene's dt (or the fluid's adaptive limit);
+  // calls every(step) after each step.
+  template <class F>
+  void run_to(double end, F&& every) {
+    while (ctx->time < end - 1e-12) {
+      const double dt = std::min({scene.time.dt, fluid->max_dt(*ctx), end - ctx->time});
+      fluid->step(*ctx, dt);
+      ctx->time += dt;
+      ++ctx->step;
+      every();
+    }
+  }
+  void run_to(double end) { run_to(end, [] {}); }
+};
+
+}  // namespace mpsfsi::test
