@@ -168,7 +168,7 @@ void SolidPhysics::setup(RunContext& ctx) {
   }
   model_->update_stress();
   write_fields(ctx);
-  if (cfg_.scheme != SolidScheme::static_) record(ctx.time);
+  record(ctx.time);  // t = 0: the elastic state (ζ0 of the creep crack)
 }
 
 void SolidPhysics::apply_loads(double t) {
