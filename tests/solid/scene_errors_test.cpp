@@ -1,0 +1,117 @@
+// User-caused errors in the solid section end in a SceneError with file:line: key.path.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "common/neighbour_search.hpp"
+#include "common/phase_timer.hpp"
+#include "common/physics.hpp"
+#include "common/scene/scene_spec.hpp"
+#include "solid/register_solid.hpp"
+#include "solid/solid_physics.hpp"
+
+namespace mpsfsi {
+namespace {
+
+const char* kBase = R"(name: t
+spacing: 0.25
+domain: {min: [-1, -2], max: [5, 2]}
+time: {end: 1.0, dt: 1.0}
+materials:
+  beam: {type: elastic, density: 1.0, young: 1.0e7, poisson: 0.3}
+regions:
+  - {name: beam, kind: solid, material: beam, shape: rectangle, min: [0, -0.5], max: [4, 0.5]}
+physics:
+  - solid:
+)";
+
+// Parses kBase + section, builds and sets up the solid; returns the SceneError text ("" if none).
+std::string error_of(const std::string& section) {
+  try {
+    SceneSpec s = parse_scene(std::string(kBase) + section, "t.yaml");
+    ParticleStore p;
+    build_particles(s, p);
+    PhysicsRegistry reg;
+    register_solid(reg);
+    NeighbourSearch ns;
+    PhaseTimers timers;
+    RunContext ctx{s, p, ns, timers, {}, 0.0, 0};
+    auto phys = reg.create(s.physics.at(0), s);
+    phys->setup(ctx);
+    phys->step(ctx, 1.0);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SolidSceneErrors, ReBelowOneSpacing) {
+  const std::string e = error_of("      re: 0.5\n      boundaries: [{type: fixed, region: beam}]\n");
+  EXPECT_NE(e.find("t.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("re"), std::string::npos) << e;
+  EXPECT_NE(e.find("re >= 1"), std::string::npos) << e;
+}
+
+TEST(SolidSceneErrors, UnknownKeyAndBadEnum) {
+  EXPECT_NE(error_of("      sheme: static\n").find("sheme"), std::string::npos);
+  EXPECT_NE(error_of("      scheme: implicit\n").find("scheme"), std::string::npos);
+}
+
+TEST(SolidSceneErrors, EmptySelectionNamesTheBoundary) {
+  const std::string e = error_of("      boundaries: [{type: fixed, box: {min: [10, 10], max: [11, 11]}}]\n");
+  EXPECT_NE(e.find("boundaries[0]"), std::string::npos) << e;
+  EXPECT_NE(e.find("selects no solid particle"), std::string::npos) << e;
+}
+
+TEST(SolidSceneErrors, StaticSolidWithoutSupport) {
+  const std::string e = error_of("      boundaries: [{type: point_load, at: [4, 0], force: [0, 1]}]\n");
+  EXPECT_NE(e.find("fixed"), std::string::npos) << e;
+}
+
+TEST(SolidSceneErrors, FreeRotationIsReportedNotSolved) {
+  // One fixed particle leaves the rigid rotation free: a SceneError, not a wrong answer.
+  const std::string e = error_of("      boundaries: [{type: fixed, at: [2, 0]}, {type: point_load, at: [4, 0], force: [1, 0]}]\n");
+  EXPECT_NE(e.find("singular"), std::string::npos) << e;
+}
+
+TEST(SolidSceneErrors, ValidSectionHasNoError) {
+  EXPECT_EQ(error_of("      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n"), "");
+}
+
+// The driver may reorder the particles (ParticleStore::permute); permuted() remaps the
+// solid's particle indices, so the fields land on the same particle ids.
+TEST(SolidPermute, FieldsFollowTheParticleIds) {
+  SceneSpec s = parse_scene(std::string(kBase) +
+                                "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}},\n"
+                                "                   {type: point_load, at: [4, 0.5], force: [0, 100]}]\n",
+                            "t.yaml");
+  ParticleStore a, b;
+  build_particles(s, a);
+  build_particles(s, b);
+  PhysicsRegistry reg;
+  register_solid(reg);
+  NeighbourSearch ns;
+  PhaseTimers timers;
+  RunContext ca{s, a, ns, timers, {}, 0.0, 0}, cb{s, b, ns, timers, {}, 0.0, 0};
+  auto pa = reg.create(s.physics.at(0), s), pb = reg.create(s.physics.at(0), s);
+  pa->setup(ca);
+  pb->setup(cb);
+  std::vector<std::uint32_t> rev(b.size());
+  for (std::size_t i = 0; i < rev.size(); ++i) rev[i] = static_cast<std::uint32_t>(rev.size() - 1 - i);
+  b.permute(rev);
+  pb->permuted(rev);
+  pa->step(ca, 1.0);
+  pb->step(cb, 1.0);
+  const auto ua = a.field<Vec2>("displacement");
+  const auto ub = b.field<Vec2>("displacement");
+  const auto ida = a.id(), idb = b.id();
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const std::size_t j = static_cast<std::size_t>(idb[i]);  // a is unpermuted: index == id
+    ASSERT_EQ(ida[j], idb[i]);
+    EXPECT_EQ(ub[i].x, ua[j].x);  // identical computation: bitwise equal
+    EXPECT_EQ(ub[i].y, ua[j].y);
+  }
+}
+
+}  // namespace
+}  // namespace mpsfsi
