@@ -4,6 +4,9 @@
 #   scripts/setup.sh run    install what is missing, build, run the default scene
 #   scripts/setup.sh test   install what is missing, build, run the test suite (CTest)
 #   scripts/setup.sh build  install what is missing and build only
+#   scripts/setup.sh asan   build with AddressSanitizer + UBSan in build-asan (preset
+#                           "asan") and run the unit tests under them (ASAN_TESTS: a
+#                           ctest -R regex, default all but the long validations)
 #
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release),
 # CMAKE_ARGS (extra configure arguments), JOBS (default: all cores).
@@ -11,14 +14,15 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 mode="${1:-build}"
-case "$mode" in run|test|build) ;; *)
-  echo "usage: scripts/setup.sh run|test|build" >&2; exit 2 ;;
+case "$mode" in run|test|build|asan) ;; *)
+  echo "usage: scripts/setup.sh run|test|build|asan" >&2; exit 2 ;;
 esac
 
 # Debian packages the build needs. Only missing ones are installed.
 packages=(cmake ninja-build g++ pkg-config
   libeigen3-dev libsuitesparse-dev libvtk9-dev libyaml-cpp-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev)
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev)  # clang: the libFuzzer target (scripts/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -33,6 +37,12 @@ else
   echo "== all required packages present"
 fi
 
+if [ "$mode" = asan ]; then
+  # The "asan" preset of CMakePresets.json, spelled out (any CMake >= 3.20).
+  BUILD_DIR="${BUILD_DIR:-build-asan}"
+  BUILD_TYPE="${BUILD_TYPE:-RelWithDebInfo}"
+  CMAKE_ARGS="-DMPSFSI_SANITIZE=ON -DMPSFSI_BUILD_BENCH=OFF ${CMAKE_ARGS:-}"
+fi
 build_dir="${BUILD_DIR:-build}"
 jobs="${JOBS:-$(nproc)}"
 echo "== configuring ($build_dir, ${BUILD_TYPE:-Release})"
@@ -51,5 +61,15 @@ case "$mode" in
   test)
     echo "== running the tests"
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 900
+    ;;
+  asan)
+    echo "== running the unit tests under ASan + UBSan"
+    export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
+    export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+    export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
+    # Default: everything but the long physics validations and the CLI end-to-end
+    # runs of real cases (they run in the normal test mode).
+    ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 900 \
+      ${ASAN_TESTS:+-R "$ASAN_TESTS"} -E "${ASAN_EXCLUDE:-Cases/|Validation|Regression}"
     ;;
 esac

@@ -89,7 +89,7 @@ class StateReader {
     requires std::is_trivially_copyable_v<T>
   void get_vector(std::vector<T>& v) {
     const auto n = get<std::uint64_t>();
-    if (n > remaining() / (sizeof(T) > 0 ? sizeof(T) : 1)) fail("a vector longer than the data");
+    if (n > remaining() / sizeof(T)) fail("a vector longer than the data");
     v.resize(static_cast<std::size_t>(n));
     if (n > 0) get_bytes(v.data(), v.size() * sizeof(T));
   }

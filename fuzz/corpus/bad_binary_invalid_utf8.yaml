@@ -1,0 +1,4 @@
+# expect: invalid UTF-8
+# line: 4
+spacing: 0.1
+name: café

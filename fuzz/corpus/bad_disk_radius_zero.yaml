@@ -1,0 +1,15 @@
+# expect: radius: 0 m is out of range
+# line: 15
+spacing: 0.1
+domain: {min: [-1, -1], max: [2, 2]}
+time: {end: 1, dt: 0.01}
+materials:
+  water: {type: fluid}
+  steel: {type: elastic, young: 2.0e11, poisson: 0.3}
+regions:
+  - name: ball
+    kind: solid
+    material: steel
+    shape: disk
+    center: [0, 0]
+    radius: 0

@@ -1,0 +1,2 @@
+# expect: the scene is empty
+# line: 1

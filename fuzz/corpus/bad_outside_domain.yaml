@@ -1,0 +1,10 @@
+# expect: region 'big' puts a particle at (2.1, 0), outside the domain
+# line: 10
+spacing: 0.1
+domain: {min: [-1, -1], max: [2, 2]}
+time: {end: 1, dt: 0.01}
+materials:
+  water: {type: fluid}
+  steel: {type: elastic, young: 2.0e11, poisson: 0.3}
+regions:
+  - {name: big, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [3, 1]}

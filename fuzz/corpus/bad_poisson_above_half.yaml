@@ -1,0 +1,10 @@
+# expect: Poisson's ratio 0.7 is not allowed
+# line: 10
+spacing: 0.1
+domain: {min: [-1, -1], max: [2, 2]}
+time: {end: 1, dt: 0.01}
+materials:
+  rubber:
+    type: elastic
+    young: 1.0e6
+    poisson: 0.7

@@ -1,0 +1,14 @@
+# expect: regions[0].material: required key 'material' is missing
+# line: 10
+spacing: 0.1
+domain: {min: [-1, -1], max: [2, 2]}
+time: {end: 1, dt: 0.01}
+materials:
+  water: {type: fluid}
+  steel: {type: elastic, young: 2.0e11, poisson: 0.3}
+regions:
+  - name: block
+    kind: fluid
+    shape: rectangle
+    min: [0, 0]
+    max: [0.5, 0.5]

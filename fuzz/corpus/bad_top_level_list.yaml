@@ -1,0 +1,4 @@
+# expect: top level of a scene must be a map
+# line: 3
+- spacing
+- domain

@@ -1,0 +1,9 @@
+# expect: unknown key 'viscosty' (did you mean 'viscosity'?)
+# line: 9
+spacing: 0.1
+domain: {min: [-1, -1], max: [2, 2]}
+time: {end: 1, dt: 0.01}
+materials:
+  water:
+    type: fluid
+    viscosty: 1.0e-6

@@ -1,0 +1,10 @@
+# expect: a wall's layers lie outside its box
+# line: 10
+spacing: 0.1
+domain: {min: [-1, -1], max: [2, 2]}
+time: {end: 1, dt: 0.01}
+materials:
+  water: {type: fluid}
+  steel: {type: elastic, young: 2.0e11, poisson: 0.3}
+regions:
+  - {name: tank, shape: wall, min: [-1, 0], max: [1, 1]}

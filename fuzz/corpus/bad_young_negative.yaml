@@ -1,0 +1,10 @@
+# expect: young: -5 Pa is out of range
+# line: 9
+spacing: 0.1
+domain: {min: [-1, -1], max: [2, 2]}
+time: {end: 1, dt: 0.01}
+materials:
+  rubber:
+    type: elastic
+    young: -5
+    poisson: 0.3

@@ -1,0 +1,28 @@
+# Cantilever beam (paper §4.2, Fig. 5-7; issue 3). L = 4, h = 1, unit thickness,
+# E = 1e7, nu = 0.3 (the paper's kg cm^-1 s^-2 units; the code never converts),
+# plane stress, re = 3.0 l0. Support: Eq. (31) prescribed on the column x = 0 (the
+# Timoshenko field there, P in +y). Load: parabolic shear traction at x = 4 with
+# resultant P = 1000. Check: tip deflection v(4, 0) against Timoshenko (refdata
+# README: v E / P = 271.60), sigma_x and tau_xy on x = 2 against theory.
+# spacing 0.25 gives 17 x 5 = 85 particles; the ladder (scripts/solid_convergence.sh)
+# overrides spacing down to 1/32 (4257 particles).
+name: cantilever
+description: end-loaded cantilever against Timoshenko (paper Fig. 5-7)
+spacing: 0.25
+domain: {min: [-1, -2], max: [5, 2]}
+time: {end: 1.0, dt: 1.0}
+materials:
+  beam: {type: elastic, density: 1.0, young: 1.0e7, poisson: 0.3}
+regions:
+  - {name: beam, kind: solid, material: beam, shape: rectangle, min: [0, -0.5], max: [4, 0.5]}
+physics:
+  - solid:
+      scheme: static
+      re: 3.0
+      plane: stress
+      boundaries:
+        - {type: prescribed, function: timoshenko, P: 1000, L: 4, h: 1, box: {min: [0, -0.5], max: [0, 0.5]}}
+        - {type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 1500], profile: parabolic,
+           resultant: [0, 1000]}
+      checks:
+        timoshenko: {P: 1000, L: 4, h: 1, tolerance: 0.01, stress_tolerance: 0.05, stress_x: 2.0, edge_margin: 2}
