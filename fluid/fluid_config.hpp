@@ -68,7 +68,7 @@ struct FluidConfig {
   double beta = 0.97;   // free surface: n* < beta n0
   double surface_count_ratio = 0.5;   // ... or fewer than this fraction of the lattice's neighbours
   PpeSource source = PpeSource::classic;
-  double relaxation = 1.0;    // classic: factor on the source
+  double relaxation = 0.2;    // classic: factor on the source (0.2 as in the public MPS code of Koshizuka's group)
   double mixed_gamma = 0.01;  // mixed: gamma of the number-density term
   std::string solver = "cg_ic";  // cg_ic | cg_diag | cholmod
   double tolerance = 1e-8;       // relative residual |b - A p| / |b|

@@ -84,7 +84,7 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.surface_count_ratio = r.get_double("surface_count_ratio", 0.5, Bounds::closed(0.0, 1.0), "1");
   const std::string src = r.get_string("source", std::string("classic"), {"classic", "mixed"});
   cfg.source = src == "mixed" ? PpeSource::mixed : PpeSource::classic;
-  cfg.relaxation = r.get_double("relaxation", 1.0, Bounds{0.0, 2.0, true, false}, "1");
+  cfg.relaxation = r.get_double("relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
   cfg.mixed_gamma = r.get_double("mixed_gamma", 0.01, Bounds::closed(0.0, 1.0), "1");
   cfg.solver = r.get_string("solver", std::string("cg_ic"), ppe_solver_names());
   cfg.tolerance = r.get_double("tolerance", 1e-8, Bounds{0.0, 1.0, true, true}, "1");

@@ -1,0 +1,90 @@
+// Benchmark of the MPS fluid step on a dam break (issue 4, "Speed").
+//   bench_fluid_dam_break [particles_per_L=100] [steps=20] [solver=cg_ic]
+// Builds the Koshizuka & Oka column (L x 2L, L = 0.1 m, l0 = L/particles_per_L)
+// in a tank 5L wide, runs a few warm-up steps, then `steps` timed steps with
+// warm start and the same number without, and prints particle-steps per second,
+// time per phase and PPE iterations per step. Threads: OMP_NUM_THREADS.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "common/neighbour_search.hpp"
+#include "common/particle_store.hpp"
+#include "common/phase_timer.hpp"
+#include "common/physics.hpp"
+#include "common/scene/scene_spec.hpp"
+#include "fluid/mps_fluid.hpp"
+
+using namespace mpsfsi;
+
+namespace {
+
+std::string scene_text(int per_l) {
+  const double L = 0.1, l0 = L / per_l;
+  char buf[2048];
+  std::snprintf(buf, sizeof buf,
+                "name: bench\nspacing: %.10g\ndomain: {min: [-0.05, -0.05], max: [0.55, 0.35]}\n"
+                "body_force: [0, -9.81]\ntime: {end: 1, dt: %.10g}\n"
+                "materials: {water: {type: fluid, density: 1000, viscosity: 1.0e-6}}\n"
+                "regions:\n"
+                "  - {name: water, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [%.10g, %.10g]}\n"
+                "  - {name: tank, kind: wall, shape: wall, min: [0, 0], max: [0.5, 0.3], sides: [left, right, bottom],"
+                " layers: 2, dummy_layers: 2}\n",
+                l0, 0.1 * l0 / 1.0, L - l0, 2 * L - l0);
+  return buf;
+}
+
+struct Result {
+  double seconds = 0.0, iterations = 0.0;
+  PhaseTimers timers;
+};
+
+Result run(const SceneSpec& scene, FluidConfig cfg, int warmup, int steps) {
+  ParticleStore ps;
+  build_particles(scene, ps);
+  NeighbourSearch ns;
+  PhaseTimers warm_timers;
+  MpsFluid fluid(cfg, scene);
+  RunContext ctx{scene, ps, ns, warm_timers, {}, 0.0, 0};
+  fluid.setup(ctx);
+  const double dt = scene.time.dt;
+  for (int k = 0; k < warmup; ++k) { fluid.step(ctx, dt); ctx.time += dt; ++ctx.step; }
+  Result r;
+  RunContext timed{scene, ps, ns, r.timers, {}, ctx.time, ctx.step};
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) { fluid.step(timed, dt); timed.time += dt; ++timed.step; }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& rec = fluid.records();
+  for (std::size_t k = rec.size() - static_cast<std::size_t>(steps); k < rec.size(); ++k) r.iterations += rec[k].iterations;
+  r.iterations /= steps;
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int per_l = argc > 1 ? std::atoi(argv[1]) : 100;
+  const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
+  const std::string solver = argc > 3 ? argv[3] : "cg_ic";
+  const SceneSpec scene = parse_scene(scene_text(per_l), "bench_fluid_dam_break");
+  ParticleStore probe;
+  build_particles(scene, probe);
+  const double n = static_cast<double>(probe.size());
+  FluidConfig cfg;
+  cfg.solver = solver;
+  std::printf("dam break: %zu particles (%zu fluid), l0 = %.4g m, dt = %.3g s, %d threads, solver %s, tol %.0e\n",
+              probe.size(), probe.count(Kind::fluid), scene.spacing, scene.time.dt, omp_get_max_threads(),
+              solver.c_str(), cfg.tolerance);
+  for (bool warm : {true, false}) {
+    cfg.warm_start = warm;
+    const Result r = run(scene, cfg, 5, steps);
+    std::printf("%s start: %.3e particle-steps/s, %.2f ms/step, %.1f PPE iterations/step\n", warm ? "warm" : "cold",
+                n * steps / r.seconds, 1e3 * r.seconds / steps, r.iterations);
+    for (const auto& [name, s] : r.timers.entries())
+      std::printf("    %-13s %8.2f ms/step  %5.1f%%\n", name.c_str(), 1e3 * s / steps, 100.0 * s / r.seconds);
+  }
+  return 0;
+}

@@ -1,0 +1,78 @@
+// The fluid section of a scene: defaults, validation and SceneError messages.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "common/scene/scene_error.hpp"
+#include "common/scene/scene_spec.hpp"
+#include "fluid/register_fluid.hpp"
+
+namespace mpsfsi {
+namespace {
+
+const char* kBase = R"(name: t
+spacing: 0.01
+domain: {min: [-0.1, -0.1], max: [0.5, 0.5]}
+body_force: [0, -9.81]
+time: {end: 0.01, dt: 0.001}
+materials: {water: {type: fluid, density: 1000, viscosity: 1.0e-6}}
+regions:
+  - {name: water, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [0.1, 0.1]}
+  - {name: tank, kind: wall, shape: wall, min: [0, 0], max: [0.2, 0.2], sides: [left, right, bottom],
+     layers: 2, dummy_layers: 2}
+physics:
+  - fluid: )";
+
+FluidConfig read(const std::string& section) {
+  const SceneSpec s = parse_scene(std::string(kBase) + section + "\n", "test.yaml");
+  return read_fluid_config(s.physics.at(0), s);
+}
+
+std::string error_of(const std::string& section) {
+  try {
+    read(section);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FluidConfig, Defaults) {
+  const FluidConfig c = read("{}");
+  EXPECT_EQ(c.re_n, 2.1);  // documented defaults, exact
+  EXPECT_EQ(c.re_lap, 4.0);
+  EXPECT_EQ(c.beta, 0.97);
+  EXPECT_EQ(c.solver, "cg_ic");
+  EXPECT_EQ(c.tolerance, 1e-8);
+  EXPECT_TRUE(c.source == PpeSource::classic);
+  EXPECT_TRUE(c.dt_mode == DtMode::fixed);
+  EXPECT_TRUE(c.moving_walls.empty());
+}
+
+TEST(FluidConfig, PistonAndChecks) {
+  const FluidConfig c = read(
+      "{source: mixed, solver: cholmod, dt: {mode: adaptive, courant: 0.1}, "
+      "moving_walls: [{region: tank, motion: piston, amplitude: 0.01, period: 1.0, phase: paper}]}");
+  EXPECT_TRUE(c.source == PpeSource::mixed);
+  EXPECT_EQ(c.solver, "cholmod");
+  EXPECT_EQ(c.courant, 0.1);
+  ASSERT_EQ(c.moving_walls.size(), 1u);
+  EXPECT_EQ(c.moving_walls[0].region_index, 1);
+  EXPECT_TRUE(c.moving_walls[0].phase == PistonPhase::paper);
+}
+
+TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
+  EXPECT_NE(error_of("{solvr: cg_ic}").find("solvr"), std::string::npos);           // unknown key rejected
+  EXPECT_NE(error_of("{solver: amg}").find("physics[0].fluid.solver"), std::string::npos);
+  EXPECT_NE(error_of("{beta: 1.5}").find("beta"), std::string::npos);               // out of (0, 1)
+  const std::string e = error_of("{moving_walls: [{region: paddle, amplitude: 0.01, period: 1}]}");
+  EXPECT_NE(e.find("paddle"), std::string::npos);
+  EXPECT_NE(e.find("tank"), std::string::npos);  // lists the regions that exist
+  EXPECT_NE(error_of("{checks: {dam_break: {reference: nope.csv, column_width: 0.1}}}").find("nope.csv"),
+            std::string::npos);
+  EXPECT_NE(error_of("{checks: {wave: {gauge_x: 1, depth: 0.3, window_from: 1, window_to: 2}}}").find("moving wall"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace mpsfsi
