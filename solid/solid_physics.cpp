@@ -141,6 +141,11 @@ void SolidPhysics::setup(RunContext& ctx) {
   p.add_field<double>("stress_xy");
   p.add_field<double>("von_mises");
   p.add_field<std::uint8_t>("plastic");
+  // Coupling contract: other modules (coupling/) write forces on solid particles here
+  // (N per unit thickness, e.g. wall pressure times wetted length); the solid adds them
+  // to its loads at every step. Zero unless someone writes it.
+  p.add_field<Vec2>("external_force");
+  store_ = &p;
   if (cfg_.creep_bar.enabled) probe_k_ = nearest(cfg_.creep_bar.at);
   if (cfg_.frequency.enabled) probe_k_ = nearest(cfg_.frequency.at);
   if (cfg_.creep_crack.enabled) {
@@ -178,6 +183,12 @@ void SolidPhysics::apply_loads(double t) {
   if (body_force_.x != 0.0 || body_force_.y != 0.0)
     for (std::size_t k = 0; k < model_->size(); ++k)
       model_->add_point_force(k, body_force_ * (mat_[k]->density * model_->volume()));
+  if (store_ && store_->has_field("external_force")) {
+    const auto ext = store_->field<Vec2>("external_force");
+    const auto& part = model_->bonds().particle;
+    for (std::size_t k = 0; k < model_->size(); ++k)
+      if (ext[part[k]].x != 0.0 || ext[part[k]].y != 0.0) model_->add_point_force(k, ext[part[k]]);
+  }
   for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q) {
     const BoundarySpec& b = cfg_.boundaries[q];
     if (b.until >= 0.0 && t >= b.until) continue;

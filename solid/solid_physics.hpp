@@ -49,6 +49,7 @@ class SolidPhysics : public Physics {
   std::vector<const MaterialSpec*> mat_;       // per local particle
   std::vector<std::vector<std::size_t>> sel_;  // per boundary: local indices
   double l0_ = 0.0;
+  ParticleStore* store_ = nullptr;  // the run's store (external_force), set at setup
   Vec2 body_force_{};
   bool viscoplastic_ = false;
   bool newmark_ready_ = false;

@@ -1,6 +1,8 @@
 // User-caused errors in the solid section end in a SceneError with file:line: key.path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "common/neighbour_search.hpp"
@@ -110,6 +112,38 @@ TEST(SolidPermute, FieldsFollowTheParticleIds) {
     ASSERT_EQ(ida[j], idb[i]);
     EXPECT_EQ(ub[i].x, ua[j].x);  // identical computation: bitwise equal
     EXPECT_EQ(ub[i].y, ua[j].y);
+  }
+}
+
+// The coupling contract: a force written to "external_force" acts like the same point load.
+TEST(SolidCoupling, ExternalForceActsLikeAPointLoad) {
+  const std::string fixed = "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}";
+  SceneSpec s1 = parse_scene(std::string(kBase) + fixed + ", {type: point_load, at: [4, 0.5], force: [0, 100]}]\n", "t.yaml");
+  SceneSpec s2 = parse_scene(std::string(kBase) + fixed + "]\n", "t.yaml");
+  ParticleStore a, b;
+  build_particles(s1, a);
+  build_particles(s2, b);
+  PhysicsRegistry reg;
+  register_solid(reg);
+  NeighbourSearch ns;
+  PhaseTimers timers;
+  RunContext ca{s1, a, ns, timers, {}, 0.0, 0}, cb{s2, b, ns, timers, {}, 0.0, 0};
+  auto pa = reg.create(s1.physics.at(0), s1), pb = reg.create(s2.physics.at(0), s2);
+  pa->setup(ca);
+  pb->setup(cb);
+  auto ext = b.field<Vec2>("external_force");
+  const auto pos = b.position();
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (std::abs(pos[i].x - 4.0) < 1e-9 && std::abs(pos[i].y - 0.5) < 1e-9) ext[i] = {0.0, 100.0};
+  pa->step(ca, 1.0);
+  pb->step(cb, 1.0);
+  const auto ua = a.field<Vec2>("displacement"), ub = b.field<Vec2>("displacement");
+  double umax = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) umax = std::max(umax, std::abs(ua[i].y));
+  EXPECT_GT(umax, 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR(ub[i].x, ua[i].x, 1e-12 * umax);  // same linear system and load: rounding only
+    EXPECT_NEAR(ub[i].y, ua[i].y, 1e-12 * umax);
   }
 }
 
