@@ -58,16 +58,29 @@ void laplacian_lambda(const NeighbourList& nl, std::span<const Vec2> f, double n
   });
 }
 
+namespace {
+
+// Sum over the neighbours of i of term(j, r_ij, t_ij, w_ij), where t_ij is the
+// unit vector from i to j: the shared loop of Eqs. (9)-(13).
+template <class T, class Term>
+inline T pair_sum(const NeighbourList& nl, std::span<const Vec2> pos, std::size_t i, Term&& term) {
+  T s{};
+  for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+    const std::size_t j = nl.index[k];
+    const double r = nl.distance[k];
+    s += term(j, r, (pos[j] - pos[i]) / r, nl.weight[k]);
+  }
+  return s;
+}
+
+}  // namespace
+
 void divergence(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const Vec2> f,
                 Normalisation n, std::span<double> out) {
   for_particles(nl.particles(), [&](std::size_t i) {
-    double s = 0.0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const std::size_t j = nl.index[k];
-      const double r = nl.distance[k];
-      const Vec2 t = (pos[j] - pos[i]) / r;
-      s += dot(f[j] - f[i], t) / r * nl.weight[k];
-    }
+    const double s = pair_sum<double>(nl, pos, i, [&](std::size_t j, double r, Vec2 t, double w) {
+      return dot(f[j] - f[i], t) / r * w;
+    });
     out[i] = kD * s / n.at(i);
   });
 }
@@ -75,13 +88,9 @@ void divergence(const NeighbourList& nl, std::span<const Vec2> pos, std::span<co
 void rotation(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const Vec2> f,
               Normalisation n, std::span<double> out) {
   for_particles(nl.particles(), [&](std::size_t i) {
-    double s = 0.0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const std::size_t j = nl.index[k];
-      const double r = nl.distance[k];
-      const Vec2 t = (pos[j] - pos[i]) / r;
-      s += dot(f[j] - f[i], perp(t)) / r * nl.weight[k];
-    }
+    const double s = pair_sum<double>(nl, pos, i, [&](std::size_t j, double r, Vec2 t, double w) {
+      return dot(f[j] - f[i], perp(t)) / r * w;
+    });
     out[i] = kD * s / n.at(i);
   });
 }
@@ -89,13 +98,9 @@ void rotation(const NeighbourList& nl, std::span<const Vec2> pos, std::span<cons
 void gradient(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const double> f,
               Normalisation n, std::span<Vec2> out) {
   for_particles(nl.particles(), [&](std::size_t i) {
-    Vec2 s{};
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const std::size_t j = nl.index[k];
-      const double r = nl.distance[k];
-      const Vec2 t = (pos[j] - pos[i]) / r;
-      s += ((f[j] - f[i]) / r * nl.weight[k]) * t;
-    }
+    const Vec2 s = pair_sum<Vec2>(nl, pos, i, [&](std::size_t j, double r, Vec2 t, double w) {
+      return ((f[j] - f[i]) / r * w) * t;
+    });
     out[i] = (kD / n.at(i)) * s;
   });
 }
@@ -103,13 +108,9 @@ void gradient(const NeighbourList& nl, std::span<const Vec2> pos, std::span<cons
 void gradient_sph(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const double> f,
                   Normalisation n, std::span<Vec2> out) {
   for_particles(nl.particles(), [&](std::size_t i) {
-    Vec2 s{};
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const std::size_t j = nl.index[k];
-      const double r = nl.distance[k];
-      const Vec2 t = (pos[j] - pos[i]) / r;
-      s += ((f[j] + f[i]) / r * nl.weight[k]) * t;
-    }
+    const Vec2 s = pair_sum<Vec2>(nl, pos, i, [&](std::size_t j, double r, Vec2 t, double w) {
+      return ((f[j] + f[i]) / r * w) * t;
+    });
     out[i] = (kD / n.at(i)) * s;
   });
 }
@@ -117,13 +118,9 @@ void gradient_sph(const NeighbourList& nl, std::span<const Vec2> pos, std::span<
 void rotation_sph(const NeighbourList& nl, std::span<const Vec2> pos, std::span<const Vec2> f,
                   Normalisation n, std::span<double> out) {
   for_particles(nl.particles(), [&](std::size_t i) {
-    double s = 0.0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const std::size_t j = nl.index[k];
-      const double r = nl.distance[k];
-      const Vec2 t = (pos[j] - pos[i]) / r;
-      s += dot(f[j] + f[i], perp(t)) / r * nl.weight[k];
-    }
+    const double s = pair_sum<double>(nl, pos, i, [&](std::size_t j, double r, Vec2 t, double w) {
+      return dot(f[j] + f[i], perp(t)) / r * w;
+    });
     out[i] = kD * s / n.at(i);
   });
 }
