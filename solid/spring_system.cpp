@@ -37,15 +37,55 @@ SparseMatrixD assemble_spring_matrix(const Bonds& b, std::span<const Lame> lame,
     mu[k] = sc * lame[k].mu;
   }
   struct Block { double xx = 0, xy = 0, yx = 0, yy = 0; };
-  std::vector<std::vector<std::pair<std::uint32_t, Block>>> rows(n);
+  const int nd = static_cast<int>(2 * n);
+  SparseMatrixD A(nd, nd);
+  // Pass 1: the pattern of row block i is {i} ∪ N(i) ∪ N(N(i)) (alive bonds); count it so
+  // that pass 2 writes the values straight into A's arrays (no intermediate copies: on
+  // this machine first-touch page faults cost more than the arithmetic).
+  std::vector<int> count(n, 0);
+#pragma omp parallel if (n > 20000)
+  {
+    std::vector<std::uint8_t> seen(n, 0);
+    std::vector<std::uint32_t> touched;
+    auto mark = [&](std::uint32_t j) { if (!seen[j]) { seen[j] = 1; touched.push_back(j); } };
+#pragma omp for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      touched.clear();
+      auto visit = [&](std::size_t k) {
+        mark(static_cast<std::uint32_t>(k));
+        if (lam[k] == 0.0 && mu[k] == 0.0) return;
+        for (std::size_t e = b.offset[k]; e < b.offset[k + 1]; ++e)
+          if (b.alive[e]) mark(b.j[e]);
+      };
+      visit(i);
+      for (std::size_t e = b.offset[i]; e < b.offset[i + 1]; ++e)
+        if (b.alive[e]) visit(b.j[e]);
+      count[i] = static_cast<int>(touched.size());
+      for (auto j : touched) seen[j] = 0;
+    }
+  }
+  int* outer = A.outerIndexPtr();
+  outer[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    outer[2 * i + 1] = outer[2 * i] + 2 * count[i];
+    outer[2 * i + 2] = outer[2 * i + 1] + 2 * count[i];
+  }
+  A.resizeNonZeros(outer[nd]);
+  int* inner = A.innerIndexPtr();
+  double* val = A.valuePtr();
+  // Pass 2: values. Column 2i of A (= row 2i by symmetry) holds (2j: xx, 2j+1: xy) of
+  // block (i, j), column 2i+1 holds (yx, yy).
 #pragma omp parallel if (n > 20000)
   {
     std::vector<Block> acc(n);
     std::vector<std::uint8_t> seen(n, 0);
     std::vector<std::uint32_t> touched;
-    auto add = [&](std::uint32_t j, const Vec2& a, const Vec2& c, double f) {
+    auto touch = [&](std::uint32_t j) -> Block& {
       if (!seen[j]) { seen[j] = 1; touched.push_back(j); acc[j] = Block{}; }
-      Block& B = acc[j];
+      return acc[j];
+    };
+    auto add = [&](std::uint32_t j, const Vec2& a, const Vec2& c, double f) {
+      Block& B = touch(j);
       B.xx += f * a.x * c.x; B.xy += f * a.x * c.y; B.yx += f * a.y * c.x; B.yy += f * a.y * c.y;
     };
 #pragma omp for schedule(dynamic, 256)
@@ -53,15 +93,15 @@ SparseMatrixD assemble_spring_matrix(const Bonds& b, std::span<const Lame> lame,
       touched.clear();
       // k = i and k in N(i): coefficient of u_i in k's stencil, then all of k's stencil.
       auto visit_k = [&](std::size_t k, const Vec2& ci, const Vec2& ei) {
-        if (lam[k] != 0.0 || mu[k] != 0.0) {
-          add(static_cast<std::uint32_t>(k), ci, cself[k], lam[k]);
-          add(static_cast<std::uint32_t>(k), ei, eself[k], -mu[k]);
-          for (std::size_t e = b.offset[k]; e < b.offset[k + 1]; ++e) {
-            if (!b.alive[e]) continue;
-            const double c = c0 * b.w[e] / b.r[e];
-            add(b.j[e], ci, c * b.t[e], lam[k]);
-            add(b.j[e], ei, c * perp(b.t[e]), -mu[k]);
-          }
+        touch(static_cast<std::uint32_t>(k));
+        if (lam[k] == 0.0 && mu[k] == 0.0) return;
+        add(static_cast<std::uint32_t>(k), ci, cself[k], lam[k]);
+        add(static_cast<std::uint32_t>(k), ei, eself[k], -mu[k]);
+        for (std::size_t e = b.offset[k]; e < b.offset[k + 1]; ++e) {
+          if (!b.alive[e]) continue;
+          const double c = c0 * b.w[e] / b.r[e];
+          add(b.j[e], ci, c * b.t[e], lam[k]);
+          add(b.j[e], ei, c * perp(b.t[e]), -mu[k]);
         }
       };
       visit_k(i, cself[i], eself[i]);
@@ -74,41 +114,27 @@ SparseMatrixD assemble_spring_matrix(const Bonds& b, std::span<const Lame> lame,
         visit_k(k, -c * b.t[e], -c * perp(b.t[e]));
         // Eq. (14)/(18) springs: −L0 has −k_ij off the diagonal and Σ k_ij on it.
         const double kl = (lame[i].mu + lame[k].mu) * 2.0 * c0 * b.w[e] / (b.r[e] * b.r[e]);
-        if (!seen[k]) { seen[k] = 1; touched.push_back(static_cast<std::uint32_t>(k)); acc[k] = Block{}; }
-        acc[k].xx -= kl;
-        acc[k].yy -= kl;
+        Block& B = touch(static_cast<std::uint32_t>(k));
+        B.xx -= kl;
+        B.yy -= kl;
         diag += kl;
       }
-      if (!seen[i]) { seen[i] = 1; touched.push_back(static_cast<std::uint32_t>(i)); acc[i] = Block{}; }
-      acc[i].xx += diag;
-      acc[i].yy += diag;
+      Block& Bi = touch(static_cast<std::uint32_t>(i));
+      Bi.xx += diag;
+      Bi.yy += diag;
       std::sort(touched.begin(), touched.end());
-      auto& row = rows[i];
-      row.reserve(touched.size());
-      for (auto j : touched) { row.emplace_back(j, acc[j]); seen[j] = 0; }
+      int p0 = outer[2 * i], p1 = outer[2 * i + 1];
+      for (auto j : touched) {
+        const Block& B = acc[j];
+        inner[p0] = static_cast<int>(2 * j); val[p0++] = B.xx;
+        inner[p0] = static_cast<int>(2 * j + 1); val[p0++] = B.xy;
+        inner[p1] = static_cast<int>(2 * j); val[p1++] = B.yx;
+        inner[p1] = static_cast<int>(2 * j + 1); val[p1++] = B.yy;
+        seen[j] = 0;
+      }
     }
   }
-  // Scalar CSR (= CSC by symmetry): row 2i holds (xx, xy) per block, row 2i+1 (yx, yy).
-  std::vector<int> outer(2 * n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    outer[2 * i + 1] = outer[2 * i] + static_cast<int>(2 * rows[i].size());
-    outer[2 * i + 2] = outer[2 * i + 1] + static_cast<int>(2 * rows[i].size());
-  }
-  std::vector<int> inner(static_cast<std::size_t>(outer.back()));
-  std::vector<double> val(inner.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    int p0 = outer[2 * i], p1 = outer[2 * i + 1];
-    for (const auto& [j, B] : rows[i]) {
-      inner[p0] = static_cast<int>(2 * j); val[p0++] = B.xx;
-      inner[p0] = static_cast<int>(2 * j + 1); val[p0++] = B.xy;
-      inner[p1] = static_cast<int>(2 * j); val[p1++] = B.yx;
-      inner[p1] = static_cast<int>(2 * j + 1); val[p1++] = B.yy;
-    }
-  }
-  const int nd = static_cast<int>(2 * n);
-  // Row r of the CSR is column r of the (symmetric) matrix.
-  Eigen::Map<const SparseMatrixD> M(nd, nd, static_cast<int>(inner.size()), outer.data(), inner.data(), val.data());
-  return SparseMatrixD(M);
+  return A;
 }
 
 namespace {
