@@ -78,11 +78,15 @@ Case make_beam(double L, double h, double l0) {
 void run(const char* label, double L, double h, double l0) {
   Case c = make_beam(L, h, l0);
   for (std::size_t q = 0; q < c.edge.size(); ++q) c.model->add_point_force(c.edge[q], c.edge_f[q]);
+  // CPU time of the assembly alone (an extra assembly, for the split of the CPU time).
+  const double ca0 = cpu();
+  { const SparseMatrixD A = assemble_spring_matrix(c.model->bonds(), std::vector<Lame>(c.model->size(), lame_constants(1e7, 0.3, Plane::stress)), {}); (void)A; }
+  const double cpu_assembly = cpu() - ca0;
   const double t0 = now(), c0 = cpu();
   c.model->prepare_static(LinearSolver::cholmod);
-  const double t1 = now();
+  const double t1 = now(), c1 = cpu();
   c.model->solve_static();
-  const double t2 = now();
+  const double t2 = now(), c2 = cpu();
   // A new load: back-substitution only (average of 10).
   const int reps = 10;
   for (int r = 0; r < reps; ++r) {
@@ -90,6 +94,8 @@ void run(const char* label, double L, double h, double l0) {
     c.model->solve_static();
   }
   const double t3 = now(), c3 = cpu();
+  std::printf("  CPU: assembly %.4f s | factorisation %.4f s | solve %.4f s | total %.4f s | back-substitution %.5f s\n",
+              cpu_assembly, (c1 - c0) - cpu_assembly, c2 - c1, c2 - c0, (c3 - c2) / reps);
   const double assembly = c.model->assembly_seconds(), factor = c.model->solver().factor_seconds();
   const double back = (t3 - t2) / reps;
   std::printf("%s: particles %zu, dofs %zu, nnz(A) %lld\n", label, c.model->size(), c.model->solver().free_dofs(),
