@@ -23,6 +23,11 @@ include(cmake/SuiteSparse.cmake)
 # Warnings for our own targets only (third-party headers are SYSTEM includes).
 add_library(mpsfsi_warnings INTERFACE)
 target_compile_options(mpsfsi_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict falsely inside std::string concatenation at -O3
+  # (GCC bug 105329); the warning points into libstdc++, not at our code.
+  target_compile_options(mpsfsi_warnings INTERFACE -Wno-restrict)
+endif()
 if(MPSFSI_SANITIZE)
   target_compile_options(mpsfsi_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(mpsfsi_warnings INTERFACE -fsanitize=address,undefined)
