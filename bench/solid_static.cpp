@@ -94,8 +94,6 @@ void run(const char* label, double L, double h, double l0) {
     c.model->solve_static();
   }
   const double t3 = now(), c3 = cpu();
-  std::printf("  CPU: assembly %.4f s | factorisation %.4f s | solve %.4f s | total %.4f s | back-substitution %.5f s\n",
-              cpu_assembly, (c1 - c0) - cpu_assembly, c2 - c1, c2 - c0, (c3 - c2) / reps);
   const double assembly = c.model->assembly_seconds(), factor = c.model->solver().factor_seconds();
   const double back = (t3 - t2) / reps;
   std::printf("%s: particles %zu, dofs %zu, nnz(A) %lld\n", label, c.model->size(), c.model->solver().free_dofs(),
@@ -104,6 +102,8 @@ void run(const char* label, double L, double h, double l0) {
               assembly, factor, t2 - t1);
   std::printf("  assembly + factorisation + solve = %.4f s\n", (t1 - t0) + (t2 - t1));
   std::printf("  back-substitution (new load) %.5f s = %.3f of the factorisation\n", back, back / factor);
+  std::printf("  CPU: assembly %.4f s | factorisation %.4f s | solve %.4f s | total %.4f s | back-substitution %.5f s\n",
+              cpu_assembly, (c1 - c0) - cpu_assembly, c2 - c1, c2 - c0, (c3 - c2) / reps);
   std::printf("  CPU time of all the above %.4f s (wall %.4f s; the machine is shared)\n", c3 - c0, t3 - t0);
   std::printf("  max RSS so far %.3f GiB\n", max_rss_gib());
 }
