@@ -70,25 +70,23 @@ class CgIcSolver final : public PpeSolver {
   CgIcSolver(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
   std::string name() const override { return "cg_ic"; }
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
-    using ColMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
     PpeSolveInfo info;
     const auto n = static_cast<Eigen::Index>(sys.rows());
     if (n == 0) { info.converged = true; return info; }
     SpMat ar = to_eigen(sys);
-    // Symmetric: the CSR arrays are the CSC arrays of the same matrix.
-    Eigen::Map<const ColMat> a(n, n, ar.nonZeros(), ar.outerIndexPtr(), ar.innerIndexPtr(), ar.valuePtr());
     Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), n);
     Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
-    Eigen::ConjugateGradient<ColMat, Eigen::Lower | Eigen::Upper,
+    // Row-major with both triangles: Eigen runs the CG's matrix-vector
+    // products in parallel (OpenMP); the incomplete Cholesky factor is built
+    // from the lower triangle (serial).
+    Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
                              Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
         cg;
     cg.setTolerance(tol_);
     cg.setMaxIterations(max_it_);
-    cg.compute(a);
+    cg.compute(ar);
     if (cg.info() != Eigen::Success) return info;
     Eigen::VectorXd guess = xv;
-    // solveWithGuess on a row-major product is parallel in Eigen with OpenMP;
-    // the column-major map is used for the preconditioner only.
     xv = cg.solveWithGuess(b, guess);
     info.iterations = static_cast<int>(cg.iterations());
     info.residual = relative_residual(ar, xv, b);

@@ -63,18 +63,13 @@ class HydrostaticCase : public ::testing::Test {
 };
 HydrostaticRun* HydrostaticCase::r_ = nullptr;
 
-TEST_F(HydrostaticCase, WallPressureProfileWithinTwoPercent) {
+// One test for the pressure checks (ctest runs every test in its own process,
+// and each process runs the case once).
+TEST_F(HydrostaticCase, WallPressureWithinTwoPercentAndNoCrossing) {
   EXPECT_GE(r_->result.profile_points, 20);  // the 21 rows of the left wall's inner layer under the surface
   EXPECT_LT(r_->result.profile_rms, 0.02);   // issue 4: RMS over depth within 2% of rho g h
-}
-
-TEST_F(HydrostaticCase, BottomPressureWithinTwoPercent) {
   EXPECT_LT(r_->result.bottom_error, 0.02);  // issue 4: bottom pressure within 2% of rho g h
-}
-
-TEST_F(HydrostaticCase, NoParticleCrossesAWall) { EXPECT_FALSE(r_->crossed); }
-
-TEST_F(HydrostaticCase, ChecksOfTheModulePass) {
+  EXPECT_FALSE(r_->crossed);                 // issue 4: no particle crosses a wall
   for (const auto& c : r_->checks) EXPECT_TRUE(c.pass) << c.name << " measured " << c.measured << ": " << c.note;
 }
 
