@@ -40,7 +40,8 @@ void MpsFluid::accumulate_checks(RunContext& ctx) {
 MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) const {
   HydrostaticResult r;
   const auto& hc = cfg_.hydrostatic;
-  r.profile_rms = r.bottom_error = std::numeric_limits<double>::quiet_NaN();  // fails unless measured
+  // NaN (a failing check) unless measured.
+  r.profile_rms = r.bottom_error = r.bottom_pressure = r.bottom_reference = std::numeric_limits<double>::quiet_NaN();
   if (!hc.enabled || hydro_samples_ == 0) return r;
   const ParticleStore& ps = ctx.particles;
   auto pos = ps.position();
@@ -72,7 +73,6 @@ MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) 
     }
   }
   if (r.profile_points > 0) r.profile_rms = std::sqrt(se2 / r.profile_points) / (rg * (r.surface_y - ymin));
-  if (nb == 0) r.bottom_pressure = r.bottom_reference = std::numeric_limits<double>::quiet_NaN();
   if (nb > 0) {
     r.bottom_pressure = pb / nb;
     r.bottom_reference = rg * (r.surface_y - yb / nb);
