@@ -221,6 +221,26 @@ TEST(ReliabilityCli, UnwritableOutputIsAClearErrorNotACrash) {
   fs::remove_all(dir);
 }
 
+TEST(ReliabilityCli, RestartWithoutCheckpointOrWithOverwriteIsAUsageError) {
+  const fs::path dir = fresh_dir("restart_usage");
+  const fs::path scene = dir / "big.yaml", out = dir / "out";
+  std::ofstream(scene) << kScene;
+  ASSERT_EQ(sh("run " + quote(scene.string()) + " -q --out " + quote(out.string())).rc, 0);
+  Result r = sh("run -q --restart " + quote(out.string()));
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot restart: no usable checkpoint in"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--checkpoint-every"), std::string::npos) << r.output;  // the fix
+  r = sh("run -q --overwrite --restart " + quote(out.string()));
+  EXPECT_EQ(r.rc, 2) << r.output;
+  r = sh("run -q --restart " + quote((dir / "nowhere").string()));
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(r.output.find("is not a run directory"), std::string::npos) << r.output;
+  r = sh("run -q " + quote(scene.string()));  // neither --out nor --restart
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
 // A full disk, simulated with a file-size limit (ulimit -f: 64 blocks of 512 bytes in sh; SIGXFSZ ignored so
 // that write() fails with EFBIG as it fails with ENOSPC on a full disk): the
 // first frame (~2 MB for 10201 particles) cannot be written.
