@@ -67,9 +67,10 @@ case "$mode" in
     export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
     export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
     export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
-    # Default: everything but the long physics validations and the CLI end-to-end
-    # runs of real cases (they run in the normal test mode).
+    # Default: everything but the long physics validations (suites named *Case
+    # and Cases: dam break, hydrostatic, wave tank, the solid cases, the CLI runs
+    # of real cases), which run in the normal test mode.
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 900 \
-      ${ASAN_TESTS:+-R "$ASAN_TESTS"} -E "${ASAN_EXCLUDE:-Cases/|Validation|Regression}"
+      ${ASAN_TESTS:+-R "$ASAN_TESTS"} -E "${ASAN_EXCLUDE:-Case\.|Cases[./]}"
     ;;
 esac
