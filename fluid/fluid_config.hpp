@@ -70,6 +70,11 @@ struct FluidConfig {
   PpeSource source = PpeSource::classic;
   double relaxation = 0.2;    // classic: factor on the source (0.2 as in the public MPS code of Koshizuka's group)
   double mixed_gamma = 0.01;  // mixed: gamma of the number-density term
+  // Artificial compressibility of the PPE (1/Pa): adds rho*compressibility/dt^2 to
+  // -(lap p) of every unknown, as in the public MPS code of Koshizuka's group
+  // (0.45e-9). Keeps the matrix positive definite for clusters that touch no
+  // free surface. 0 = off.
+  double compressibility = 0.45e-9;
   std::string solver = "cg_ic";  // cg_ic | cg_diag | cholmod
   double tolerance = 1e-8;       // relative residual |b - A p| / |b|
   int max_iterations = 2000;

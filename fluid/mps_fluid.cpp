@@ -181,7 +181,8 @@ void MpsFluid::step(RunContext& ctx, double dt) {
       classic_source(nd_field, n0_n_, rho_, dt, cfg_.relaxation, source_);
     else
       mixed_source(nd, role_, pos, ustar_, nd_field, n0_n_, rho_, dt, cfg_.mixed_gamma, source_);
-    assemble_ppe(lap, role_, surface, source_, n0_lap_, lambda_lap_, sys_, unknown_);
+    assemble_ppe(lap, role_, surface, source_, n0_lap_, lambda_lap_, sys_, unknown_,
+                 rho_ * cfg_.compressibility / (dt * dt));
     x_.assign(sys_.rows(), 0.0);
     if (cfg_.warm_start)
       for (std::size_t i = 0; i < n; ++i)

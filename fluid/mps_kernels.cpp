@@ -81,7 +81,7 @@ void mixed_source(const NeighbourList& nd, std::span<const Role> role, std::span
 
 void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
                   std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
-                  std::vector<std::int32_t>& unknown) {
+                  std::vector<std::int32_t>& unknown, double compress) {
   const std::size_t np = lap.particles();
   unknown.assign(np, -1);
   std::int32_t rows = 0;
@@ -124,7 +124,7 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
       }
     }
     sys.column[m] = static_cast<std::int32_t>(r);
-    sys.value[m] = diag;
+    sys.value[m] = diag + scale * compress;
     ++m;
     // Sort the row by column (insertion sort: rows are short, ~45 entries).
     for (std::size_t a = base + 1; a < m; ++a) {

@@ -1,5 +1,7 @@
 #include "fluid/ppe_solver.hpp"
 
+#include "fluid/ic_cg.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -64,11 +66,32 @@ class CgSolver final : public PpeSolver {
   int max_it_;
 };
 
-// Incomplete Cholesky works on column-major storage.
+// CG + IC(0) on the CSR arrays directly (fluid/ic_cg.hpp). The factor is
+// rebuilt every solve: it costs about one CG iteration (measured in
+// bench_fluid_dam_break), less than the iterations a stale factor adds.
 class CgIcSolver final : public PpeSolver {
  public:
   CgIcSolver(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
   std::string name() const override { return "cg_ic"; }
+  PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
+    PpeSolveInfo info;
+    if (sys.rows() == 0) { info.converged = true; return info; }
+    if (!factor_.compute(sys)) return info;  // not SPD even with a shift: not converged
+    return ic0_cg_solve(sys, factor_, x, tol_, max_it_);
+  }
+
+ private:
+  double tol_;
+  int max_it_;
+  Ic0Factor factor_;
+};
+
+// The former cg_ic: Eigen CG + Eigen IncompleteCholesky (serial factor,
+// rebuilt every solve), kept for comparison in bench_fluid_dam_break.
+class CgIcEigenSolver final : public PpeSolver {
+ public:
+  CgIcEigenSolver(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
+  std::string name() const override { return "cg_ic_eigen"; }
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
     PpeSolveInfo info;
     const auto n = static_cast<Eigen::Index>(sys.rows());
@@ -124,7 +147,7 @@ class CholmodSolver final : public PpeSolver {
 
 }  // namespace
 
-std::vector<std::string> ppe_solver_names() { return {"cg_ic", "cg_diag", "cholmod"}; }
+std::vector<std::string> ppe_solver_names() { return {"cg_ic", "cg_diag", "cholmod", "cg_ic_eigen"}; }
 
 std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations) {
   if (name == "cg_ic") return std::make_unique<CgIcSolver>(tolerance, max_iterations);
@@ -132,6 +155,7 @@ std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double toler
     return std::make_unique<CgSolver<Eigen::DiagonalPreconditioner<double>>>("cg_diag", tolerance,
                                                                               max_iterations);
   if (name == "cholmod") return std::make_unique<CholmodSolver>();
+  if (name == "cg_ic_eigen") return std::make_unique<CgIcEigenSolver>(tolerance, max_iterations);
   throw std::invalid_argument("unknown PPE solver '" + name + "'");
 }
 

@@ -86,6 +86,7 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.source = src == "mixed" ? PpeSource::mixed : PpeSource::classic;
   cfg.relaxation = r.get_double("relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
   cfg.mixed_gamma = r.get_double("mixed_gamma", 0.01, Bounds::closed(0.0, 1.0), "1");
+  cfg.compressibility = r.get_double("compressibility", 0.45e-9, Bounds::closed(0.0, 1e-3), "1/Pa");
   cfg.solver = r.get_string("solver", std::string("cg_ic"), ppe_solver_names());
   cfg.tolerance = r.get_double("tolerance", 1e-8, Bounds{0.0, 1.0, true, true}, "1");
   cfg.max_iterations = r.get_int("max_iterations", 2000, 1, 1000000);

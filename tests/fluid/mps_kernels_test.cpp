@@ -147,7 +147,36 @@ TEST_P(PpeManufactured, RecoversTheField) {
   EXPECT_LT(err / ref, 1e-7);
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, PpeManufactured, ::testing::Values("cg_ic", "cg_diag", "cholmod"));
+INSTANTIATE_TEST_SUITE_P(Solvers, PpeManufactured, ::testing::Values("cg_ic", "cg_diag", "cholmod", "cg_ic_eigen"));
+
+TEST(PpeAssembly, CompressibilityAddsToTheDiagonalOnly) {
+  // -<lap p>_i + c p_i = s_i scaled by lambda0 n0/(2d): A_ii grows by
+  // lambda0 n0/(2d) c, off-diagonals and rhs unchanged.
+  const int nx = 10;
+  auto pos = lattice(nx, nx, l0);
+  auto nl = list_for(pos, 3.1 * l0);
+  const auto c = square_lattice_constants(l0, 3.1 * l0);
+  std::vector<Role> role(pos.size(), Role::fluid);
+  std::vector<std::uint8_t> surface(pos.size(), 0);
+  std::fill(surface.end() - nx, surface.end(), std::uint8_t{1});
+  std::vector<double> s(pos.size(), 1000.0);
+  PpeSystem a, b;
+  std::vector<std::int32_t> ua, ub;
+  const double compress = 1000.0 * 0.45e-9 / (1e-3 * 1e-3);  // rho kappa / dt^2, 1/m^2
+  assemble_ppe(nl, role, surface, s, c.n0, c.lambda0, a, ua);
+  assemble_ppe(nl, role, surface, s, c.n0, c.lambda0, b, ub, compress);
+  ASSERT_EQ(a.value.size(), b.value.size());
+  const double shift = c.lambda0 * c.n0 / 4.0 * compress;  // d = 2
+  for (std::size_t r = 0; r < a.rows(); ++r) {
+    EXPECT_EQ(a.rhs[r], b.rhs[r]);
+    for (auto k = a.row_start[r]; k < a.row_start[r + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const bool diag = a.column[kk] == static_cast<std::int32_t>(r);
+      // Same arithmetic plus one addition: rounding of the diagonal only.
+      EXPECT_NEAR(b.value[kk] - a.value[kk], diag ? shift : 0.0, 1e-12 * std::abs(a.value[kk]));
+    }
+  }
+}
 
 TEST(PpeSolver, WarmStartFromTheSolutionNeedsNoIterations) {
   const int nx = 16;

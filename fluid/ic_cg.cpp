@@ -1,0 +1,174 @@
+#include "fluid/ic_cg.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+namespace mpsfsi {
+
+namespace {
+
+double dot_par(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  const auto n = static_cast<std::ptrdiff_t>(a.size());
+#pragma omp parallel for schedule(static) reduction(+ : s)
+  for (std::ptrdiff_t i = 0; i < n; ++i) s += a[static_cast<std::size_t>(i)] * b[static_cast<std::size_t>(i)];
+  return s;
+}
+
+void spmv(const PpeSystem& a, const std::vector<double>& x, std::vector<double>& y) {
+  const auto n = static_cast<std::ptrdiff_t>(a.rows());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double s = 0.0;
+    for (auto k = static_cast<std::size_t>(a.row_start[i]); k < static_cast<std::size_t>(a.row_start[i + 1]); ++k)
+      s += a.value[k] * x[static_cast<std::size_t>(a.column[k])];
+    y[i] = s;
+  }
+}
+
+}  // namespace
+
+bool Ic0Factor::compute(const PpeSystem& a) {
+  for (double s : {0.0, 1e-3, 1e-2, 1e-1, 1.0}) {
+    if (factor(a, s)) {
+      shift_ = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Ic0Factor::factor(const PpeSystem& a, double shift) {
+  const std::size_t n = a.rows();
+  // Pattern: the strictly lower entries of each row (sorted), then the diagonal.
+  start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int64_t c = 0;
+    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+      if (static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)]) < i) ++c;
+    start_[i + 1] = start_[i] + c + 1;
+  }
+  col_.resize(static_cast<std::size_t>(start_[n]));
+  val_.resize(static_cast<std::size_t>(start_[n]));
+  for (std::size_t i = 0; i < n; ++i) {
+    auto m = static_cast<std::size_t>(start_[i]);
+    double diag = 0.0;
+    for (auto k = static_cast<std::size_t>(a.row_start[i]); k < static_cast<std::size_t>(a.row_start[i + 1]); ++k) {
+      const auto j = static_cast<std::size_t>(a.column[k]);
+      if (j < i) {
+        col_[m] = static_cast<std::int32_t>(j);
+        val_[m] = a.value[k];
+        ++m;
+      } else if (j == i) {
+        diag = a.value[k];
+      }
+    }
+    col_[m] = static_cast<std::int32_t>(i);
+    val_[m] = diag * (1.0 + shift);
+  }
+  // Row-wise IC(0): L_ik = (A_ik - sum_{j<k} L_ij L_kj) / L_kk over the common
+  // pattern of rows i and k, L_ii = sqrt(A_ii - sum_k L_ik^2).
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto bi = static_cast<std::size_t>(start_[i]);
+    const auto ei = static_cast<std::size_t>(start_[i + 1]) - 1;  // diagonal slot
+    double d = val_[ei];
+    for (std::size_t p = bi; p < ei; ++p) {
+      const auto k = static_cast<std::size_t>(col_[p]);
+      const auto bk = static_cast<std::size_t>(start_[k]);
+      const auto ek = static_cast<std::size_t>(start_[k + 1]) - 1;
+      double s = val_[p];
+      std::size_t q = bi, r = bk;
+      while (q < p && r < ek) {  // merge of the sorted column lists, columns < k
+        if (col_[q] == col_[r]) { s -= val_[q] * val_[r]; ++q; ++r; }
+        else if (col_[q] < col_[r]) ++q;
+        else ++r;
+      }
+      val_[p] = s / val_[ek];
+      d -= val_[p] * val_[p];
+    }
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    val_[ei] = std::sqrt(d);
+  }
+  return true;
+}
+
+void Ic0Factor::apply(const std::vector<double>& r, std::vector<double>& z) const {
+  const std::size_t n = start_.size() - 1;
+  // Forward: L y = r (y in z).
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto b = static_cast<std::size_t>(start_[i]);
+    const auto e = static_cast<std::size_t>(start_[i + 1]) - 1;
+    double s = r[i];
+    for (std::size_t p = b; p < e; ++p) s -= val_[p] * z[static_cast<std::size_t>(col_[p])];
+    z[i] = s / val_[e];
+  }
+  // Backward: L^T z = y, column-oriented over the rows of L.
+  for (std::size_t ii = n; ii-- > 0;) {
+    const auto b = static_cast<std::size_t>(start_[ii]);
+    const auto e = static_cast<std::size_t>(start_[ii + 1]) - 1;
+    z[ii] /= val_[e];
+    const double zi = z[ii];
+    for (std::size_t p = b; p < e; ++p) z[static_cast<std::size_t>(col_[p])] -= val_[p] * zi;
+  }
+}
+
+PpeSolveInfo ic0_cg_solve(const PpeSystem& a, const Ic0Factor& m, std::vector<double>& x, double tol, int max_it) {
+  PpeSolveInfo info;
+  const std::size_t n = a.rows();
+  if (n == 0) { info.converged = true; return info; }
+  std::vector<double> r(n), z(n), p(n), q(n);
+  const double nb = std::sqrt(dot_par(a.rhs, a.rhs));
+  const double target = tol * (nb > 0.0 ? nb : 1.0);
+  const auto nn = static_cast<std::ptrdiff_t>(n);
+  int it = 0;
+  double true_res = 0.0;
+  // The recursive residual drifts from the true one: CG is restarted from the
+  // current x (at most 4 times) until the true residual meets the tolerance.
+  for (int restart = 0; restart < 5; ++restart) {
+    spmv(a, x, q);
+    for (std::size_t i = 0; i < n; ++i) r[i] = a.rhs[i] - q[i];
+    double nr = std::sqrt(dot_par(r, r));
+    true_res = nr;
+    if (nr <= target || !std::isfinite(nr) || it >= max_it) break;
+    m.apply(r, z);
+    p = z;
+    double rz = dot_par(r, z);
+    while (it < max_it) {
+      spmv(a, p, q);
+      const double pq = dot_par(p, q);
+      if (!(pq > 0.0)) break;  // breakdown (not SPD or exact solution)
+      const double alpha = rz / pq;
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        x[i] += alpha * p[i];
+        r[i] -= alpha * q[i];
+      }
+      ++it;
+      nr = std::sqrt(dot_par(r, r));
+      if (!std::isfinite(nr) || nr <= target) break;
+      m.apply(r, z);
+      const double rz_new = dot_par(r, z);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        p[i] = z[i] + beta * p[i];
+      }
+    }
+    spmv(a, x, q);
+    double s = 0.0;
+    for (std::size_t i = 0; i < n; ++i) s += (a.rhs[i] - q[i]) * (a.rhs[i] - q[i]);
+    true_res = std::sqrt(s);
+    if (true_res <= target || !std::isfinite(true_res)) break;
+  }
+  const double s2 = true_res * true_res;
+  info.iterations = it;
+  info.residual = nb > 0.0 ? std::sqrt(s2) / nb : std::sqrt(s2);
+  info.converged = std::isfinite(info.residual) && info.residual <= tol * 1.0001;
+  return info;
+}
+
+}  // namespace mpsfsi
