@@ -7,11 +7,13 @@ namespace mpsfsi {
 
 namespace {
 
+// Vector operations are serial: one parallel region per CG iteration (the
+// matrix-vector product) keeps the barrier count low, which matters on a
+// shared, oversubscribed machine (measured: 5 regions per iteration made 2
+// threads 10x slower than 1 under a load average of 3 on 2 cores).
 double dot_par(const std::vector<double>& a, const std::vector<double>& b) {
   double s = 0.0;
-  const auto n = static_cast<std::ptrdiff_t>(a.size());
-#pragma omp parallel for schedule(static) reduction(+ : s)
-  for (std::ptrdiff_t i = 0; i < n; ++i) s += a[static_cast<std::size_t>(i)] * b[static_cast<std::size_t>(i)];
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
   return s;
 }
 
@@ -139,7 +141,6 @@ PpeSolveInfo ic0_cg_solve(const PpeSystem& a, const Ic0Factor& m, std::vector<do
       const double pq = dot_par(p, q);
       if (!(pq > 0.0)) break;  // breakdown (not SPD or exact solution)
       const double alpha = rz / pq;
-#pragma omp parallel for schedule(static)
       for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
         x[i] += alpha * p[i];
@@ -152,7 +153,6 @@ PpeSolveInfo ic0_cg_solve(const PpeSystem& a, const Ic0Factor& m, std::vector<do
       const double rz_new = dot_par(r, z);
       const double beta = rz_new / rz;
       rz = rz_new;
-#pragma omp parallel for schedule(static)
       for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
         p[i] = z[i] + beta * p[i];

@@ -3,8 +3,8 @@
 // the PPE: the factor keeps the sparsity of the lower triangle of A and is
 // built row by row in O(nnz * row length) (a few ms at 20 000 rows, where
 // Eigen's IncompleteCholesky took most of the step); the matrix-vector
-// products and vector updates run in parallel (OpenMP), the two triangular
-// solves are serial.
+// product runs in parallel (OpenMP), the triangular solves and vector
+// updates are serial.
 #pragma once
 
 #include <cstdint>
