@@ -67,8 +67,9 @@ class CgSolver final : public PpeSolver {
 };
 
 // CG + IC(0) on the CSR arrays directly (fluid/ic_cg.hpp). The factor is
-// rebuilt every solve: it costs about one CG iteration (measured in
-// bench_fluid_dam_break), less than the iterations a stale factor adds.
+// rebuilt every solve: measured on bench_fluid_dam_break (20 000 rows, 1
+// thread) 9 ms against 62 ms for the 62 CG iterations; the pattern changes
+// every step there (particles move), so a kept factor would not fit.
 class CgIcSolver final : public PpeSolver {
  public:
   CgIcSolver(double tol, int max_it) : tol_(tol), max_it_(max_it) {}

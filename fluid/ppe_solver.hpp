@@ -37,9 +37,11 @@ class PpeSolver {
   virtual PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) = 0;
 };
 
-// Solvers by name: "cg_ic" (Eigen conjugate gradient, incomplete Cholesky
-// preconditioner), "cg_diag" (conjugate gradient, Jacobi preconditioner),
-// "cholmod" (SuiteSparse CHOLMOD supernodal Cholesky; exact to rounding).
+// Solvers by name: "cg_ic" (conjugate gradient with a zero-fill incomplete
+// Cholesky preconditioner on the CSR arrays, fluid/ic_cg.hpp), "cg_diag"
+// (Eigen CG, Jacobi preconditioner), "cholmod" (SuiteSparse CHOLMOD
+// supernodal Cholesky; exact to rounding), "cg_ic_eigen" (Eigen CG + Eigen
+// IncompleteCholesky: the former cg_ic, kept for comparison).
 // tolerance: relative residual; max_iterations for the Krylov ones.
 // Throws std::invalid_argument for an unknown name (the scene reader checks
 // names first; see ppe_solver_names()).

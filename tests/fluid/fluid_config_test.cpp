@@ -44,6 +44,7 @@ TEST(FluidConfig, Defaults) {
   EXPECT_EQ(c.beta, 0.97);
   EXPECT_EQ(c.solver, "cg_ic");
   EXPECT_EQ(c.tolerance, 1e-8);
+  EXPECT_EQ(c.compressibility, 0.45e-9);  // 1/Pa, the public MPS code's value
   EXPECT_TRUE(c.source == PpeSource::classic);
   EXPECT_TRUE(c.dt_mode == DtMode::fixed);
   EXPECT_TRUE(c.moving_walls.empty());
@@ -65,6 +66,7 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
   EXPECT_NE(error_of("{solvr: cg_ic}").find("solvr"), std::string::npos);           // unknown key rejected
   EXPECT_NE(error_of("{solver: amg}").find("physics[0].fluid.solver"), std::string::npos);
   EXPECT_NE(error_of("{beta: 1.5}").find("beta"), std::string::npos);               // out of (0, 1)
+  EXPECT_NE(error_of("{compressibility: -1e-9}").find("compressibility"), std::string::npos);  // < 0
   const std::string e = error_of("{moving_walls: [{region: paddle, amplitude: 0.01, period: 1}]}");
   EXPECT_NE(e.find("paddle"), std::string::npos);
   EXPECT_NE(e.find("tank"), std::string::npos);  // lists the regions that exist
