@@ -115,6 +115,9 @@ IoError::IoError(const fs::path& path, const std::string& action, int err, const
 std::string IoError::fix_for(int err, const fs::path& path) {
   const std::string dir = parent_or_dot(path).string();
   switch (err) {
+    case EFBIG:
+      return "the file exceeds the file-size limit (ulimit -f) of this system; raise it, write fewer "
+             "fields (output.fields) or choose another --out";
     case ENOSPC:
 #ifdef EDQUOT
     case EDQUOT:

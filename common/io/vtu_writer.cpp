@@ -18,9 +18,30 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 #include "common/io/atomic_file.hpp"
+
+namespace {
+
+// True if the file ends with "</VTKFile>" (and optional white space): a VTK
+// XML file is complete only then.
+bool ends_with_closing_tag(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary | std::ios::ate);
+  if (!f) return false;
+  const std::streamoff size = f.tellg();
+  const std::streamoff n = std::min<std::streamoff>(size, 64);
+  std::string tail(static_cast<std::size_t>(n), '\0');
+  f.seekg(size - n);
+  f.read(tail.data(), n);
+  if (!f) return false;
+  const auto end = tail.find_last_not_of(" \t\r\n");
+  const std::string tag = "</VTKFile>";
+  return end != std::string::npos && end + 1 >= tag.size() && tail.compare(end + 1 - tag.size(), tag.size(), tag) == 0;
+}
+
+}  // namespace
 
 namespace mpsfsi {
 
@@ -140,8 +161,13 @@ void write_vtu(const std::filesystem::path& file, const ParticleStore& store,
   write_file_atomic_with(file, [&](const std::filesystem::path& tmp) {
     writer->SetFileName(tmp.c_str());
     errno = 0;
-    if (writer->Write() == 1) return;
+    const int ok = writer->Write();
     const unsigned long code = writer->GetErrorCode();
+    // VTK can report success for a file it could not finish (seen with a
+    // file-size limit, EFBIG): also require no error code and the closing tag.
+    if (ok == 1 && code == vtkErrorCode::NoError && ends_with_closing_tag(tmp)) return;
+    if (ok == 1 && code == vtkErrorCode::NoError)
+      throw IoError(file, "write", errno != 0 ? errno : EIO, "the VTK writer stopped before the end of the file");
     if (code == vtkErrorCode::OutOfDiskSpaceError) throw IoError(file, "write", ENOSPC);
     const char* what = vtkErrorCode::GetStringFromErrorCode(code);
     throw IoError(file, "write", errno != 0 ? errno : EIO,

@@ -250,16 +250,8 @@ TEST(ReliabilityCli, FullDiskIsAClearErrorAndLeavesNoTruncatedFile) {
   std::ofstream(scene) << kScene;
   const Result r = sh("run " + quote(scene.string()) + " -q --out " + quote(out.string()), "trap '' XFSZ; ulimit -f 64;");
   const fs::path frame = out / "vtk" / "big_000000.vtu";
-  if (r.rc == 0 && fs::exists(frame)) {
-    const auto bytes = fs::file_size(frame);
-    fs::remove_all(dir);
-    GTEST_SKIP() << "known gap (common/io/vtu_writer.cpp): vtkXMLUnstructuredGridWriter::Write() returned 1 "
-                    "although the write failed (EFBIG), so the truncated frame was renamed onto its final name; "
-                    "measured: exit 0, '"
-                 << frame.filename().string() << "' left with " << bytes
-                 << " bytes (cut at the ulimit -f size; a complete frame is ~2 MB). Fix: also check writer->GetErrorCode() "
-                    "and the file size after Write().";
-  }
+  // VTK's writer returns 1 for a file it could not finish (EFBIG); the VTU
+  // writer must catch that (closing-tag check) and not rename the frame.
   EXPECT_EQ(r.rc, 1) << r.output;
   EXPECT_NE(r.output.find("mpsfsi: cannot write '" + (out / "vtk" / "big_000000.vtu").string() + "'"),
             std::string::npos)
