@@ -77,6 +77,9 @@ void MpsFluid::setup(RunContext& ctx) {
   h_n_ = ctx.neighbours.add_radius(cfg_.re_n * l0_);
   h_lap_ = ctx.neighbours.add_radius(cfg_.re_lap * l0_);
   ctx.neighbours.rebuild(ps.position());
+  particles_ = ps.size();
+  list_positions_.assign(ps.position().begin(), ps.position().end());
+  rebuild_pending_ = false;
   // Initial number density and surface flags, so that the first frame has them.
   role_.resize(ps.size());
   roles_from_kinds(ps.kind(), role_);
@@ -143,7 +146,19 @@ void MpsFluid::step(RunContext& ctx, double dt) {
     auto t = ctx.timers.scope("explicit");
     // Wall velocities over this step first: they enter the viscous term.
     move_walls(ctx, ctx.time + dt, dt);
-    if (ctx.neighbours.list(h_lap_).particles() != n) ctx.neighbours.rebuild(pos);
+    if (rebuild_pending_) {
+      // Restarted: the lists of the interrupted run were built at these positions.
+      if (list_positions_.size() != n)
+        throw std::runtime_error("fluid: the checkpoint's neighbour positions are for " +
+                                 std::to_string(list_positions_.size()) + " particles, the run has " +
+                                 std::to_string(n));
+      ctx.neighbours.rebuild(list_positions_);
+      rebuild_pending_ = false;
+    }
+    if (ctx.neighbours.list(h_lap_).particles() != n) {
+      ctx.neighbours.rebuild(pos);
+      list_positions_.assign(pos.begin(), pos.end());
+    }
     explicit_velocity(ctx.neighbours.list(h_lap_), role_, u, nu_, g_, n0_lap_, lambda_lap_, dt, ustar_);
     const auto m = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
@@ -155,6 +170,7 @@ void MpsFluid::step(RunContext& ctx, double dt) {
   {
     auto t = ctx.timers.scope("neighbours");
     ctx.neighbours.rebuild(pos);
+    list_positions_.assign(pos.begin(), pos.end());
   }
   const NeighbourList& nd = ctx.neighbours.list(h_n_);
   const NeighbourList& lap = ctx.neighbours.list(h_lap_);

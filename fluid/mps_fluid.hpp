@@ -50,6 +50,18 @@ class MpsFluid final : public Physics {
   std::vector<std::pair<std::string, double>> radii() const override;
   void checks(const RunContext& ctx, std::vector<Check>& out) const override;
   void finish(RunContext& ctx) override;
+  // Checkpoint state (common/checkpoint/state_stream.hpp): everything outside
+  // the particle fields that later steps or outputs depend on, in one order:
+  // the positions the neighbour lists were last built at (step 1 uses those
+  // lists; the driver's setup() rebuilt them at the initial positions, so the
+  // first step after load_state() rebuilds them at the saved ones), the step
+  // records (fluid_ppe.csv, checks), front and gauge histories, the
+  // hydrostatic averaging sums and the dt-limit counters. The PPE warm start
+  // is the particle field "pressure" (saved by the driver); the solver and
+  // the other buffers are rebuilt every step. load_state() throws
+  // CheckpointError (via StateReader::fail) on a stream that does not fit.
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in) override;
 
   const FluidConfig& config() const { return cfg_; }
   const std::vector<FluidStepRecord>& records() const { return records_; }
@@ -96,6 +108,9 @@ class MpsFluid final : public Physics {
   std::size_t dt_violations_ = 0;
   double max_courant_ = 0.0;
   double time_end_ = 0.0;
+  std::size_t particles_ = 0;           // at setup()
+  std::vector<Vec2> list_positions_;    // positions at the last rebuild of ctx.neighbours by this module
+  bool rebuild_pending_ = false;        // after load_state(): rebuild at list_positions_ first
 };
 
 }  // namespace mpsfsi
