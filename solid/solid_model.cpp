@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace mpsfsi {
 
@@ -43,6 +44,7 @@ void SolidModel::assemble() {
     for (std::size_t k = 0; k < size(); ++k) drz[k] = fixed_[2 * k] && fixed_[2 * k + 1];
   }
   A_ = assemble_spring_matrix(bonds_, lame_, drz);
+  assembled_ = true;
   assembly_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -77,7 +79,10 @@ void SolidModel::eigen_load(std::vector<double>& b) const {
 
 void SolidModel::prepare_static(LinearSolver solver) {
   assemble();
+  factor_ = Factor::none;  // stays so if the factorisation throws (a failed solid)
   solver_.factorize(A_, fixed_, {}, solver);
+  factor_ = Factor::static_;
+  factor_solver_ = solver;
 }
 
 void SolidModel::solve_static() {
@@ -143,10 +148,7 @@ void SolidModel::prepare_newmark(double dt, double beta, double gamma, LinearSol
   nm_dt_ = dt;
   nm_beta_ = beta;
   nm_gamma_ = gamma;
-  std::vector<double> shift(2 * size());
-  for (std::size_t d = 0; d < shift.size(); ++d)
-    shift[d] = rho_[d / 2] * (1.0 / (beta * dt * dt) + damping_ * gamma / (beta * dt));
-  solver_.factorize(A_, fixed_, shift, solver);
+  factorize_newmark(solver);
   // Initial acceleration from the equation of motion.
   const std::vector<double> x = flat_u();
   Eigen::Map<const Eigen::VectorXd> xu(x.data(), static_cast<int>(x.size()));
@@ -154,6 +156,17 @@ void SolidModel::prepare_newmark(double dt, double beta, double gamma, LinearSol
   for (std::size_t k = 0; k < size(); ++k)
     a_[k] = Vec2{f_[2 * k] - Au[2 * k], f_[2 * k + 1] - Au[2 * k + 1]} / rho_[k] - damping_ * v_[k];
   apply_prescribed();
+}
+
+void SolidModel::factorize_newmark(LinearSolver solver) {
+  const double dt = nm_dt_, beta = nm_beta_, gamma = nm_gamma_;
+  std::vector<double> shift(2 * size());
+  for (std::size_t d = 0; d < shift.size(); ++d)
+    shift[d] = rho_[d / 2] * (1.0 / (beta * dt * dt) + damping_ * gamma / (beta * dt));
+  factor_ = Factor::none;
+  solver_.factorize(A_, fixed_, shift, solver);
+  factor_ = Factor::newmark;
+  factor_solver_ = solver;
 }
 
 void SolidModel::newmark_step() {
@@ -255,6 +268,98 @@ std::size_t SolidModel::break_bonds(double max_strain) {
   for (auto e : to_break) bonds_.break_bond(e);
   if (!to_break.empty()) bonds_.update_number_density();
   return to_break.size();
+}
+
+namespace {
+
+template <class T>
+void get_same_size(StateReader& r, std::vector<T>& v, const char* what) {
+  const std::size_t n = v.size();
+  r.get_vector(v);
+  if (v.size() != n)
+    r.fail(std::string("solid ") + what + " has " + std::to_string(v.size()) + " entries, the scene " +
+           std::to_string(n));
+}
+
+}  // namespace
+
+void SolidModel::save_state(StateWriter& w) const {
+  w.put<std::uint64_t>(size());
+  w.put<std::uint64_t>(bonds_.bond_count());
+  w.put_vector(bonds_.particle);
+  w.put_vector(bonds_.alive);
+  w.put_vector(bonds_.n);
+  w.put_vector(fixed_);
+  w.put_vector(u_fixed_);
+  w.put_vector(f_);
+  w.put_vector(u_);
+  w.put_vector(v_);
+  w.put_vector(a_);
+  w.put_vector(D_);
+  w.put_vector(R_);
+  w.put_vector(vm_);
+  w.put_vector(stress_);
+  w.put_vector(eig_);
+  w.put_vector(plastic_);
+  w.put(damping_);
+  w.put(nm_dt_);
+  w.put(nm_beta_);
+  w.put(nm_gamma_);
+  w.put<std::uint8_t>(assembled_ ? 1 : 0);
+  w.put(factor_);
+  w.put(factor_solver_);
+  w.put<std::uint8_t>(fvp_valid_ ? 1 : 0);
+  w.put_vector(std::vector<double>(fvp_.data(), fvp_.data() + fvp_.size()));
+}
+
+void SolidModel::load_state(StateReader& r) {
+  const auto n = r.get<std::uint64_t>(), nb = r.get<std::uint64_t>();
+  if (n != size() || nb != bonds_.bond_count())
+    r.fail("the solid has " + std::to_string(n) + " particles and " + std::to_string(nb) +
+           " bonds in the checkpoint, " + std::to_string(size()) + " and " + std::to_string(bonds_.bond_count()) +
+           " in the scene");
+  get_same_size(r, bonds_.particle, "particle map");
+  get_same_size(r, bonds_.alive, "bond flags");
+  get_same_size(r, bonds_.n, "number densities");
+  get_same_size(r, fixed_, "constraints");
+  get_same_size(r, u_fixed_, "prescribed values");
+  get_same_size(r, f_, "forces");
+  get_same_size(r, u_, "displacements");
+  get_same_size(r, v_, "velocities");
+  get_same_size(r, a_, "accelerations");
+  get_same_size(r, D_, "divergences");
+  get_same_size(r, R_, "rotations");
+  get_same_size(r, vm_, "von Mises stresses");
+  get_same_size(r, stress_, "stresses");
+  get_same_size(r, eig_, "visco-plastic strains");
+  get_same_size(r, plastic_, "plastic flags");
+  r.get(damping_);
+  r.get(nm_dt_);
+  r.get(nm_beta_);
+  r.get(nm_gamma_);
+  const bool assembled = r.get<std::uint8_t>() != 0;
+  const auto factor = r.get<Factor>();
+  const auto solver = r.get<LinearSolver>();
+  if (factor != Factor::none && factor != Factor::static_ && factor != Factor::newmark)
+    r.fail("unknown solid factorisation kind");
+  if (solver != LinearSolver::cholmod && solver != LinearSolver::umfpack) r.fail("unknown solid linear solver");
+  fvp_valid_ = r.get<std::uint8_t>() != 0;
+  std::vector<double> fvp;
+  r.get_vector(fvp);
+  if (fvp_valid_ && fvp.size() != 2 * size()) r.fail("the solid visco-plastic load has the wrong size");
+  fvp_ = Eigen::Map<const Eigen::VectorXd>(fvp.data(), static_cast<Eigen::Index>(fvp.size()));
+  // Rebuild the matrix and the factorisation the saved run held, from the restored bonds
+  // (bonds may have broken since setup), without touching the restored u, v, a.
+  assembled_ = false;
+  factor_ = Factor::none;
+  if (assembled || factor != Factor::none) assemble();
+  if (factor == Factor::static_) {
+    solver_.factorize(A_, fixed_, {}, solver);
+    factor_ = Factor::static_;
+    factor_solver_ = solver;
+  } else if (factor == Factor::newmark) {
+    factorize_newmark(solver);
+  }
 }
 
 }  // namespace mpsfsi

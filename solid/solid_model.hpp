@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "common/checkpoint/state_stream.hpp"
 #include "common/vec.hpp"
 #include "solid/bonds.hpp"
 #include "solid/lame.hpp"
@@ -106,12 +107,23 @@ class SolidModel {
   // alive bond above max_strain (fracture criterion); returns how many broke.
   std::size_t break_bonds(double max_strain);
 
+  // Checkpoints: everything a later step or output depends on that the constructor and
+  // the constraints (fix) do not rebuild: bonds alive / n_i / particle map (broken bonds,
+  // permutations), u, v, a, f, D, R, stresses, ε_vp, plastic flags, damping, the Newmark
+  // parameters and which matrix was last assembled / factorised. load_state() expects a
+  // model built from the same scene (same particles and constraints; throws
+  // CheckpointError otherwise) and re-assembles and re-factorises what was prepared, so
+  // that the next step is bitwise the one the saved run would have made.
+  void save_state(StateWriter& w) const;
+  void load_state(StateReader& r);
+
  private:
   void assemble();
   std::vector<double> flat_u() const;
   void set_u(const std::vector<double>& x);
   void eigen_load(std::vector<double>& b) const;  // adds f_vp
   void apply_prescribed();
+  void factorize_newmark(LinearSolver solver);  // (A + ρ(1/(β dt²) + cγ/(β dt)))_ff
 
   Bonds bonds_;
   std::vector<Lame> lame_;
@@ -136,6 +148,11 @@ class SolidModel {
   bool fvp_valid_ = false;
   // Newmark
   double nm_dt_ = 0.0, nm_beta_ = 0.25, nm_gamma_ = 0.5;
+  // What prepare_* last did (for load_state): A assembled, and the factorisation held.
+  enum class Factor : std::uint8_t { none, static_, newmark };
+  bool assembled_ = false;
+  Factor factor_ = Factor::none;
+  LinearSolver factor_solver_ = LinearSolver::cholmod;
 };
 
 }  // namespace mpsfsi

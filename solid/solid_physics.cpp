@@ -344,6 +344,50 @@ void SolidPhysics::permuted(std::span<const std::uint32_t> new_to_old) {
 
 namespace {
 
+void put_series(StateWriter& w, const std::vector<std::pair<double, double>>& s) {
+  std::vector<double> flat;
+  flat.reserve(2 * s.size());
+  for (const auto& [t, v] : s) { flat.push_back(t); flat.push_back(v); }
+  w.put_vector(flat);
+}
+
+void get_series(StateReader& r, std::vector<std::pair<double, double>>& s) {
+  std::vector<double> flat;
+  r.get_vector(flat);
+  if (flat.size() % 2 != 0) r.fail("a solid time series with an odd number of values");
+  s.clear();
+  for (std::size_t k = 0; k < flat.size(); k += 2) s.emplace_back(flat[k], flat[k + 1]);
+}
+
+}  // namespace
+
+void SolidPhysics::save_state(StateWriter& w) const {
+  if (!model_) return;  // not set up: nothing to save
+  w.put<std::uint8_t>(newmark_ready_ ? 1 : 0);
+  w.put(newmark_dt_);
+  w.put(substeps_last_);
+  w.put<std::uint8_t>(fracture_time_ ? 1 : 0);
+  w.put(fracture_time_.value_or(0.0));
+  put_series(w, series_);
+  put_series(w, energy_);
+  model_->save_state(w);
+}
+
+void SolidPhysics::load_state(StateReader& r) {
+  if (!model_) r.fail("the solid module was not set up before its state was loaded");
+  newmark_ready_ = r.get<std::uint8_t>() != 0;
+  r.get(newmark_dt_);
+  r.get(substeps_last_);
+  const bool fractured = r.get<std::uint8_t>() != 0;
+  const double tf = r.get<double>();
+  fracture_time_ = fractured ? std::optional<double>(tf) : std::nullopt;
+  get_series(r, series_);
+  get_series(r, energy_);
+  model_->load_state(r);
+}
+
+namespace {
+
 // Zero crossings (upward) of v(t) − mean, linear interpolation; frequency in Hz.
 double measured_frequency(const std::vector<std::pair<double, double>>& s) {
   if (s.size() < 4) return 0.0;

@@ -25,6 +25,11 @@ class SolidPhysics : public Physics {
   void checks(const RunContext& ctx, std::vector<Check>& out) const override;
   void finish(RunContext& ctx) override;
   void permuted(std::span<const std::uint32_t> new_to_old) override;
+  // Checkpoints: the model's state (SolidModel::save_state), the Newmark factorisation
+  // step, the sub-step count, the fracture time and the recorded probe / energy series
+  // (the checks and solid_probe.csv / solid_creep_crack.csv are computed from them).
+  void save_state(StateWriter& w) const override;
+  void load_state(StateReader& r) override;
 
   const SolidModel& model() const { return *model_; }
   SolidModel& model() { return *model_; }
