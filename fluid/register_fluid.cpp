@@ -47,6 +47,10 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     if (ref.is_relative()) ref = std::filesystem::path(scene.file).parent_path() / ref;
     if (!std::filesystem::exists(ref))
       d.fail("reference", "file '" + ref.string() + "' does not exist; give a CSV 'T,Z' (path relative to the scene)");
+    // scene.used.yaml gets the resolved absolute path, so that a restart from
+    // the output directory (which reads scene.used.yaml) finds the file too.
+    ref = std::filesystem::absolute(ref).lexically_normal();
+    d.node()["reference"] = ref.string();
     dc.reference_file = ref.string();
     dc.column_width = d.get_double("column_width", std::nullopt, Bounds::positive(), "m");
     dc.wall_x = d.get_double("wall_x", 0.0, {}, "m");

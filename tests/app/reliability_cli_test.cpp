@@ -144,6 +144,8 @@ struct Case {
 const Case kCases[] = {
     {"hydrostatic", "cases/hydrostatic/scene.yaml", "--set time.end=0.03 --set output.every=0.005", "0.01"},
     {"viscoplastic_bar", "cases/viscoplastic_bar/scene.yaml", "--set output.every=0.1", "0.5"},
+    // Its scene names a reference file by a relative path: the restart reads it from scene.used.yaml.
+    {"dam_break", "cases/dam_break/scene.yaml", "--set time.end=0.03 --set output.every=0.01", "0.01"},
 };
 
 class RealCase : public ::testing::TestWithParam<Case> {};
@@ -179,11 +181,11 @@ TEST_P(RealCase, RestartFromTheLastCheckpointGivesTheSameBytes) {
   std::size_t n = 0;
   const auto diff = differing(dir / "a", dir / "b", &n);
   EXPECT_GE(n, 3u);
+  // Every module saves what it keeps outside the particle fields
+  // (Physics::save_state), so every result file is byte-identical.
+  EXPECT_TRUE(diff.empty()) << diff.size() << " of " << n << " result files differ after the restart: "
+                            << join(diff);
   fs::remove_all(dir);
-  if (!diff.empty())
-    GTEST_SKIP() << "known gap: the " << c.name << " module keeps state outside the particle fields that it does not "
-                 << "save yet (Physics::save_state/load_state); measured: " << diff.size() << " of " << n
-                 << " result files differ after the restart: " << join(diff);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, RealCase, ::testing::ValuesIn(kCases),
