@@ -1,5 +1,7 @@
 #include "common/operators.hpp"
 
+#include "common/parallel.hpp"
+
 #include <cstddef>
 
 namespace mpsfsi {
@@ -7,14 +9,6 @@ namespace mpsfsi {
 namespace {
 
 constexpr double kD = static_cast<double>(kDim);
-
-// Runs body(i) for every particle, in parallel.
-template <class F>
-inline void for_particles(std::size_t n, F&& body) {
-  const auto m = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < m; ++i) body(static_cast<std::size_t>(i));
-}
 
 }  // namespace
 

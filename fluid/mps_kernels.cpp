@@ -1,5 +1,7 @@
 #include "fluid/mps_kernels.hpp"
 
+#include "common/parallel.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <utility>
@@ -9,13 +11,6 @@ namespace mpsfsi {
 namespace {
 
 constexpr double kD = static_cast<double>(kDim);
-
-template <class F>
-inline void for_particles(std::size_t n, F&& body) {
-  const auto m = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < m; ++i) body(static_cast<std::size_t>(i));
-}
 
 inline bool in_pressure_set(Role r) { return r != Role::dummy; }
 
