@@ -214,20 +214,21 @@ std::size_t weighted_average(const Vec2& x, double radius, std::span<const Vec2>
   double wsum = 0.0, wv[2] = {0.0, 0.0};
   std::size_t count = 0, coincident = 0;
   double cv[2] = {0.0, 0.0};
+  const int nc = std::min(f.components, 2);  // scalar or vec2: at most 2 components
   for (std::uint32_t j : candidates) {
     const double r = norm(pos[j] - x);
     if (r >= radius) continue;
     ++count;
     if (r == 0.0) {  // w = +inf: the limit of the average is the mean at r = 0
       ++coincident;
-      for (int c = 0; c < f.components; ++c) cv[c] += f.get(j, c);
+      for (int c = 0; c < nc; ++c) cv[c] += f.get(j, c);
       continue;
     }
     const double w = weight(r, radius);
     wsum += w;
-    for (int c = 0; c < f.components; ++c) wv[c] += w * f.get(j, c);
+    for (int c = 0; c < nc; ++c) wv[c] += w * f.get(j, c);
   }
-  for (int c = 0; c < f.components; ++c) {
+  for (int c = 0; c < nc; ++c) {
     if (coincident > 0)
       out[c] = cv[c] / static_cast<double>(coincident);
     else

@@ -183,7 +183,7 @@ std::string SceneReader::get_string(const std::string& key, std::optional<std::s
     return *def;
   }
   if (!v.IsScalar()) fail(key, "expected " + expected + ", got " + node_kind(v));
-  const std::string s = v.Scalar();
+  const std::string& s = v.Scalar();  // v outlives s
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end())
     fail(key, "'" + s + "' is not allowed" + did_you_mean(s, allowed) + "; expected " + expected);
   return s;
@@ -271,7 +271,7 @@ std::vector<std::string> SceneReader::get_string_list(const std::string& key,
     const std::string ep = p + "[" + std::to_string(i) + "]";
     const SourceLoc l = loc_of(e, file_, loc(key));
     if (!e.IsScalar()) throw SceneError(l, ep, "expected a name, got " + node_kind(e));
-    const std::string s = e.Scalar();
+    const std::string& s = e.Scalar();  // e outlives s
     if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end())
       throw SceneError(l, ep, "'" + s + "' is not allowed" + did_you_mean(s, allowed) +
                                   "; expected one of: " + join_names(allowed));
