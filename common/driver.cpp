@@ -188,7 +188,25 @@ void validate_output_fields(const SceneSpec& scene, const ParticleStore& s) {
   }
 }
 
+// A module's step that fails with anything but an output error (a solver that
+// broke down, a particle that left the domain, ...) is a blow-up of the run:
+// exit 3 with the last frame and a checkpoint, not an internal error.
+void step_module(Physics& m, RunContext& ctx, double dt) {
+  try {
+    m.step(ctx, dt);
+  } catch (const BlowUp&) {
+    throw;
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    const std::string name(m.name());
+    throw BlowUp(what.rfind(name + ":", 0) == 0 ? what : name + ": " + what);
+  }
+}
+
 }  // namespace
+
 
 SceneReport inspect_scene(const SceneSpec& scene, const PhysicsRegistry& registry) {
   ParticleStore store;
@@ -360,7 +378,7 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
           << dt << " s; likely cause: a non-finite velocity or a stiffness limit (check materials)";
         throw BlowUp(m.str());
       }
-      for (auto& m : modules) m->step(ctx, dt);
+      for (auto& m : modules) step_module(*m, ctx, dt);
       // Compensated sum of the steps; land exactly on the end time.
       const double y = dt - loop.time_carry;
       const double t = ctx.time + y;

@@ -43,10 +43,14 @@ TEST_P(BlowUpTest, StopsWithExitCode3MessageFrameAndCheckpoint) {
   const std::string& m = r.summary.message;
   // A module that throws does so inside step index 7, before the step count
   // advances: the state is that of the start of the step, step 7.
-  const std::int64_t step = mode == "throw" ? 7 : 8;
+  const bool thrown = mode == "throw" || mode == "fail";
+  const std::int64_t step = thrown ? 7 : 8;
   EXPECT_NE(m.find("step " + std::to_string(step)), std::string::npos) << m;
   EXPECT_NE(m.find("likely cause"), std::string::npos) << m;
-  if (mode != "throw") {
+  if (mode == "fail") {
+    EXPECT_EQ(m.rfind("bomb: ", 0), 0u) << m;  // the module that failed is named
+  }
+  if (!thrown) {
     EXPECT_NE(m.find("t = 0.008 s"), std::string::npos) << m;
     EXPECT_NE(m.find("particle id 20 (fluid, region 'blob')"), std::string::npos) << m;
   }
@@ -84,7 +88,7 @@ TEST_P(BlowUpTest, StopsWithExitCode3MessageFrameAndCheckpoint) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, BlowUpTest, ::testing::Values("nan", "leave", "fast", "throw"));
+INSTANTIATE_TEST_SUITE_P(Modes, BlowUpTest, ::testing::Values("nan", "leave", "fast", "throw", "fail"));
 
 // The runaway check can be switched off: the "fast" particle (1e3 m/s, 100
 // spacings per step) then runs on until it leaves the domain.

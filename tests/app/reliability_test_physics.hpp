@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -85,7 +86,8 @@ class Wobble : public Physics {
 // "bomb": at the start of step `at_step` it damages the particle with id
 // `particle`: mode nan (velocity NaN), leave (moved far outside the domain),
 // fast (a speed of 1e3 m/s), throw (throws BlowUp like a solver that does not
-// converge).
+// converge), fail (throws a plain std::runtime_error, as the fluid's solver does
+// when it breaks down: the driver must treat it as a blow-up too).
 class Bomb : public Physics {
  public:
   Bomb(std::int64_t at_step, std::int32_t particle, std::string mode)
@@ -105,6 +107,9 @@ class Bomb : public Physics {
     if (mode_ == "throw")
       throw BlowUp("step " + std::to_string(ctx.step) +
                    ": pressure Poisson equation did not converge (test module); likely cause: test");
+    if (mode_ == "fail")
+      throw std::runtime_error("step " + std::to_string(ctx.step) +
+                               ": the solve broke down (test module); likely cause: test");
   }
 
  private:
