@@ -12,6 +12,7 @@
 #include "common/operators.hpp"
 #include "fluid/fluid_measure.hpp"
 #include "fluid/moving_wall.hpp"
+#include "fluid/wall_crossing.hpp"
 
 namespace mpsfsi {
 
@@ -240,6 +241,7 @@ void MpsFluid::step(RunContext& ctx, double dt) {
       pos[i] += dt * du;
       umax2 = std::max(umax2, norm2(u[i]));
     }
+    check_wall_crossing(ctx, dt);  // BlowUp for a fluid particle that passed through a wall
     const Vec2 lo = ctx.scene.domain_min, hi = ctx.scene.domain_max;
     const bool check_domain = hi.x > lo.x && hi.y > lo.y;
     for (std::size_t i = 0; i < n; ++i)
