@@ -1,54 +1,29 @@
 // End-to-end tests of the mpsfsi binary: a small scene of particles at rest is
 // run, its .vtu read back with VTK's reader, and bad input is refused.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "app/progress.hpp"
+#include "tests/app/run_binary.hpp"
 
-#ifndef MPSFSI_BINARY
-#error "the mpsfsi binary is needed for these tests"
-#endif
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int rc = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result sh(const std::string& args) {
-  const std::string cmd = std::string(MPSFSI_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using mpsfsi::test::quote;
+using mpsfsi::test::run_binary;
+using mpsfsi::test::slurp;
+using Result = mpsfsi::test::RunResult;
 
 class Cli : public ::testing::Test {
  protected:
@@ -87,7 +62,7 @@ probes:
 TEST_F(Cli, RunsASceneAtRestAndWritesReadableVtu) {
   const auto scene = write("rest.yaml", kScene);
   const auto out = dir_ / "out";
-  const Result r = sh("run " + scene.string() + " --out " + out.string() + " --threads 2");
+  const Result r = run_binary("run " + scene.string() + " --out " + out.string() + " --threads 2");
   ASSERT_EQ(r.rc, 0) << r.output;
   // Frames at t = 0, 0.005, 0.01: three .vtu files and a .pvd that lists them.
   ASSERT_TRUE(fs::exists(out / "rest.pvd"));
@@ -123,10 +98,10 @@ TEST_F(Cli, RunsASceneAtRestAndWritesReadableVtu) {
   EXPECT_TRUE(fs::exists(out / "probes" / "corner.csv"));
 
   // A second run into the same directory is refused without --overwrite.
-  const Result again = sh("run " + scene.string() + " --out " + out.string());
+  const Result again = run_binary("run " + scene.string() + " --out " + out.string());
   EXPECT_EQ(again.rc, 2) << again.output;
   EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
-  const Result over = sh("run " + scene.string() + " --out " + out.string() + " --overwrite -q");
+  const Result over = run_binary("run " + scene.string() + " --out " + out.string() + " --overwrite -q");
   EXPECT_EQ(over.rc, 0) << over.output;
 }
 
@@ -134,11 +109,11 @@ TEST_F(Cli, SetOverridesAnyKey) {
   const auto scene = write("rest.yaml", kScene);
   // spacing 0.005: the rectangle [0,0.1] x [0,0.05] has 21 x 11 = 231 points,
   // the block [0.3,0.33]^2 has 7 x 7 = 49.
-  const Result r = sh("check " + scene.string() + " --set spacing=0.005");
+  const Result r = run_binary("check " + scene.string() + " --set spacing=0.005");
   ASSERT_EQ(r.rc, 0) << r.output;
   EXPECT_NE(r.output.find("fluid 231"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("solid 49"), std::string::npos) << r.output;
-  const Result m = sh("check " + scene.string() + " --set materials.rubber.poisson=0.5");
+  const Result m = run_binary("check " + scene.string() + " --set materials.rubber.poisson=0.5");
   EXPECT_EQ(m.rc, 2) << m.output;
   EXPECT_NE(m.output.find("poisson"), std::string::npos) << m.output;
 }
@@ -148,7 +123,7 @@ TEST_F(Cli, BadSceneIsRefusedWithFileLineAndNothingWritten) {
   text.replace(text.find("spacing: 0.01"), 13, "spacing: -0.01");
   const auto scene = write("bad.yaml", text);
   const auto out = dir_ / "out";
-  const Result r = sh("run " + scene.string() + " --out " + out.string());
+  const Result r = run_binary("run " + scene.string() + " --out " + out.string());
   EXPECT_EQ(r.rc, 2) << r.output;
   EXPECT_NE(r.output.find("bad.yaml:2:"), std::string::npos) << r.output;  // spacing is on line 2
   EXPECT_NE(r.output.find("spacing"), std::string::npos) << r.output;
@@ -159,25 +134,25 @@ TEST_F(Cli, UnknownPhysicsAndMissingFile) {
   std::string text = kScene;
   text += "physics:\n  - plasma: {}\n";
   const auto scene = write("plasma.yaml", text);
-  const Result r = sh("check " + scene.string());
+  const Result r = run_binary("check " + scene.string());
   EXPECT_EQ(r.rc, 2) << r.output;
   EXPECT_NE(r.output.find("plasma"), std::string::npos) << r.output;
-  const Result m = sh("check " + (dir_ / "nope.yaml").string());
+  const Result m = run_binary("check " + (dir_ / "nope.yaml").string());
   EXPECT_EQ(m.rc, 2) << m.output;
   EXPECT_NE(m.output.find("nope.yaml"), std::string::npos) << m.output;
 }
 
 TEST_F(Cli, VersionHelpAndUsageErrors) {
-  const Result v = sh("--version");
+  const Result v = run_binary("--version");
   EXPECT_EQ(v.rc, 0);
   EXPECT_NE(v.output.find(MPSFSI_VERSION), std::string::npos) << v.output;
-  const Result h = sh("--help");
+  const Result h = run_binary("--help");
   EXPECT_EQ(h.rc, 0);
   EXPECT_NE(h.output.find("run"), std::string::npos);
   EXPECT_NE(h.output.find("Exit codes"), std::string::npos);
-  const Result u = sh("run");  // no scene, no --out
+  const Result u = run_binary("run");  // no scene, no --out
   EXPECT_EQ(u.rc, 2) << u.output;
-  const Result t = sh("run x.yaml --out y --threads 0");
+  const Result t = run_binary("run x.yaml --out y --threads 0");
   EXPECT_EQ(t.rc, 2) << t.output;
 }
 

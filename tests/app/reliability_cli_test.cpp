@@ -3,60 +3,31 @@
 // and thread-count determinism of the real fluid and solid cases; unwritable
 // and full outputs end in a clear error and no truncated file.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <unistd.h>
+
 #include <algorithm>
-#include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#ifndef MPSFSI_BINARY
-#error "the mpsfsi binary is needed for these tests"
-#endif
+#include "tests/app/run_binary.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int rc = -1;
-  std::string output;  // stdout and stderr
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// Runs `prefix mpsfsi args` in sh; OMP_WAIT_POLICY=passive keeps idle OpenMP
-// threads from spinning on the 2 shared cores.
-Result sh(const std::string& args, const std::string& prefix = "") {
-  const std::string cmd = prefix + " OMP_WAIT_POLICY=passive " + quote(MPSFSI_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using mpsfsi::test::quote;
+using mpsfsi::test::run_binary;
+using mpsfsi::test::slurp;
+using Result = mpsfsi::test::RunResult;
 
 fs::path fresh_dir(const std::string& name) {
   std::error_code ec;
@@ -120,7 +91,7 @@ TEST(ReliabilityCli, EveryBadSceneExits2WithOneMessageAndWritesNothing) {
     const fs::path out = dir / f.stem();
     std::string args = "run " + quote(f.string()) + " --out " + quote(out.string()) + " -q";
     for (const auto& s : h.sets) args += " --set " + quote(s);
-    const Result r = sh(args);
+    const Result r = run_binary(args);
     EXPECT_EQ(r.rc, 2) << f << ":\n" << r.output;
     // One message: one line, "mpsfsi: FILE:LINE: ..." (or "FILE: --set ..." for a bad --set).
     const auto lines = std::count(r.output.begin(), r.output.end(), '\n');
@@ -155,7 +126,7 @@ TEST_P(RealCase, OneAndTwoThreadsGiveTheSameBytes) {
   const fs::path dir = fresh_dir(std::string("threads_") + c.name);
   const std::string scene = quote(std::string(MPSFSI_SOURCE_DIR) + "/" + c.scene);
   for (int t : {1, 2}) {
-    const Result r = sh("run " + scene + " " + c.sets + " -q --threads " + std::to_string(t) + " --out " +
+    const Result r = run_binary("run " + scene + " " + c.sets + " -q --threads " + std::to_string(t) + " --out " +
                         quote((dir / std::to_string(t)).string()));
     ASSERT_TRUE(r.rc == 0 || r.rc == 3) << r.output;  // a failing physics check is not this test's concern
   }
@@ -170,13 +141,13 @@ TEST_P(RealCase, RestartFromTheLastCheckpointGivesTheSameBytes) {
   const Case c = GetParam();
   const fs::path dir = fresh_dir(std::string("restart_") + c.name);
   const std::string scene = quote(std::string(MPSFSI_SOURCE_DIR) + "/" + c.scene);
-  const Result r = sh("run " + scene + " " + c.sets + " -q --checkpoint-every " + c.checkpoint + " --out " +
+  const Result r = run_binary("run " + scene + " " + c.sets + " -q --checkpoint-every " + c.checkpoint + " --out " +
                       quote((dir / "a").string()));
   ASSERT_TRUE(r.rc == 0) << r.output;
   ASSERT_TRUE(fs::exists(dir / "a" / "checkpoint" / "state.ckpt"));
   fs::copy(dir / "a", dir / "b", fs::copy_options::recursive);
   // Continue the copy from its latest checkpoint, with the run's own scene.used.yaml.
-  const Result again = sh("run -q --restart " + quote((dir / "b").string()));
+  const Result again = run_binary("run -q --restart " + quote((dir / "b").string()));
   ASSERT_EQ(again.rc, 0) << again.output;
   std::size_t n = 0;
   const auto diff = differing(dir / "a", dir / "b", &n);
@@ -208,16 +179,16 @@ TEST(ReliabilityCli, UnwritableOutputIsAClearErrorNotACrash) {
   const fs::path scene = dir / "big.yaml";
   std::ofstream(scene) << kScene;
   // /proc refuses new directories even for root (chmod would not stop root).
-  Result r = sh("run " + quote(scene.string()) + " -q --out /proc/mpsfsi_out");
+  Result r = run_binary("run " + quote(scene.string()) + " -q --out /proc/mpsfsi_out");
   EXPECT_EQ(r.rc, 1) << r.output;
   EXPECT_NE(r.output.find("mpsfsi: cannot create directory '/proc/mpsfsi_out'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;  // the fix names the option
   // A file where a directory is expected.
   std::ofstream(dir / "file") << "x";
-  r = sh("run " + quote(scene.string()) + " -q --out " + quote((dir / "file" / "out").string()));
+  r = run_binary("run " + quote(scene.string()) + " -q --out " + quote((dir / "file" / "out").string()));
   EXPECT_EQ(r.rc, 1) << r.output;
   EXPECT_NE(r.output.find("Not a directory"), std::string::npos) << r.output;
-  r = sh("run " + quote(scene.string()) + " -q --out " + quote((dir / "file").string()));
+  r = run_binary("run " + quote(scene.string()) + " -q --out " + quote((dir / "file").string()));
   EXPECT_EQ(r.rc, 2) << r.output;  // a usage error: --out names a file
   EXPECT_NE(r.output.find("is not a directory"), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -227,17 +198,17 @@ TEST(ReliabilityCli, RestartWithoutCheckpointOrWithOverwriteIsAUsageError) {
   const fs::path dir = fresh_dir("restart_usage");
   const fs::path scene = dir / "big.yaml", out = dir / "out";
   std::ofstream(scene) << kScene;
-  ASSERT_EQ(sh("run " + quote(scene.string()) + " -q --out " + quote(out.string())).rc, 0);
-  Result r = sh("run -q --restart " + quote(out.string()));
+  ASSERT_EQ(run_binary("run " + quote(scene.string()) + " -q --out " + quote(out.string())).rc, 0);
+  Result r = run_binary("run -q --restart " + quote(out.string()));
   EXPECT_EQ(r.rc, 2) << r.output;
   EXPECT_NE(r.output.find("cannot restart: no usable checkpoint in"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--checkpoint-every"), std::string::npos) << r.output;  // the fix
-  r = sh("run -q --overwrite --restart " + quote(out.string()));
+  r = run_binary("run -q --overwrite --restart " + quote(out.string()));
   EXPECT_EQ(r.rc, 2) << r.output;
-  r = sh("run -q --restart " + quote((dir / "nowhere").string()));
+  r = run_binary("run -q --restart " + quote((dir / "nowhere").string()));
   EXPECT_EQ(r.rc, 2) << r.output;
   EXPECT_NE(r.output.find("is not a run directory"), std::string::npos) << r.output;
-  r = sh("run -q " + quote(scene.string()));  // neither --out nor --restart
+  r = run_binary("run -q " + quote(scene.string()));  // neither --out nor --restart
   EXPECT_EQ(r.rc, 2) << r.output;
   EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -250,7 +221,7 @@ TEST(ReliabilityCli, FullDiskIsAClearErrorAndLeavesNoTruncatedFile) {
   const fs::path dir = fresh_dir("full");
   const fs::path scene = dir / "big.yaml", out = dir / "out";
   std::ofstream(scene) << kScene;
-  const Result r = sh("run " + quote(scene.string()) + " -q --out " + quote(out.string()), "trap '' XFSZ; ulimit -f 64;");
+  const Result r = run_binary("run " + quote(scene.string()) + " -q --out " + quote(out.string()), "trap '' XFSZ; ulimit -f 64;");
   const fs::path frame = out / "vtk" / "big_000000.vtu";
   // VTK's writer returns 1 for a file it could not finish (EFBIG); the VTU
   // writer must catch that (closing-tag check) and not rename the frame.
@@ -267,12 +238,114 @@ TEST(ReliabilityCli, FullDiskIsAClearErrorAndLeavesNoTruncatedFile) {
     temps += e.path().filename().string().find(".tmp-") != std::string::npos ? 1 : 0;
   EXPECT_EQ(temps, 0u);
   // Without the limit the same run writes a complete, readable frame.
-  const Result ok = sh("run " + quote(scene.string()) + " -q --overwrite --out " + quote(out.string()));
+  const Result ok = run_binary("run " + quote(scene.string()) + " -q --overwrite --out " + quote(out.string()));
   ASSERT_EQ(ok.rc, 0) << ok.output;
   auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
   reader->SetFileName((out / "vtk" / "big_000000.vtu").c_str());
   reader->Update();
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 101 * 101);  // 0..0.5 at 0.005 m, ends included
+  fs::remove_all(dir);
+}
+
+// A real full disk (ENOSPC): a 64 KiB tmpfs mounted for the test (needs root
+// and a kernel that lets us mount; otherwise skipped with the reason). The
+// first frame (~2 MB) cannot fit.
+struct TmpfsMount {
+  fs::path dir;
+  bool mounted = false;
+  std::string why;  // why it could not be mounted
+  explicit TmpfsMount(const fs::path& d) : dir(d) {
+    if (geteuid() != 0) {
+      why = "not running as root";
+      return;
+    }
+    fs::create_directories(dir);
+    const std::string cmd = "mount -t tmpfs -o size=64k mpsfsi_test_tmpfs " + quote(dir.string()) + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    mounted = rc == 0;
+    if (!mounted) why = "'mount -t tmpfs' failed (exit status " + std::to_string(rc) + ")";
+  }
+  ~TmpfsMount() {  // also when an assertion failed
+    if (mounted) {
+      const std::string cmd = "umount " + quote(dir.string());
+      if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "warning: could not unmount %s\n", dir.c_str());
+    }
+  }
+  TmpfsMount(const TmpfsMount&) = delete;
+  TmpfsMount& operator=(const TmpfsMount&) = delete;
+};
+
+TEST(ReliabilityCli, NoSpaceLeftOnDeviceIsAClearErrorAndLeavesNoTruncatedFile) {
+  const fs::path dir = fresh_dir("enospc");
+  const fs::path scene = dir / "big.yaml";
+  std::ofstream(scene) << kScene;
+  {
+    TmpfsMount mnt(dir / "mnt");
+    if (!mnt.mounted) GTEST_SKIP() << "cannot simulate a full disk: " << mnt.why;
+    const fs::path out = mnt.dir / "out";
+    const Result r = run_binary("run " + quote(scene.string()) + " -q --out " + quote(out.string()));
+    EXPECT_EQ(r.rc, 1) << r.output;  // an output error, not a crash (-1) or a blow-up (3)
+    // One message naming the file that did not fit, the system's reason and the fix.
+    EXPECT_NE(r.output.find("mpsfsi: cannot write '" + out.string() + "/"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;  // the fix names the option
+    // No truncated file under a final name: the frame (~2 MB) does not exist,
+    // no temporary is left, and every file that does exist is complete.
+    EXPECT_FALSE(fs::exists(out / "vtk" / "big_000000.vtu"));
+    std::size_t temps = 0;
+    for (const auto& e : fs::recursive_directory_iterator(out)) {
+      if (!e.is_regular_file()) continue;
+      const std::string name = e.path().filename().string();
+      temps += name.find(".tmp-") != std::string::npos ? 1 : 0;
+      if (name == "scene.used.yaml") {  // complete YAML: ends in a newline and holds the last key
+        const std::string t = slurp(e.path());
+        EXPECT_TRUE(!t.empty() && t.back() == '\n') << e.path();
+        EXPECT_NE(t.find("physics"), std::string::npos) << e.path() << ":\n" << t;
+      }
+      if (e.path().extension() == ".json" || e.path().extension() == ".pvd") {
+        const std::string t = slurp(e.path());
+        const auto last = t.find_last_not_of(" \n");
+        ASSERT_NE(last, std::string::npos) << e.path() << " is empty";
+        EXPECT_EQ(t[last], e.path().extension() == ".json" ? '}' : '>') << e.path() << ":\n" << t;
+      }
+    }
+    EXPECT_EQ(temps, 0u);
+  }
+  fs::remove_all(dir);
+}
+
+// Wall crossing (issue 5, item 2): a block falling through a one-row floor at
+// 10 spacings per step stops the run with exit 3, naming the wall, after the
+// last frame and the failed state are written. The driver's runaway check (at
+// most 1 spacing per step, --max-courant) would stop this scene one step before
+// the crossing: it is disabled here to see the crossing itself.
+TEST(ReliabilityCli, FluidThroughAThinWallStopsWithExit3NamingTheWall) {
+  const fs::path dir = fresh_dir("wall");
+  const std::string scene =
+      quote((fs::path(MPSFSI_TEST_DATA_DIR) / "scenes" / "wall_crossing_thin_floor.yaml").string());
+  const std::vector<std::string> expected = {
+      "mpsfsi: run stopped: fluid: step ", "particle id ",
+      "crossed the bottom wall of region 'floor' (regions[1], 1 wall + 1 dummy layers)", "time step too large",
+      "add layers: regions[1].layers"};
+  const Result r = run_binary("run " + scene + " -q --max-courant 0 --out " + quote(dir.string() + "/out"));
+  EXPECT_EQ(r.rc, 3) << r.output;
+  for (const auto& part : expected)
+    EXPECT_NE(r.output.find(part), std::string::npos) << "'" << part << "' missing in:\n" << r.output;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("crossed the bottom wall of region 'floor'"), std::string::npos) << summary;
+  EXPECT_TRUE(fs::exists(dir / "out" / "checkpoint" / "blowup.ckpt"));
+  // Frames at t = 0 and at the failure (the state after the step that crossed).
+  EXPECT_TRUE(fs::exists(dir / "out" / "vtk" / "thin_floor_000001.vtu"));
+  // With the runaway check on, a block that reaches the floor in its first step
+  // (bottom row at y = 0.05) is still reported as a wall crossing: the fluid
+  // step checks before the driver does.
+  const Result d = run_binary("run " + scene +
+                              " -q --set regions.drop.min=[0.05,0.05] --set regions.drop.max=[0.09,0.09] --out " +
+                              quote(dir.string() + "/first"));
+  EXPECT_EQ(d.rc, 3) << d.output;
+  for (const auto& part : expected)
+    EXPECT_NE(d.output.find(part), std::string::npos) << "'" << part << "' missing in:\n" << d.output;
   fs::remove_all(dir);
 }
 
