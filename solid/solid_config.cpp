@@ -75,6 +75,7 @@ void read_boundary(SceneReader& r, const SceneSpec& scene, SolidConfig& cfg) {
     b.value = r.get_vec2("value", std::nullopt, {}, "stress");
     b.parabolic = r.get_string("profile", std::string("uniform"), {"uniform", "parabolic"}) == "parabolic";
     if (r.has("resultant")) b.resultant = r.get_vec2("resultant", std::nullopt, {}, "force");
+    b.consistent = r.get_string("distribution", std::string("edge"), {"edge", "consistent"}) == "consistent";
   } else if (type == "point_load") {
     b.type = BoundaryType::point_load;
     b.value = r.get_vec2("force", std::nullopt, {}, "force per unit thickness");
@@ -176,6 +177,7 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
     n.finish();
   }
   cfg.zero_dr_at_fixed = r.get_bool("zero_dr_at_fixed", false);
+  cfg.trapezoid_surface = r.get_string("surface", std::string("literal"), {"literal", "trapezoid"}) == "trapezoid";
   cfg.move_particles = r.get_bool("move_particles", false);
   cfg.initial_static = r.get_string("initial", std::string("rest"), {"rest", "static"}) == "static";
   for (std::size_t k = 0, n = r.sequence_size("boundaries"); k < n; ++k) {

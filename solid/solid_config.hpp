@@ -40,6 +40,7 @@ struct BoundarySpec {
   Vec2 origin{};                    // prescribed: support point (x = 0, y = 0 of the beam)
   bool parabolic = false;           // traction profile 1 − ((s − s_mid)/half)²
   std::optional<Vec2> resultant;    // traction: scale to this total force
+  bool consistent = false;          // traction: distribution consistent (solid/consistent_traction.hpp)
   double until = -1.0;              // loads: removed after this time (s); < 0 = always
 };
 
@@ -89,6 +90,7 @@ struct SolidConfig {
   double cfl = 0.9;
   double beta = 0.25, gamma = 0.5;
   bool zero_dr_at_fixed = false;
+  bool trapezoid_surface = false;  // surface: trapezoid (solid/surface_correction.hpp)
   bool move_particles = false;
   bool initial_static = false;   // dynamic: start from the static solution under the loads
   std::vector<BoundarySpec> boundaries;

@@ -46,6 +46,7 @@ class SolidModel {
 
   std::size_t size() const { return bonds_.size(); }
   const Bonds& bonds() const { return bonds_; }
+  std::span<const Lame> lame() const { return lame_; }
   Bonds& bonds() { return bonds_; }
   double volume() const { return bonds_.l0 * bonds_.l0; }  // per particle, unit thickness
 

@@ -1,5 +1,7 @@
 #include "solid/solid_physics.hpp"
 
+#include "solid/surface_correction.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -90,6 +92,9 @@ void SolidPhysics::setup(RunContext& ctx) {
     vp.push_back(v);
   }
   Bonds bonds = build_bonds(p.position(), members, cfg_.re_spacings * l0_, l0_, cfg_.cracks);
+  phi_.assign(bonds.size(), 1.0);
+  if (cfg_.trapezoid_surface) phi_ = apply_trapezoid_surface(bonds);
+  for (std::size_t k = 0; k < rho.size(); ++k) rho[k] *= phi_[k];  // mass of the particle's cell share
   for (std::size_t k = 0; k < bonds.size(); ++k)
     if (!(bonds.n[k] > 0.0))
       fail("solid particle " + std::to_string(bonds.particle[k]) + " at (" + std::to_string(bonds.x0[k].x) + ", " +
@@ -182,7 +187,7 @@ void SolidPhysics::apply_loads(double t) {
   // Body force of the scene (e.g. gravity) on every solid particle: f = ρ g.
   if (body_force_.x != 0.0 || body_force_.y != 0.0)
     for (std::size_t k = 0; k < model_->size(); ++k)
-      model_->add_point_force(k, body_force_ * (mat_[k]->density * model_->volume()));
+      model_->add_point_force(k, body_force_ * (mat_[k]->density * phi_[k] * model_->volume()));
   if (store_ && store_->has_field("external_force")) {
     const auto ext = store_->field<Vec2>("external_force");
     const auto& part = model_->bonds().particle;
@@ -196,7 +201,7 @@ void SolidPhysics::apply_loads(double t) {
     if (b.type == BoundaryType::point_load) {
       for (auto k : s) model_->add_point_force(k, b.value / static_cast<double>(s.size()));
     } else if (b.type == BoundaryType::body_force) {
-      for (auto k : s) model_->add_point_force(k, b.value * (mat_[k]->density * model_->volume()));
+      for (auto k : s) model_->add_point_force(k, b.value * (mat_[k]->density * phi_[k] * model_->volume()));
     } else if (b.type == BoundaryType::traction) {
       std::vector<Vec2> xs;
       for (auto k : s) xs.push_back(x0[k]);
@@ -211,15 +216,35 @@ void SolidPhysics::apply_loads(double t) {
       const double half = std::max(1e-300, 0.5 * (along_y ? hi.y - lo.y : hi.x - lo.x));
       const Vec2 val = b.value;
       const bool par = b.parabolic;
-      const auto F = edge_forces(
-          xs,
-          [&](const Vec2& x) {
-            if (!par) return val;
-            const double s_ = ((along_y ? x.y : x.x) - mid) / half;
-            return val * (1.0 - s_ * s_);
-          },
-          l0_, b.resultant);
-      for (std::size_t m = 0; m < s.size(); ++m) model_->add_point_force(s[m], F[m]);
+      const auto traction = [&](const Vec2& x) {
+        if (!par) return val;
+        const double s_ = ((along_y ? x.y : x.x) - mid) / half;
+        return val * (1.0 - s_ * s_);
+      };
+      if (b.consistent) {
+        if (spread_.size() != cfg_.boundaries.size()) spread_.resize(cfg_.boundaries.size());
+        if (!spread_[q]) spread_[q] = consistent_traction_shares(model_->bonds(), model_->lame(), s);
+      }
+      if (!b.consistent || !spread_[q]->straight) {
+        const auto F = edge_forces(xs, traction, l0_, b.resultant);
+        for (std::size_t m = 0; m < s.size(); ++m) model_->add_point_force(s[m], F[m]);
+        continue;
+      }
+      const TractionSpread& sp = *spread_[q];
+      std::vector<std::pair<std::size_t, Vec2>> F;
+      Vec2 sum{};
+      for (const auto& sh : sp.shares) {
+        const Vec2 t_k = traction(xs[sh.edge]);
+        F.emplace_back(sh.j, sh.wn * dot(t_k, sp.n) + sh.ws * dot(t_k, sp.s));
+        sum += F.back().second;
+      }
+      if (b.resultant) {  // as edge_forces: scale to the resultant's larger component
+        const bool use_x = std::abs(b.resultant->x) >= std::abs(b.resultant->y);
+        const double have = use_x ? sum.x : sum.y, want = use_x ? b.resultant->x : b.resultant->y;
+        if (have != 0.0)
+          for (auto& f : F) f.second *= want / have;
+      }
+      for (const auto& [j, f] : F) model_->add_point_force(j, f);
     }
   }
 }
@@ -414,7 +439,8 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
     const std::size_t tip = nearest(c.origin + Vec2{c.L, 0.0});
     const MaterialSpec& ms = *mat_[tip];
     const TimoshenkoBeam beam{c.P, c.L, c.h, ms.young, ms.poisson, cfg_.plane};
-    out.push_back(Check::make("solid.cantilever_tip_deflection", u[tip].y, beam.tip_deflection(), c.tolerance, true,
+    const Vec2 xt = b.x0[tip] - c.origin;
+    out.push_back(Check::make("solid.cantilever_tip_deflection", u[tip].y, beam.displacement(xt.x, xt.y).y, c.tolerance, true,
                               "v(L, 0) against Timoshenko PL^3/(3EI) + (1+nu)PLh^2/(4EI) (refdata README); "
                               "issue 3 asks <= 1% from about 200 particles"));
     double es = 0.0, et = 0.0, smax = 0.0, tmax = 0.0;

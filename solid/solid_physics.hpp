@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/physics.hpp"
+#include "solid/consistent_traction.hpp"
 #include "solid/solid_config.hpp"
 #include "solid/solid_model.hpp"
 
@@ -52,7 +53,9 @@ class SolidPhysics : public Physics {
   PhysicsSection section_;
   std::unique_ptr<SolidModel> model_;
   std::vector<const MaterialSpec*> mat_;       // per local particle
+  std::vector<double> phi_;                    // volume fraction per local particle (surface: trapezoid)
   std::vector<std::vector<std::size_t>> sel_;  // per boundary: local indices
+  std::vector<std::optional<TractionSpread>> spread_;        // per boundary: consistent traction shares (if asked)
   double l0_ = 0.0;
   ParticleStore* store_ = nullptr;  // the run's store (external_force), set at setup
   Vec2 body_force_{};
