@@ -19,6 +19,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
 include(cmake/SuiteSparse.cmake)
+include(cmake/Hypre.cmake)  # optional: PPE solver amg_hypre
 
 # Warnings for our own targets only (third-party headers are SYSTEM includes).
 add_library(mpsfsi_warnings INTERFACE)
@@ -38,6 +39,7 @@ endif()
 include(cmake/Module.cmake)
 add_subdirectory(common)
 mpsfsi_optional_module(fluid mpsfsi_common)
+mpsfsi_link_hypre(mpsfsi_fluid)
 mpsfsi_optional_module(solid mpsfsi_common)
 set(_coupling_deps mpsfsi_common)
 foreach(_m fluid solid)

@@ -1,10 +1,13 @@
 // Benchmark of the MPS fluid step on a dam break (issue 4, "Speed").
-//   bench_fluid_dam_break [particles_per_L=100] [steps=20] [solver=cg_ic]
+//   bench_fluid_dam_break [particles_per_L=100] [steps=20] [solver=cg_ic] [tolerance=1e-8] [starts=warm,cold]
 // Builds the Koshizuka & Oka column (L x 2L, L = 0.1 m, l0 = L/particles_per_L)
 // in a tank 5L wide, runs a few warm-up steps, then `steps` timed steps with
 // warm start and the same number without, and prints particle-steps per second,
-// time per phase and PPE iterations per step. Threads: OMP_NUM_THREADS.
+// time per phase, PPE iterations per step, and the process's maximum resident
+// set size per particle (starts=warm skips the cold runs, for large N).
+// Threads: OMP_NUM_THREADS.
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -69,16 +72,21 @@ int main(int argc, char** argv) {
   const int per_l = argc > 1 ? std::atoi(argv[1]) : 100;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
   const std::string solver = argc > 3 ? argv[3] : "cg_ic";
+  const double tolerance = argc > 4 ? std::atof(argv[4]) : 1e-8;
+  const std::string starts = argc > 5 ? argv[5] : "warm,cold";
   const SceneSpec scene = parse_scene(scene_text(per_l), "bench_fluid_dam_break");
   ParticleStore probe;
   build_particles(scene, probe);
   const double n = static_cast<double>(probe.size());
   FluidConfig cfg;
   cfg.solver = solver;
+  cfg.tolerance = tolerance;
+  cfg.max_iterations = 100000;
   std::printf("dam break: %zu particles (%zu fluid), l0 = %.4g m, dt = %.3g s, %d threads, solver %s, tol %.0e\n",
               probe.size(), probe.count(Kind::fluid), scene.spacing, scene.time.dt, omp_get_max_threads(),
               solver.c_str(), cfg.tolerance);
   for (bool warm : {true, false}) {
+    if (starts.find(warm ? "warm" : "cold") == std::string::npos) continue;
     cfg.warm_start = warm;
     const Result r = run(scene, cfg, 5, steps);
     std::printf("%s start: %.3e particle-steps/s, %.2f ms/step, %.1f PPE iterations/step\n", warm ? "warm" : "cold",
@@ -86,5 +94,9 @@ int main(int argc, char** argv) {
     for (const auto& [name, s] : r.timers.entries())
       std::printf("    %-13s %8.2f ms/step  %5.1f%%\n", name.c_str(), 1e3 * s / steps, 100.0 * s / r.seconds);
   }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  std::printf("max RSS %.1f MiB = %.0f bytes/particle\n", static_cast<double>(ru.ru_maxrss) / 1024.0,
+              static_cast<double>(ru.ru_maxrss) * 1024.0 / n);
   return 0;
 }

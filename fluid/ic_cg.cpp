@@ -92,27 +92,59 @@ bool Ic0Factor::factor(const PpeSystem& a, double shift) {
     if (!(d > 0.0) || !std::isfinite(d)) return false;
     val_[ei] = std::sqrt(d);
   }
+  // The copy the solves use: single precision, diagonal slot holding 1/L_ii.
+  // A preconditioner only has to be SPD and close to A^-1; float halves the
+  // bytes per entry of the two triangular sweeps, which are memory bound
+  // (measured in docs/fluid.md, "Speed"). Rounding L to float keeps L L^T SPD.
+  if (single_) {
+    fval_.resize(val_.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto b = static_cast<std::size_t>(start_[i]);
+      const auto e = static_cast<std::size_t>(start_[i + 1]) - 1;
+      for (std::size_t p = b; p < e; ++p) fval_[p] = static_cast<float>(val_[p]);
+      fval_[e] = static_cast<float>(1.0 / val_[e]);
+    }
+  } else {
+    dval_ = val_;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto e = static_cast<std::size_t>(start_[i + 1]) - 1;
+      dval_[e] = 1.0 / val_[e];
+    }
+  }
   return true;
 }
 
-void Ic0Factor::apply(const std::vector<double>& r, std::vector<double>& z) const {
-  const std::size_t n = start_.size() - 1;
+namespace {
+
+// z = (L L^T)^{-1} r with L's entries in v (T = float or double) and 1/L_ii in
+// each row's last slot.
+template <class T>
+void ic_sweeps(const std::vector<std::int64_t>& start, const std::int32_t* c, const T* v,
+               const std::vector<double>& r, std::vector<double>& z) {
+  const std::size_t n = start.size() - 1;
   // Forward: L y = r (y in z).
   for (std::size_t i = 0; i < n; ++i) {
-    const auto b = static_cast<std::size_t>(start_[i]);
-    const auto e = static_cast<std::size_t>(start_[i + 1]) - 1;
+    const auto b = static_cast<std::size_t>(start[i]);
+    const auto e = static_cast<std::size_t>(start[i + 1]) - 1;
     double s = r[i];
-    for (std::size_t p = b; p < e; ++p) s -= val_[p] * z[static_cast<std::size_t>(col_[p])];
-    z[i] = s / val_[e];
+    for (std::size_t p = b; p < e; ++p) s -= static_cast<double>(v[p]) * z[static_cast<std::size_t>(c[p])];
+    z[i] = s * static_cast<double>(v[e]);
   }
   // Backward: L^T z = y, column-oriented over the rows of L.
   for (std::size_t ii = n; ii-- > 0;) {
-    const auto b = static_cast<std::size_t>(start_[ii]);
-    const auto e = static_cast<std::size_t>(start_[ii + 1]) - 1;
-    z[ii] /= val_[e];
+    const auto b = static_cast<std::size_t>(start[ii]);
+    const auto e = static_cast<std::size_t>(start[ii + 1]) - 1;
+    z[ii] *= static_cast<double>(v[e]);
     const double zi = z[ii];
-    for (std::size_t p = b; p < e; ++p) z[static_cast<std::size_t>(col_[p])] -= val_[p] * zi;
+    for (std::size_t p = b; p < e; ++p) z[static_cast<std::size_t>(c[p])] -= static_cast<double>(v[p]) * zi;
   }
+}
+
+}  // namespace
+
+void Ic0Factor::apply(const std::vector<double>& r, std::vector<double>& z) const {
+  if (single_) ic_sweeps(start_, col_.data(), fval_.data(), r, z);
+  else ic_sweeps(start_, col_.data(), dval_.data(), r, z);
 }
 
 PpeSolveInfo ic0_cg_solve(const PpeSystem& a, const Ic0Factor& m, std::vector<double>& x, double tol, int max_it) {

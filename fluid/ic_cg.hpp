@@ -25,13 +25,19 @@ class Ic0Factor {
   // z = (L L^T)^{-1} r.
   void apply(const std::vector<double>& r, std::vector<double>& z) const;
   double shift() const { return shift_; }
+  // The triangular sweeps of apply() read L in single precision (default; see
+  // ic_cg.cpp) or in double (kept to measure the difference, bench_fluid_ppe).
+  void set_single_precision(bool on) { single_ = on; }
 
  private:
   bool factor(const PpeSystem& a, double shift);
   std::vector<std::int64_t> start_;  // row starts of L (strictly lower part + diagonal last)
   std::vector<std::int32_t> col_;
-  std::vector<double> val_;
+  std::vector<double> val_;   // the factor as computed (double)
+  std::vector<float> fval_;   // what apply() uses: L in float, 1/L_ii in the diagonal slot
+  std::vector<double> dval_;  // the same in double (set_single_precision(false))
   double shift_ = 0.0;
+  bool single_ = true;
 };
 
 // Preconditioned CG on A x = b (x: initial guess in, solution out), stopping

@@ -1,9 +1,11 @@
 #include "fluid/ppe_solver.hpp"
 
 #include "fluid/ic_cg.hpp"
+#include "fluid/ppe_hypre.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <Eigen/CholmodSupport>
@@ -35,6 +37,25 @@ double relative_residual(const SpMat& a, const Eigen::VectorXd& x, const Eigen::
   return nb > 0.0 ? nr / nb : nr;
 }
 
+
+// Eigen's CG stops on its recursive residual, which drifts from the true one:
+// restarted from the current x (at most 4 times, within max_it in all) until
+// the true relative residual meets tol, as ic0_cg_solve does.
+template <class Cg>
+void solve_with_restarts(Cg& cg, const SpMat& a, const Eigen::Map<const Eigen::VectorXd>& b,
+                         Eigen::Map<Eigen::VectorXd>& xv, double tol, int max_it, PpeSolveInfo& info) {
+  info.iterations = 0;
+  for (int restart = 0; restart < 5; ++restart) {
+    cg.setMaxIterations(std::max(1, max_it - info.iterations));
+    Eigen::VectorXd guess = xv;
+    xv = cg.solveWithGuess(b, guess);
+    info.iterations += static_cast<int>(cg.iterations());
+    info.residual = relative_residual(a, xv, b);
+    info.converged = std::isfinite(info.residual) && info.residual <= tol * 1.0001;
+    if (info.converged || !std::isfinite(info.residual) || info.iterations >= max_it || cg.iterations() == 0) break;
+  }
+}
+
 template <class Precond>
 class CgSolver final : public PpeSolver {
  public:
@@ -52,11 +73,7 @@ class CgSolver final : public PpeSolver {
     cg.setMaxIterations(max_it_);
     cg.compute(a);
     if (cg.info() != Eigen::Success) return info;  // preconditioner failed: not converged
-    Eigen::VectorXd guess = xv;
-    xv = cg.solveWithGuess(b, guess);
-    info.iterations = static_cast<int>(cg.iterations());
-    info.residual = relative_residual(a, xv, b);
-    info.converged = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
+    solve_with_restarts(cg, a, b, xv, tol_, max_it_, info);
     return info;
   }
 
@@ -110,11 +127,7 @@ class CgIcEigenSolver final : public PpeSolver {
     cg.setMaxIterations(max_it_);
     cg.compute(ar);
     if (cg.info() != Eigen::Success) return info;
-    Eigen::VectorXd guess = xv;
-    xv = cg.solveWithGuess(b, guess);
-    info.iterations = static_cast<int>(cg.iterations());
-    info.residual = relative_residual(ar, xv, b);
-    info.converged = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
+    solve_with_restarts(cg, ar, b, xv, tol_, max_it_, info);
     return info;
   }
 
@@ -146,18 +159,61 @@ class CholmodSolver final : public PpeSolver {
   }
 };
 
-}  // namespace
+// Issue 5: a solve that ends above its tolerance stops the run. The message
+// names what the user can change (scene keys of physics.fluid).
+class ThrowOnFailure final : public PpeSolver {
+ public:
+  ThrowOnFailure(std::unique_ptr<PpeSolver> inner, double tol, int max_it)
+      : inner_(std::move(inner)), tol_(tol), max_it_(max_it) {}
+  std::string name() const override { return inner_->name(); }
+  PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
+    const PpeSolveInfo info = inner_->solve(sys, x);
+    if (info.converged) return info;
+    char res[64], tol[32];
+    std::snprintf(res, sizeof res, "%.3e", info.residual);
+    std::snprintf(tol, sizeof tol, "%.3e", tol_);
+    const std::string what =
+        !std::isfinite(info.residual)
+            ? "the residual is not finite (the solve broke down); reduce time.dt or check for particles "
+              "that overlap"
+            : std::string("relative residual ") + res + " after " + std::to_string(info.iterations) +
+                  " iterations (max_iterations " + std::to_string(max_it_) + ") is above the tolerance " + tol +
+                  "; raise physics.fluid.max_iterations, loosen physics.fluid.tolerance or use a smaller "
+                  "time.dt";
+    throw std::runtime_error("fluid: the pressure Poisson solve (solver '" + inner_->name() + "', " +
+                             std::to_string(sys.rows()) + " unknowns) did not converge: " + what);
+  }
 
-std::vector<std::string> ppe_solver_names() { return {"cg_ic", "cg_diag", "cholmod", "cg_ic_eigen"}; }
+ private:
+  std::unique_ptr<PpeSolver> inner_;
+  double tol_;
+  int max_it_;
+};
 
-std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations) {
+std::unique_ptr<PpeSolver> make_plain_solver(const std::string& name, double tolerance, int max_iterations) {
   if (name == "cg_ic") return std::make_unique<CgIcSolver>(tolerance, max_iterations);
   if (name == "cg_diag")
     return std::make_unique<CgSolver<Eigen::DiagonalPreconditioner<double>>>("cg_diag", tolerance,
                                                                               max_iterations);
   if (name == "cholmod") return std::make_unique<CholmodSolver>();
   if (name == "cg_ic_eigen") return std::make_unique<CgIcEigenSolver>(tolerance, max_iterations);
+  if (name == "amg_hypre" && hypre_ppe_available()) return make_hypre_ppe_solver(tolerance, max_iterations);
   throw std::invalid_argument("unknown PPE solver '" + name + "'");
+}
+
+}  // namespace
+
+std::vector<std::string> ppe_solver_names() {
+  std::vector<std::string> names{"cg_ic", "cg_diag", "cholmod", "cg_ic_eigen"};
+  if (hypre_ppe_available()) names.emplace_back("amg_hypre");
+  return names;
+}
+
+std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations,
+                                           PpeFailure on_failure) {
+  auto s = make_plain_solver(name, tolerance, max_iterations);
+  if (on_failure == PpeFailure::report) return s;
+  return std::make_unique<ThrowOnFailure>(std::move(s), tolerance, max_iterations);
 }
 
 }  // namespace mpsfsi

@@ -37,16 +37,26 @@ class PpeSolver {
   virtual PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) = 0;
 };
 
+// What a solver does when a solve ends above its tolerance (after
+// max_iterations, or on a breakdown).
+enum class PpeFailure {
+  throw_error,  // throw std::runtime_error naming the solver, the iterations, the
+                // residual reached against the tolerance and the fix (issue 5: the
+                // driver turns it into a blow-up, exit 3)
+  report,       // return the PpeSolveInfo with converged = false
+};
+
 // Solvers by name: "cg_ic" (conjugate gradient with a zero-fill incomplete
 // Cholesky preconditioner on the CSR arrays, fluid/ic_cg.hpp), "cg_diag"
 // (Eigen CG, Jacobi preconditioner), "cholmod" (SuiteSparse CHOLMOD
 // supernodal Cholesky; exact to rounding), "cg_ic_eigen" (Eigen CG + Eigen
-// IncompleteCholesky: the former cg_ic, kept for comparison).
-// tolerance: relative residual; max_iterations for the Krylov ones.
-// Throws std::invalid_argument for an unknown name (the scene reader checks
-// names first; see ppe_solver_names()).
-std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance,
-                                           int max_iterations);
+// IncompleteCholesky: the former cg_ic, kept for comparison), "amg_hypre"
+// (hypre PCG + BoomerAMG, fluid/ppe_hypre.hpp; only when built with hypre).
+// tolerance: relative residual |b - A x| / |b|; max_iterations for the
+// iterative ones. Throws std::invalid_argument for an unknown name (the scene
+// reader checks names first; see ppe_solver_names()).
+std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations,
+                                           PpeFailure on_failure = PpeFailure::throw_error);
 std::vector<std::string> ppe_solver_names();
 
 }  // namespace mpsfsi

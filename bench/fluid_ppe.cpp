@@ -1,0 +1,155 @@
+// Benchmark of the PPE solvers alone on one dam-break pressure system
+// (issue 4, "Speed"; docs/fluid.md).
+//   bench_fluid_ppe [particles_per_L=100] [tolerance=1e-8] [repeats=3] [warmup_steps=5] [solvers=all]
+// Runs the dam break of bench_fluid_dam_break for warmup_steps (with the
+// first solver of the list), assembles the PPE of the state reached (as MpsFluid::step does:
+// number density, free surface, classic source, Laplacian matrix), then
+// solves it with each solver `repeats` times from zero (cold) and from the
+// last pressure field (warm), and prints ms per solve, iterations and the
+// residual. "cg_ic_double" is cg_ic with the factor applied in double.
+// solvers: comma-separated names. Threads: OMP_NUM_THREADS.
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/kernel.hpp"
+#include "common/neighbour_search.hpp"
+#include "common/operators.hpp"
+#include "common/particle_store.hpp"
+#include "common/phase_timer.hpp"
+#include "common/physics.hpp"
+#include "common/scene/scene_spec.hpp"
+#include "fluid/ic_cg.hpp"
+#include "fluid/mps_fluid.hpp"
+#include "fluid/mps_kernels.hpp"
+#include "fluid/ppe_solver.hpp"
+
+using namespace mpsfsi;
+
+namespace {
+
+std::string scene_text(int per_l) {
+  const double L = 0.1, l0 = L / per_l;
+  char buf[2048];
+  std::snprintf(buf, sizeof buf,
+                "name: bench\nspacing: %.10g\ndomain: {min: [-0.05, -0.05], max: [0.55, 0.35]}\n"
+                "body_force: [0, -9.81]\ntime: {end: 1, dt: %.10g}\n"
+                "materials: {water: {type: fluid, density: 1000, viscosity: 1.0e-6}}\n"
+                "regions:\n"
+                "  - {name: water, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [%.10g, %.10g]}\n"
+                "  - {name: tank, kind: wall, shape: wall, min: [0, 0], max: [0.5, 0.3], sides: [left, right, bottom],"
+                " layers: 2, dummy_layers: 2}\n",
+                l0, 0.1 * l0 / 1.0, L - l0, 2 * L - l0);
+  return buf;
+}
+
+// cg_ic with the factor in double (Ic0Factor::set_single_precision(false)).
+class CgIcDouble final : public PpeSolver {
+ public:
+  CgIcDouble(double tol, int max_it) : tol_(tol), max_it_(max_it) { f_.set_single_precision(false); }
+  std::string name() const override { return "cg_ic_double"; }
+  PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
+    if (!f_.compute(sys)) return {};
+    return ic0_cg_solve(sys, f_, x, tol_, max_it_);
+  }
+
+ private:
+  double tol_;
+  int max_it_;
+  Ic0Factor f_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int per_l = argc > 1 ? std::atoi(argv[1]) : 100;
+  const double tol = argc > 2 ? std::atof(argv[2]) : 1e-8;
+  const int repeats = argc > 3 ? std::atoi(argv[3]) : 3;
+  const int warmup = argc > 4 ? std::atoi(argv[4]) : 5;
+  std::vector<std::string> solvers;
+  if (argc > 5) {
+    std::stringstream ss(argv[5]);
+    for (std::string s; std::getline(ss, s, ',');) solvers.push_back(s);
+  } else {
+    solvers = ppe_solver_names();
+    solvers.emplace_back("cg_ic_double");
+  }
+  const SceneSpec scene = parse_scene(scene_text(per_l), "bench_fluid_ppe");
+  ParticleStore ps;
+  build_particles(scene, ps);
+  FluidConfig cfg;
+  cfg.solver = solvers.front() == "cg_ic_double" ? "cg_ic" : solvers.front();
+  MpsFluid fluid(cfg, scene);
+  NeighbourSearch ns;
+  PhaseTimers timers;
+  RunContext ctx{scene, ps, ns, timers, {}, 0.0, 0};
+  fluid.setup(ctx);
+  const double dt = scene.time.dt;
+  for (int k = 0; k < warmup; ++k) { fluid.step(ctx, dt); ctx.time += dt; ++ctx.step; }
+  // The PPE of the state reached, assembled as MpsFluid::step does.
+  const std::size_t n = ps.size();
+  std::vector<Role> role(n);
+  roles_from_kinds(ps.kind(), role);
+  const int h_n = ns.add_radius(cfg.re_n * scene.spacing), h_lap = ns.add_radius(cfg.re_lap * scene.spacing);
+  ns.rebuild(ps.position());
+  const NeighbourList& nd = ns.list(h_n);
+  const NeighbourList& lap = ns.list(h_lap);
+  std::vector<double> number(n), source(n);
+  std::vector<std::uint8_t> surface(n);
+  number_density(nd, number);
+  detect_free_surface(nd, role, number, cfg.beta, fluid.n0_density(),
+                      cfg.surface_count_ratio * square_lattice_constants(scene.spacing, cfg.re_n * scene.spacing).neighbours,
+                      surface);
+  classic_source(number, fluid.n0_density(), fluid.density(), dt, cfg.relaxation, source);
+  PpeSystem sys;
+  std::vector<std::int32_t> unknown;
+  assemble_ppe(lap, role, surface, source, fluid.n0_laplacian(), fluid.lambda0(), sys, unknown,
+               fluid.density() * cfg.compressibility / (dt * dt));
+  std::vector<double> warm(sys.rows(), 0.0);
+  auto p = ps.field<double>("pressure");
+  for (std::size_t i = 0; i < n; ++i)
+    if (unknown[i] >= 0) warm[static_cast<std::size_t>(unknown[i])] = p[i];
+  double rr = 0.0, bb = 0.0;  // relative residual of the warm guess (cold: 1)
+  for (std::size_t i = 0; i < sys.rows(); ++i) {
+    double r = sys.rhs[i];
+    for (auto k = sys.row_start[i]; k < sys.row_start[i + 1]; ++k)
+      r -= sys.value[static_cast<std::size_t>(k)] * warm[static_cast<std::size_t>(sys.column[static_cast<std::size_t>(k)])];
+    rr += r * r;
+    bb += sys.rhs[i] * sys.rhs[i];
+  }
+  std::printf("dam break PPE after %d steps: %zu particles, %zu unknowns, %zu nonzeros (%.1f per row), %d threads, "
+              "tol %.0e\n",
+              warmup, n, sys.rows(), sys.value.size(),
+              static_cast<double>(sys.value.size()) / static_cast<double>(sys.rows()), omp_get_max_threads(), tol);
+  std::printf("warm guess (last step's pressure): relative residual %.3e\n", std::sqrt(rr / bb));
+  for (const auto& name : solvers) {
+    std::unique_ptr<PpeSolver> s;
+    if (name == "cg_ic_double") s = std::make_unique<CgIcDouble>(tol, 100000);
+    else s = make_ppe_solver(name, tol, 100000, PpeFailure::report);
+    for (bool is_warm : {false, true}) {
+      double best = 1e300;
+      PpeSolveInfo info;
+      for (int r = 0; r < repeats; ++r) {
+        std::vector<double> x = is_warm ? warm : std::vector<double>(sys.rows(), 0.0);
+        const auto t0 = std::chrono::steady_clock::now();
+        info = s->solve(sys, x);
+        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+      std::printf("  %-13s %s: %9.2f ms (best of %d), %5d iterations, residual %.2e%s\n", name.c_str(),
+                  is_warm ? "warm" : "cold", 1e3 * best, repeats, info.iterations, info.residual,
+                  info.converged ? "" : "  NOT CONVERGED");
+    }
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  std::printf("max RSS %.1f MiB = %.0f bytes/particle\n", static_cast<double>(ru.ru_maxrss) / 1024.0,
+              static_cast<double>(ru.ru_maxrss) * 1024.0 / static_cast<double>(n));
+  return 0;
+}

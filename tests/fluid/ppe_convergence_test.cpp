@@ -1,0 +1,91 @@
+// Issue 5: a PPE solve that ends above its tolerance stops the run (exit 3,
+// through the driver's blow-up path) with a message that names the solver,
+// the iterations, the residual reached against the tolerance and the fix.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "common/driver.hpp"
+#include "common/scene/scene_spec.hpp"
+#include "fluid/ppe_solver.hpp"
+#include "fluid/register_fluid.hpp"
+
+namespace mpsfsi {
+namespace {
+
+namespace fs = std::filesystem;
+
+class PpeNonConvergence : public ::testing::TestWithParam<const char*> {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mpsfsi_ppe_nonconv_" + std::string(GetParam()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_P(PpeNonConvergence, MaxIterationsOneStopsTheRunWithExit3) {
+  const std::string solver = GetParam();
+  // The hydrostatic case for two steps: one Krylov iteration cannot reach a
+  // relative residual of 1e-8 on its ~500 unknowns.
+  const SceneSpec scene = load_scene(std::string(MPSFSI_SOURCE_DIR) + "/cases/hydrostatic/scene.yaml",
+                                     {"physics.fluid.max_iterations=1", "physics.fluid.solver=" + solver,
+                                      "time.end=0.004", "output.every=0.004"});
+  PhysicsRegistry reg;
+  register_fluid(reg);
+  RunOptions o;
+  o.out_dir = dir_;
+  const RunOutcome r = run_scene(scene, reg, o);
+  EXPECT_EQ(r.exit_code, kExitBlowUp);
+  EXPECT_EQ(r.summary.status, "failed");
+  const std::string& m = r.summary.message;
+  std::printf("message: %s\n", m.c_str());
+  EXPECT_EQ(m.rfind("fluid: ", 0), 0u) << m;  // the module is named
+  EXPECT_NE(m.find("solver '" + solver + "'"), std::string::npos) << m;
+  EXPECT_NE(m.find("did not converge"), std::string::npos) << m;
+  EXPECT_NE(m.find("after 1 iterations (max_iterations 1)"), std::string::npos) << m;
+  EXPECT_NE(m.find("above the tolerance 1.000e-08"), std::string::npos) << m;
+  EXPECT_NE(m.find("raise physics.fluid.max_iterations"), std::string::npos) << m;
+}
+
+std::vector<const char*> iterative_solvers() {
+  std::vector<const char*> v{"cg_ic", "cg_diag", "cg_ic_eigen"};
+  for (const auto& n : ppe_solver_names())
+    if (n == "amg_hypre") v.push_back("amg_hypre");
+  return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, PpeNonConvergence, ::testing::ValuesIn(iterative_solvers()));
+
+TEST(PpeNonConvergenceReport, ReportModeReturnsTheResidualInsteadOfThrowing) {
+  // A 1-D Dirichlet Laplacian of 50 unknowns (tridiagonal 2, -1), b = 1: one
+  // Jacobi-preconditioned CG iteration from zero (a steepest-descent step)
+  // leaves a relative residual of order 1 (the solution is a parabola, the
+  // first iterate a constant).
+  PpeSystem sys;
+  const int n = 50;
+  sys.row_start = {0};
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) { sys.column.push_back(i - 1); sys.value.push_back(-1.0); }
+    sys.column.push_back(i);
+    sys.value.push_back(2.0);
+    if (i < n - 1) { sys.column.push_back(i + 1); sys.value.push_back(-1.0); }
+    sys.row_start.push_back(static_cast<std::int64_t>(sys.column.size()));
+    sys.rhs.push_back(1.0);
+  }
+  auto jacobi = make_ppe_solver("cg_diag", 1e-8, 1, PpeFailure::report);
+  std::vector<double> y(n, 0.0);
+  const PpeSolveInfo ji = jacobi->solve(sys, y);
+  EXPECT_FALSE(ji.converged);
+  EXPECT_EQ(ji.iterations, 1);
+  EXPECT_GT(ji.residual, 1e-3);  // O(0.1-1) expected; 1e-3 is far below and still far above 1e-8
+  auto throwing = make_ppe_solver("cg_diag", 1e-8, 1);
+  std::vector<double> z(n, 0.0);
+  EXPECT_THROW(throwing->solve(sys, z), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace mpsfsi
