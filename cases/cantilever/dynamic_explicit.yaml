@@ -4,9 +4,12 @@
 # f = 1.8751^2/(2 pi) sqrt(EI/(rho A L^4)) = 7.98 Hz, within 3 %; total energy (kinetic +
 # elastic) does not grow over 20 periods (2.5 s). Explicit velocity Verlet, sub-cycled
 # inside dt = T/100 at 0.9 of its Gershgorin stability limit.
+# Spacing 1/8 (65 x 9 = 585 particles) with surface: trapezoid (docs/solid.md): the edge
+# rows get half a cell of mass and stiffness; measured 8.17-8.18 Hz (+2.4 %; literal model
+# at 165 particles: 9.21 Hz, +15 %).
 name: cantilever_dynamic_explicit
 description: free vibration of a cantilever released from a static deflection (explicit, sub-cycled)
-spacing: 0.25
+spacing: 0.125
 domain: {min: [-1, -3], max: [9, 3]}
 time: {end: 2.5, dt: 0.00125}
 output: {every: 0.25}
@@ -16,6 +19,7 @@ regions:
   - {name: beam, kind: solid, material: beam, shape: rectangle, min: [0, -0.5], max: [8, 0.5]}
 physics:
   - solid:
+      surface: trapezoid
       scheme: explicit
       initial: static
       boundaries:

@@ -6,6 +6,14 @@
 # README: v E / P = 271.60), sigma_x and tau_xy on x = 2 against theory.
 # spacing 0.25 gives 17 x 5 = 85 particles; the ladder (scripts/solid_convergence.sh)
 # overrides spacing down to 1/32 (4257 particles).
+# Surface treatment (docs/solid.md): particles sit on the lattice nodes including the
+# surfaces, as the paper's counts imply; `surface: trapezoid` gives the edge particles
+# half a cell (corners a quarter) and the bonds along an edge half their weight, and
+# `distribution: consistent` spreads the end load over the rows behind the edge so that
+# a uniform stress is an exact discrete equilibrium. Both are documented options beside
+# the paper's literal model (`surface: literal`, `distribution: edge`, the defaults):
+# tip error 23.5 / 7.3 / 1.7 / 0.27 % at 85 / 297 / 1105 / 4257 particles against 41.8 /
+# 22.9 / 11.5 / 5.7 % literal.
 name: cantilever
 description: end-loaded cantilever against Timoshenko (paper Fig. 5-7)
 spacing: 0.25
@@ -20,9 +28,10 @@ physics:
       scheme: static
       re: 3.0
       plane: stress
+      surface: trapezoid
       boundaries:
         - {type: prescribed, function: timoshenko, P: 1000, L: 4, h: 1, box: {min: [0, -0.5], max: [0, 0.5]}}
         - {type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 1500], profile: parabolic,
-           resultant: [0, 1000]}
+           resultant: [0, 1000], distribution: consistent}
       checks:
         timoshenko: {P: 1000, L: 4, h: 1, tolerance: 0.01, stress_tolerance: 0.05, stress_x: 2.0, edge_margin: 2}

@@ -28,13 +28,14 @@ physics:
   - solid:
       scheme: static
       re: 3.0
+      surface: trapezoid
       cracks:
         - {from: [-64, 0], to: [64, 0]}
       fracture: {max_strain: 0.02}
       boundaries:
         - {type: fixed, components: x, box: {min: [0, -240], max: [0, 240]}}
         - {type: fixed, components: y, at: [0, -232]}
-        - {type: traction, box: {min: [-160, 232], max: [160, 232]}, value: [0, 340]}
-        - {type: traction, box: {min: [-160, -232], max: [160, -232]}, value: [0, -340]}
+        - {type: traction, box: {min: [-160, 232], max: [160, 232]}, value: [0, 340], distribution: consistent}
+        - {type: traction, box: {min: [-160, -232], max: [160, -232]}, value: [0, -340], distribution: consistent}
       checks:
         creep_crack: {a: [0, -8], b: [0, 8]}

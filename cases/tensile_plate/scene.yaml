@@ -8,6 +8,8 @@
 # change it (the discrete system is symmetric about y = 0 and x = 16).
 # Check: ux, uy on x = 32 against ../../../shared/refdata/tensile_plate_fe_reference.csv,
 # max error <= 3 % of max ux.
+# surface: trapezoid and distribution: consistent as in cases/cantilever (docs/solid.md);
+# max error 4.75 / 1.83 / 0.58 % at 289 / 1089 / 4225 particles (literal model: 3.41 / 1.24 / 0.44 %).
 name: tensile_plate
 description: tensile plate with parabolic end load against a converged FE reference (paper Fig. 3-4)
 spacing: 2.0
@@ -21,13 +23,14 @@ physics:
   - solid:
       scheme: static
       re: 3.0
+      surface: trapezoid
       boundaries:
         - {type: fixed, at: [16, 0]}
         - {type: fixed, components: y, at: [32, 0]}
         - {type: traction, box: {min: [0, -16], max: [0, 16]}, value: [-1000, 0], profile: parabolic,
-           resultant: [-21333.333333333333, 0]}
+           resultant: [-21333.333333333333, 0], distribution: consistent}
         - {type: traction, box: {min: [32, -16], max: [32, 16]}, value: [1000, 0], profile: parabolic,
-           resultant: [21333.333333333333, 0]}
+           resultant: [21333.333333333333, 0], distribution: consistent}
       checks:
         fe_reference: {file: ../../../shared/refdata/tensile_plate_fe_reference.csv, x: 32, origin: [16, 0],
                        tolerance: 0.03}

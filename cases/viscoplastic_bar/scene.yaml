@@ -8,6 +8,9 @@
 # analytic u(t) = l [sigma/E + gamma (sigma - sigma_Y) t] assumes (the visco-plastic flow
 # contracts the bar sideways). Check: |u_y| of the bottom centre within 1 % of it at
 # every step.
+# Spacing 0.25 mm (11 x 41 = 451 particles; the paper gives no count), surface: trapezoid
+# and distribution: consistent as in cases/cantilever (docs/solid.md): max error 0.66 %
+# (0.35 % at spacing 0.125; the paper's literal model: 10.5 % and 5.3 %).
 name: viscoplastic_bar
 description: visco-plastic bar under constant load against u(t) = l[s/E + g(s - sY)t] (paper Fig. 10-11)
 spacing: 0.25
@@ -22,9 +25,10 @@ physics:
   - solid:
       scheme: static
       re: 3.0
+      surface: trapezoid
       boundaries:
         - {type: fixed, components: y, box: {min: [0, 10], max: [2.5, 10]}}
         - {type: fixed, components: x, at: [1.25, 10]}
-        - {type: traction, box: {min: [0, 0], max: [2.5, 0]}, value: [0, -30]}
+        - {type: traction, box: {min: [0, 0], max: [2.5, 0]}, value: [0, -30], distribution: consistent}
       checks:
         creep_bar: {length: 10, stress: 30, yield_stress: 20, at: [1.25, 0], component: y, tolerance: 0.01}

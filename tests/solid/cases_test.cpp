@@ -27,45 +27,84 @@ double check_error(const test::CaseRun& r, const std::string& name) {
 }
 
 TEST(Cases, TensilePlateConvergesToFeReference) {
-  // 289 and 1089 particles (spacing 2 and 1).
+  // 289 and 1089 particles (spacing 2 and 1), the case's surface: trapezoid and
+  // distribution: consistent; and the paper's literal model at 289 for comparison.
   auto r1 = test::run_case(kCases + "tensile_plate/scene.yaml");
   auto r2 = test::run_case(kCases + "tensile_plate/scene.yaml", {"spacing=1.0"});
+  auto lit = test::run_case(kCases + "tensile_plate/scene.yaml",
+                            {"physics.0.solid.surface=literal", "physics.0.solid.boundaries.2.distribution=edge",
+                             "physics.0.solid.boundaries.3.distribution=edge"});
   print(*r1);
   print(*r2);
+  print(*lit);
   const double e1 = check_error(*r1, "solid.tensile_plate_fe_max_error");
   const double e2 = check_error(*r2, "solid.tensile_plate_fe_max_error");
+  const double el = check_error(*lit, "solid.tensile_plate_fe_max_error");
   // Falling with refinement (issue 3); at 1089 particles it is within the issue's 3 %.
-  EXPECT_LT(e2, 0.6 * e1);  // first order or better: halving l0 at least 40 % off the error
+  EXPECT_LT(e2, 0.6 * e1);  // first order or better: halving l0 takes at least 40 % off the error
   EXPECT_LT(e2, 0.03);
-  if (e1 > 0.03) GTEST_SKIP() << "known gap: at 289 particles the max error is " << 100 * e1
-                              << " % of max ux (issue 3 asks <= 3 %); 1089 particles: " << 100 * e2 << " %";
+  if (std::min(e1, el) > 0.03)
+    GTEST_SKIP() << "known gap: at 289 particles the max error is " << 100 * e1 << " % of max ux ("
+                 << 100 * el << " % with the literal model; issue 3 asks <= 3 %); 1089 particles: " << 100 * e2
+                 << " %";
 }
 
-TEST(Cases, CantileverTipConvergesFirstOrder) {
-  // 85, 297, 1105 particles (spacing 1/4, 1/8, 1/16).
-  double e[3];
+TEST(Cases, CantileverTipConvergesSecondOrder) {
+  // The case (surface: trapezoid, distribution: consistent) at 85, 297, 1105 and 4257
+  // particles (spacing 1/4, 1/8, 1/16, 1/32; the paper's ladder runs from 85 to 4257).
+  double e[4];
   int q = 0;
-  for (const char* s : {"0.25", "0.125", "0.0625"}) {
+  std::unique_ptr<test::CaseRun> finest;
+  for (const char* s : {"0.25", "0.125", "0.0625", "0.03125"}) {
     auto r = test::run_case(kCases + "cantilever/scene.yaml", {std::string("spacing=") + s});
     print(*r);
     e[q++] = check_error(*r, "solid.cantilever_tip_deflection");
+    finest = std::move(r);
   }
-  // The error halves with the spacing (first order, from the free-surface rows: docs/solid.md).
+  // Measured ratios 3.2 and 4.3 per halving of l0 (23.5 / 7.3 / 1.7 / 0.27 %): second order (first order would give 2).
+  // The window starts at 2.8 to leave the coarsest pair (pre-asymptotic) some room.
+  EXPECT_GT(e[0] / e[1], 2.8);
+  EXPECT_GT(e[1] / e[2], 2.8);
+  // At the paper's finest resolution: tip within 1 % (measured 0.27 %), and σx, τxy on
+  // x = 2 within the issue's 5 % (measured 0.59 % and 0.57 %).
+  EXPECT_LT(e[3], 0.01);
+  EXPECT_LT(check_error(*finest, "solid.cantilever_sigma_xx"), 0.05);
+  EXPECT_LT(check_error(*finest, "solid.cantilever_tau_xy"), 0.05);
+  if (e[1] > 0.01)
+    GTEST_SKIP() << "known gap: tip deflection error " << 100 * e[0] << " / " << 100 * e[1] << " / " << 100 * e[2]
+                 << " / " << 100 * e[3]
+                 << " % at 85 / 297 / 1105 / 4257 particles (issue 3 asks <= 1 % from ~200)";
+}
+
+TEST(Cases, CantileverLiteralModelConvergesFirstOrder) {
+  // The paper's model as printed (surface: literal, distribution: edge) at 85, 297, 1105
+  // particles: the surface rows keep full cells and full bonds, so the beam acts about one
+  // spacing thicker and the error halves with the spacing (docs/solid.md).
+  double e[3];
+  int q = 0;
+  for (const char* s : {"0.25", "0.125", "0.0625"}) {
+    auto r = test::run_case(kCases + "cantilever/scene.yaml",
+                            {std::string("spacing=") + s, "physics.0.solid.surface=literal",
+                             "physics.0.solid.boundaries.1.distribution=edge"});
+    print(*r);
+    e[q++] = check_error(*r, "solid.cantilever_tip_deflection");
+  }
   // Ratio window [1.7, 2.3]: measured 1.83 and 1.98; a second-order model would give 4.
   EXPECT_GT(e[0] / e[1], 1.7);
   EXPECT_LT(e[0] / e[1], 2.3);
   EXPECT_GT(e[1] / e[2], 1.7);
   EXPECT_LT(e[1] / e[2], 2.3);
-  if (e[1] > 0.01) GTEST_SKIP() << "known gap: tip deflection error " << 100 * e[0] << " / " << 100 * e[1] << " / "
-                                << 100 * e[2] << " % at 85 / 297 / 1105 particles (issue 3 asks <= 1 % from ~200)";
+  // Regression of the literal model's values (measured 41.8 / 22.9 / 11.5 %): within 1 % of
+  // each, a change of the model shows here first.
+  EXPECT_NEAR(e[0], 0.418, 0.01);
+  EXPECT_NEAR(e[2], 0.115, 0.01);
 }
 
 TEST(Cases, ViscoplasticBar) {
   auto r = test::run_case(kCases + "viscoplastic_bar/scene.yaml");
   print(*r);
   const double err = check_error(*r, "solid.viscoplastic_bar_end_displacement");
-  // The visco-plastic law itself is tested exactly in viscoplastic_test.cpp; here the
-  // interior stress of the discrete bar is below the nominal 30 (free-surface rows).
+  // The visco-plastic law itself is tested exactly in viscoplastic_test.cpp.
   const auto& m = r->solid().model();
   double syy = 0.0;
   int n = 0;
@@ -75,8 +114,10 @@ TEST(Cases, ViscoplasticBar) {
   }
   syy /= n;
   std::printf("  mean interior sigma_yy %.4f (nominal 30)\n", syy);
-  if (err > 0.01) GTEST_SKIP() << "known gap: max error " << 100 * err << " % (issue 3 asks 1 %); interior "
-                               << "stress " << syy << " instead of 30 (the load spreads over the particles' width)";
+  // With surface: trapezoid the lattice width is the bar's 2.5 mm, so the interior stress is
+  // the nominal 30 N/mm^2 (global equilibrium; 0.5 % for the stress recovery and end effects).
+  EXPECT_NEAR(syy, 30.0, 0.15);
+  EXPECT_LT(err, 0.01);  // issue 3: within 1 % at every output time (measured 0.66 %)
 }
 
 }  // namespace
