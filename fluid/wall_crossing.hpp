@@ -11,6 +11,9 @@
 // across it) has crossed the wall. The motion is the segment from r - dt u to
 // r: the step's position updates (prediction, collision, correction) add up
 // to dt times the final velocity, so r - dt u is where the step started.
+// (A position-only correction, such as the fluid's optional shift, moves r
+// without u: the start is then off by that correction, a small fraction of
+// a spacing; the end r, which decides most crossings, is exact.)
 //
 // Moving walls (fluid/moving_wall.hpp) move rigidly: their band is shifted by
 // the region's current displacement (position minus "fluid_wall_origin").
