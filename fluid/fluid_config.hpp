@@ -13,6 +13,15 @@ namespace mpsfsi {
 enum class PpeSource {
   classic,  // Koshizuka & Oka (1996): (rho/dt^2) (n* - n0)/n0
   mixed,    // Tanaka & Masunaga (2010): -(rho/dt) div u* + gamma (rho/dt^2) (n* - n0)/n0
+  hs,       // Khayyer & Gotoh (2009): rho/(n0 dt) Dn/Dt [+ ECS, Khayyer & Gotoh 2011] + gamma term
+};
+
+// Pressure gradient of the correction step.
+enum class PressureGradient {
+  minimum,  // Eq. (11) with the neighbourhood minimum p^_i (Koshizuka & Oka 1996)
+  cmps,     // Khayyer & Gotoh (2008): (p_i + p_j) - (p^_i + p^_j), antisymmetric
+  gc,       // Khayyer & Gotoh (2011) corrective matrix, p_j - p_i (exact for linear fields)
+  gc_minimum,  // the corrective matrix with Eq. (11)'s p_j - p^_i
 };
 
 enum class DtMode { fixed, adaptive };
@@ -70,6 +79,14 @@ struct FluidConfig {
   PpeSource source = PpeSource::classic;
   double relaxation = 0.2;    // classic: factor on the source (0.2 as in the public MPS code of Koshizuka's group)
   double mixed_gamma = 0.01;  // mixed: gamma of the number-density term
+  bool ecs = false;           // hs: add the error-compensating source (Khayyer & Gotoh 2011)
+  double hs_gamma = 0.0;      // hs: gamma of a fixed number-density term
+  PressureGradient gradient = PressureGradient::minimum;
+  // Density shift: a second PPE with the classic source (shift_relaxation)
+  // whose gradient corrects positions only (not velocities), see docs/fluid.md.
+  bool shift = false;
+  double shift_relaxation = 0.2;
+  double hyperviscosity = 0.0;  // nu4 (m^4/s) of the fourth-order artificial dissipation (0 = off)
   // Artificial compressibility of the PPE (1/Pa): adds rho*compressibility/dt^2 to
   // -(lap p) of every unknown, as in the public MPS code of Koshizuka's group
   // (0.45e-9). Keeps the matrix positive definite for clusters that touch no

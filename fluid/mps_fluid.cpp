@@ -75,6 +75,7 @@ void MpsFluid::setup(RunContext& ctx) {
     std::copy(pos.begin(), pos.end(), x0.begin());
   }
   if (cfg_.hydrostatic.enabled) ps.add_field<double>("fluid_pressure_sum");
+  if (cfg_.shift) ps.add_field<double>("fluid_shift_pressure");
   h_n_ = ctx.neighbours.add_radius(cfg_.re_n * l0_);
   h_lap_ = ctx.neighbours.add_radius(cfg_.re_lap * l0_);
   ctx.neighbours.rebuild(ps.position());
@@ -121,6 +122,23 @@ void MpsFluid::move_walls(RunContext& ctx, double t_end, double dt) {
   }
 }
 
+void MpsFluid::gradient(const NeighbourList& nd, std::span<const Vec2> pos, std::span<const double> p,
+                        std::span<Vec2> out) {
+  switch (cfg_.gradient) {
+    case PressureGradient::cmps:
+      pmin_.resize(p.size());
+      pressure_gradient_cmps(nd, role_, pos, p, n0_n_, pmin_, out);
+      break;
+    case PressureGradient::gc:
+    case PressureGradient::gc_minimum:
+      pressure_gradient_corrected(nd, role_, pos, p, n0_n_, cfg_.gradient == PressureGradient::gc_minimum, out);
+      break;
+    case PressureGradient::minimum:
+      pressure_gradient(nd, role_, pos, p, n0_n_, out);
+      break;
+  }
+}
+
 void MpsFluid::step(RunContext& ctx, double dt) {
   ParticleStore& ps = ctx.particles;
   const std::size_t n = ps.size();
@@ -161,6 +179,9 @@ void MpsFluid::step(RunContext& ctx, double dt) {
       list_positions_.assign(pos.begin(), pos.end());
     }
     explicit_velocity(ctx.neighbours.list(h_lap_), role_, u, nu_, g_, n0_lap_, lambda_lap_, dt, ustar_);
+    if (cfg_.hyperviscosity > 0.0)
+      hyperviscosity(ctx.neighbours.list(h_lap_), role_, u, cfg_.hyperviscosity, n0_lap_, lambda_lap_, dt, grad_,
+                     ustar_);  // grad_ as scratch
     const auto m = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < m; ++ii) {
@@ -196,8 +217,10 @@ void MpsFluid::step(RunContext& ctx, double dt) {
     auto t = ctx.timers.scope("ppe_assembly");
     if (cfg_.source == PpeSource::classic)
       classic_source(nd_field, n0_n_, rho_, dt, cfg_.relaxation, source_);
-    else
+    else if (cfg_.source == PpeSource::mixed)
       mixed_source(nd, role_, pos, ustar_, nd_field, n0_n_, rho_, dt, cfg_.mixed_gamma, source_);
+    else
+      hs_source(nd, pos, ustar_, nd_field, n0_n_, cfg_.re_n * l0_, rho_, dt, cfg_.ecs, cfg_.hs_gamma, source_);
     assemble_ppe(lap, role_, surface, source_, n0_lap_, lambda_lap_, sys_, unknown_,
                  rho_ * cfg_.compressibility / (dt * dt));
     x_.assign(sys_.rows(), 0.0);
@@ -228,7 +251,35 @@ void MpsFluid::step(RunContext& ctx, double dt) {
       ns += surface[i] ? 1 : 0;
     }
     rec.surface = ns;
-    pressure_gradient(nd, role_, pos, p, n0_n_, grad_);
+    gradient(nd, pos, p, grad_);
+    if (cfg_.shift) {
+      // Position-only correction of the number-density error (second PPE,
+      // same matrix): the velocity does not get this impulse.
+      auto ps_field = ps.field<double>("fluid_shift_pressure");
+      classic_source(nd_field, n0_n_, rho_, dt, cfg_.shift_relaxation, source_);
+      const double scale = lambda_lap_ * n0_lap_ / (2.0 * static_cast<double>(kDim));
+      for (std::size_t i = 0; i < n; ++i)
+        if (unknown_[i] >= 0) {
+          const auto r = static_cast<std::size_t>(unknown_[i]);
+          sys_.rhs[r] = scale * source_[i];
+          x_[r] = cfg_.warm_start ? ps_field[i] : 0.0;
+        }
+      {
+        auto ts = ctx.timers.scope("ppe_solve");
+        const PpeSolveInfo info = solver_->solve(sys_, x_);
+        rec.iterations += info.iterations;
+        rec.residual = std::max(rec.residual, info.residual);
+        rec.converged = rec.converged && info.converged;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::int32_t r = unknown_[i];
+        double v = r >= 0 ? x_[static_cast<std::size_t>(r)] : 0.0;
+        if (cfg_.clip_negative && v < 0.0) v = 0.0;
+        ps_field[i] = v;
+      }
+      shift_grad_.resize(n);
+      gradient(nd, pos, ps_field, shift_grad_);
+    }
     const double c = dt / rho_;
     double umax2 = 0.0;
     const auto m = static_cast<std::ptrdiff_t>(n);
@@ -239,6 +290,7 @@ void MpsFluid::step(RunContext& ctx, double dt) {
       const Vec2 du = -c * grad_[i];
       u[i] = ustar_[i] + du;
       pos[i] += dt * du;
+      if (cfg_.shift) pos[i] -= dt * c * shift_grad_[i];
       umax2 = std::max(umax2, norm2(u[i]));
     }
     check_wall_crossing(ctx, dt);  // BlowUp for a fluid particle that passed through a wall

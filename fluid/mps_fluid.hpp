@@ -88,6 +88,8 @@ class MpsFluid final : public Physics {
  private:
   void move_walls(RunContext& ctx, double t_end, double dt);
   void accumulate_checks(RunContext& ctx);
+  // The configured pressure gradient (cfg_.gradient) of p into out.
+  void gradient(const NeighbourList& nd, std::span<const Vec2> pos, std::span<const double> p, std::span<Vec2> out);
 
   FluidConfig cfg_;
   double l0_ = 0.0, rho_ = 1000.0, nu_ = 1e-6;
@@ -97,7 +99,8 @@ class MpsFluid final : public Physics {
   int h_n_ = -1, h_lap_ = -1;
   std::unique_ptr<PpeSolver> solver_;
   std::vector<Role> role_;
-  std::vector<Vec2> ustar_, grad_;
+  std::vector<Vec2> ustar_, grad_, shift_grad_;
+  std::vector<double> pmin_;
   std::vector<double> source_, x_;
   std::vector<std::int32_t> unknown_;
   PpeSystem sys_;

@@ -3,6 +3,7 @@
 #include "common/parallel.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 
@@ -32,6 +33,25 @@ void explicit_velocity(const NeighbourList& lap, std::span<const Role> role, std
       s += (u[j] - u[i]) * lap.weight[k];
     }
     out[i] = u[i] + dt * (nu * c * s + g);
+  });
+}
+
+void hyperviscosity(const NeighbourList& lap, std::span<const Role> role, std::span<const Vec2> u, double nu4,
+                    double n0, double lambda0, double dt, std::span<Vec2> lap_u, std::span<Vec2> ustar) {
+  const double c = 2.0 * kD / (lambda0 * n0);
+  auto fluid_laplacian = [&](std::span<const Vec2> f, std::size_t i) {
+    Vec2 s{};
+    for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
+      const std::size_t j = lap.index[k];
+      if (role[j] == Role::fluid) s += (f[j] - f[i]) * lap.weight[k];
+    }
+    return c * s;
+  };
+  for_particles(lap.particles(), [&](std::size_t i) {
+    lap_u[i] = role[i] == Role::fluid ? fluid_laplacian(u, i) : Vec2{};
+  });
+  for_particles(lap.particles(), [&](std::size_t i) {
+    if (role[i] == Role::fluid) ustar[i] -= dt * nu4 * fluid_laplacian(lap_u, i);
   });
 }
 
@@ -71,6 +91,25 @@ void mixed_source(const NeighbourList& nd, std::span<const Role> role, std::span
     }
     const double div = kD * s / n0;  // Eq. (9), (f_j - f_i).t_ij / r_ij = (f_j - f_i).(x_j - x_i)/r^2
     source[i] = -cd * div + cn * (n[i] - n0) / n0;
+  });
+}
+
+void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<const Vec2> u,
+               std::span<const double> n, double n0, double re, double rho, double dt, bool ecs, double gamma,
+               std::span<double> source) {
+  for_particles(nd.particles(), [&](std::size_t i) {
+    double rate = 0.0;  // Dn/Dt
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+      const std::size_t j = nd.index[k];
+      const double r = nd.distance[k];
+      if (r <= 0.0) continue;
+      rate -= re / (r * r * r) * dot(pos[j] - pos[i], u[j] - u[i]);
+    }
+    const double err = (n[i] - n0) / n0;
+    double s = rho / (n0 * dt) * rate;
+    if (ecs) s += std::abs(err) * rho / (n0 * dt) * rate + std::abs(dt * rate / n0) * rho / (dt * dt) * err;
+    s += gamma * rho / (dt * dt) * err;
+    source[i] = s;
   });
 }
 
@@ -156,6 +195,66 @@ void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std:
       s += (p[j] - pmin) / (r * r) * nd.weight[k] * (pos[j] - pos[i]);
     }
     out[i] = c * s;
+  });
+}
+
+void pressure_gradient_cmps(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                            std::span<const double> p, double n0, std::span<double> pmin, std::span<Vec2> out) {
+  const double c = kD / n0;
+  for_particles(nd.particles(), [&](std::size_t i) {
+    double m = p[i];
+    if (in_pressure_set(role[i]))
+      for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+        const std::size_t j = nd.index[k];
+        if (in_pressure_set(role[j])) m = std::min(m, p[j]);
+      }
+    pmin[i] = m;
+  });
+  for_particles(nd.particles(), [&](std::size_t i) {
+    if (role[i] != Role::fluid) { out[i] = Vec2{}; return; }
+    Vec2 s{};
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+      const std::size_t j = nd.index[k];
+      if (!in_pressure_set(role[j])) continue;
+      const double r = nd.distance[k];
+      s += (p[i] + p[j] - pmin[i] - pmin[j]) / (r * r) * nd.weight[k] * (pos[j] - pos[i]);
+    }
+    out[i] = c * s;
+  });
+}
+
+void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                                 std::span<const double> p, double n0, bool use_minimum, std::span<Vec2> out) {
+  const double c = kD / n0;
+  for_particles(nd.particles(), [&](std::size_t i) {
+    if (role[i] != Role::fluid) { out[i] = Vec2{}; return; }
+    double q = p[i];
+    if (use_minimum)
+      for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+        const std::size_t j = nd.index[k];
+        if (in_pressure_set(role[j])) q = std::min(q, p[j]);
+      }
+    Vec2 s{};
+    double axx = 0.0, axy = 0.0, ayy = 0.0;
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+      const std::size_t j = nd.index[k];
+      if (!in_pressure_set(role[j])) continue;
+      const double r = nd.distance[k];
+      const Vec2 x = pos[j] - pos[i];
+      const double f = nd.weight[k] / (r * r);
+      s += (p[j] - q) * f * x;
+      axx += f * x.x * x.x;
+      axy += f * x.x * x.y;
+      ayy += f * x.y * x.y;
+    }
+    s *= c;
+    axx *= c; axy *= c; ayy *= c;  // the identity on a full lattice
+    const double det = axx * ayy - axy * axy;
+    if (det > 0.25) {
+      out[i] = Vec2{(ayy * s.x - axy * s.y) / det, (axx * s.y - axy * s.x) / det};
+    } else {
+      out[i] = s;
+    }
   });
 }
 

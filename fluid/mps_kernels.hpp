@@ -36,6 +36,19 @@ void roles_from_kinds(std::span<const Kind> kinds, std::span<Role> roles);
 void explicit_velocity(const NeighbourList& lap, std::span<const Role> role, std::span<const Vec2> u,
                        double nu, Vec2 g, double n0, double lambda0, double dt, std::span<Vec2> out);
 
+// Hyperviscosity (a fourth-order artificial dissipation, as used against
+// grid-scale noise since Boris & Book 1973 / spectral "hyperviscosity"):
+//   u*_i -= dt nu4 <lap <lap u>>_i,
+// both Laplacians the lambda0 form over FLUID neighbours only (a free-slip,
+// zero-flux closure at walls and the surface, so that it does not act as wall
+// friction), <lap f>_i = 2d/(lambda0 n0) sum_j (f_j - f_i) w_ij. For a wave of
+// wavenumber k it damps at the rate nu4 k^4 (continuum): 2-spacing noise
+// (k = pi/l0) ~ (wavelength/(2 l0))^4 times faster than a wave of that length.
+// Symbols: nu4 = nu4 (m^4/s); n0, lambda0 of `lap`. lap_u is scratch (size
+// of u). Only fluid entries of ustar change.
+void hyperviscosity(const NeighbourList& lap, std::span<const Role> role, std::span<const Vec2> u, double nu4,
+                    double n0, double lambda0, double dt, std::span<Vec2> lap_u, std::span<Vec2> ustar);
+
 // Free surface: particle i (fluid or wall) is on the surface when its number
 // density n*_i < beta n0 (Koshizuka & Oka 1996) or it has fewer than
 // min_count neighbours in `nd` (the number-density radius): a
@@ -61,6 +74,23 @@ void mixed_source(const NeighbourList& nd, std::span<const Role> role, std::span
                   std::span<const Vec2> u, std::span<const double> n, double n0, double rho, double dt,
                   double gamma, std::span<double> source);
 
+// Higher-order source (Khayyer & Gotoh 2009, "HS"), optionally with the
+// error-compensating source (Khayyer & Gotoh 2011, "ECS") and a fixed
+// number-density term: the value of -<lap p>_i,
+//   s_i = rho/(n0 dt) (Dn/Dt)_i                                   [HS]
+//       + ecs * ( |(n*_i - n0)/n0| rho/(n0 dt) (Dn/Dt)_i
+//               + |dt (Dn/Dt)_i / n0| rho/(n0 dt^2) (n*_i - n0) ) [ECS]
+//       + gamma rho/dt^2 (n*_i - n0)/n0,
+// with the exact rate of change of the number density of w = re/r - 1,
+//   (Dn/Dt)_i = sum_j dw/dr (x_ij . u_ij)/r_ij = -sum_j re/r_ij^3 (x_ij . u_ij),
+// x_ij = x_j - x_i, u_ij = u*_j - u*_i, over all neighbours in `nd` (dummies
+// too, as in the number density of Eq. 7). Positive when compressed.
+// Symbols: n0 = n0 and re = re (m) of `nd`, rho = rho, dt = dt.
+// dndt (optional, size of n) receives (Dn/Dt)_i.
+void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<const Vec2> u,
+               std::span<const double> n, double n0, double re, double rho, double dt, bool ecs, double gamma,
+               std::span<double> source);
+
 // Assembles the PPE  -<lap p>_i = s_i  with the Laplacian of Koshizuka & Oka
 // (1996) over `lap`, scaled by lambda0 n0/(2d) so that the matrix entries are
 // the weights: for unknown i (fluid or wall, not on the surface)
@@ -82,6 +112,27 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
 // out). Other entries of out are zero.
 void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
                        std::span<const double> p, double n0, std::span<Vec2> out);
+
+// Corrected MPS gradient (Khayyer & Gotoh 2008, "CMPS"): the antisymmetric,
+// momentum-conserving form of Eq. (11),
+//   <grad p>_i = d/n0 sum_j ((p_i + p_j) - (p^_i + p^_j))/r_ij^2 (x_j - x_i) w_ij,
+// p^ the neighbourhood minimum of Eq. (11) (p^_j over j's own neighbours, so
+// every pair term is repulsive and equal and opposite between two fluid
+// particles). Same roles as pressure_gradient; pmin is scratch (size of p).
+void pressure_gradient_cmps(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                            std::span<const double> p, double n0, std::span<double> pmin, std::span<Vec2> out);
+
+// Gradient-corrected Eq. (11) (Khayyer & Gotoh 2011, "GC"; the corrective
+// matrix of Randles & Libersky 1996 in MPS form):
+//   <grad p>_i = C_i d/n0 sum_j (p_j - q_i)/r_ij^2 (x_j - x_i) w_ij,
+//   C_i = [ d/n0 sum_j (x_ij (x) x_ij)/r_ij^2 w_ij ]^-1,
+// q_i = p_i (use_minimum false: exact for every linear field on any particle
+// arrangement, so a hydrostatic field exerts no lattice-scale force) or
+// q_i = p^_i of Eq. (11) (use_minimum true). Where the matrix is near singular
+// (det below 0.25 of the lattice value: free surface, splashes), C_i = I.
+// Same roles as pressure_gradient.
+void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                                 std::span<const double> p, double n0, bool use_minimum, std::span<Vec2> out);
 
 // Collision model (as in the public MPS code of Koshizuka's group): a fluid
 // particle i closer than `distance` (m) to a fluid or wall particle j that it

@@ -86,10 +86,22 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.re_lap = r.get_double("re_lap", 4.0, Bounds{1.0, 10.0, true, false}, "spacings");
   cfg.beta = r.get_double("beta", 0.97, Bounds{0.0, 1.0, true, true}, "1");
   cfg.surface_count_ratio = r.get_double("surface_count_ratio", 0.5, Bounds::closed(0.0, 1.0), "1");
-  const std::string src = r.get_string("source", std::string("classic"), {"classic", "mixed"});
-  cfg.source = src == "mixed" ? PpeSource::mixed : PpeSource::classic;
+  const std::string src = r.get_string("source", std::string("classic"), {"classic", "mixed", "hs"});
+  cfg.source = src == "mixed" ? PpeSource::mixed : src == "hs" ? PpeSource::hs : PpeSource::classic;
   cfg.relaxation = r.get_double("relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
   cfg.mixed_gamma = r.get_double("mixed_gamma", 0.01, Bounds::closed(0.0, 1.0), "1");
+  cfg.ecs = r.get_bool("ecs", false);
+  cfg.hs_gamma = r.get_double("hs_gamma", 0.0, Bounds::closed(0.0, 1.0), "1");
+  {
+    const std::string g = r.get_string("gradient", std::string("minimum"), {"minimum", "cmps", "gc", "gc_minimum"});
+    cfg.gradient = g == "cmps" ? PressureGradient::cmps
+                   : g == "gc" ? PressureGradient::gc
+                   : g == "gc_minimum" ? PressureGradient::gc_minimum
+                                       : PressureGradient::minimum;
+  }
+  cfg.shift = r.get_bool("shift", false);
+  cfg.shift_relaxation = r.get_double("shift_relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
+  cfg.hyperviscosity = r.get_double("hyperviscosity", 0.0, Bounds::closed(0.0, 1.0), "m^4/s");
   cfg.compressibility = r.get_double("compressibility", 0.45e-9, Bounds::closed(0.0, 1e-3), "1/Pa");
   cfg.solver = r.get_string("solver", std::string("cg_ic"), ppe_solver_names());
   cfg.tolerance = r.get_double("tolerance", 1e-8, Bounds{0.0, 1.0, true, true}, "1");

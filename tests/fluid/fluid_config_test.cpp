@@ -62,6 +62,25 @@ TEST(FluidConfig, PistonAndChecks) {
   EXPECT_TRUE(c.moving_walls[0].phase == PistonPhase::paper);
 }
 
+TEST(FluidConfig, StabilityOptions) {
+  const FluidConfig d = read("{}");
+  EXPECT_TRUE(d.gradient == PressureGradient::minimum);  // Eq. (11) stays the default
+  EXPECT_EQ(d.hyperviscosity, 0.0);                      // off by default, exact
+  EXPECT_FALSE(d.shift);
+  const FluidConfig c = read(
+      "{source: hs, ecs: true, hs_gamma: 0.01, gradient: gc_minimum, hyperviscosity: 2.0e-7, shift: true, "
+      "shift_relaxation: 0.1}");
+  EXPECT_TRUE(c.source == PpeSource::hs);
+  EXPECT_TRUE(c.ecs);
+  EXPECT_EQ(c.hs_gamma, 0.01);
+  EXPECT_TRUE(c.gradient == PressureGradient::gc_minimum);
+  EXPECT_EQ(c.hyperviscosity, 2.0e-7);
+  EXPECT_TRUE(c.shift);
+  EXPECT_EQ(c.shift_relaxation, 0.1);
+  EXPECT_NE(error_of("{gradient: sph}").find("gradient"), std::string::npos);       // unknown name
+  EXPECT_NE(error_of("{hyperviscosity: -1}").find("hyperviscosity"), std::string::npos);  // < 0
+}
+
 TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
   EXPECT_NE(error_of("{solvr: cg_ic}").find("solvr"), std::string::npos);           // unknown key rejected
   EXPECT_NE(error_of("{solver: amg}").find("physics[0].fluid.solver"), std::string::npos);

@@ -1,0 +1,47 @@
+# Hydrostatic tank, quiet variant: cases/hydrostatic/scene.yaml with the two
+# stability options of docs/fluid.md ("Stability options") that make the
+# kinetic energy decay: the gradient-corrected Eq. (11) (gc_minimum, Khayyer &
+# Gotoh 2011) and a fourth-order artificial dissipation (hyperviscosity).
+# Measured: KE at t = 1.5 s ~2% of the settling peak (the plain case: ~3x the
+# peak); the wall pressure then shows the O(l0/2) offset of the p = 0 surface
+# condition (see docs/fluid.md), 2.8% profile RMS against the check's y_s.
+#
+# Hydrostatic tank: a water column at rest in a tank (issue 4, docs/fluid.md).
+# Check: after settling, the time-averaged pressure of the left wall's inner
+# layer within 2% of rho g (y_s - y) (RMS over the depth, relative to rho g H)
+# and the bottom layer's pressure within 2% of rho g (y_s - y_b); y_s is the
+# mean height of the free-surface particles. Coarse (l0 = 1 cm, ~700 particles)
+# so that the regression test runs in seconds.
+name: hydrostatic_quiet
+description: water column at rest in a tank; wall pressure against rho g h
+spacing: 0.01            # m
+domain: {min: [-0.1, -0.1], max: [0.35, 0.5]}
+body_force: [0, -9.81]   # m/s^2
+time: {end: 1.5, dt: 0.002}
+output: {every: 0.1}
+materials:
+  water: {type: fluid, density: 1000, viscosity: 1.0e-6}
+regions:
+  - {name: water, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [0.2, 0.2]}
+  - {name: tank, kind: wall, shape: wall, min: [0, 0], max: [0.2, 0.3], sides: [left, right, bottom],
+     layers: 2, dummy_layers: 2}
+physics:
+  - fluid:
+      solver: cg_ic
+      tolerance: 1.0e-8
+      source: classic
+      relaxation: 0.2      # see docs/fluid.md: relaxation 1.0, or dt = 0.001 s, diverge here
+      gradient: gc_minimum # Eq. (11) with the corrective matrix (Khayyer & Gotoh 2011)
+      hyperviscosity: 2.0e-7  # m^4/s: damps 2-spacing noise at ~80 1/s, a 10 l0 wave at ~0.5 1/s
+      checks:
+        hydrostatic:
+          wall_region: tank
+          x_min: -0.015        # the left wall's inner layer, x = -l0
+          x_max: -0.005
+          y_min: -0.005        # from the floor up (the corner below belongs to the bottom)
+          bottom_y_min: -0.015 # the bottom wall's inner layer, y = -l0
+          bottom_y_max: -0.005
+          bottom_x_min: 0.0
+          bottom_x_max: 0.2
+          average_from: 0.5    # s: pressure averaged over [0.5, 1.5] s
+          tolerance: 0.02
