@@ -1,7 +1,5 @@
 #include "solid/solid_physics.hpp"
 
-#include "solid/surface_correction.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -13,6 +11,7 @@
 #include "solid/analytic.hpp"
 #include "solid/loads.hpp"
 #include "solid/register_solid.hpp"
+#include "solid/surface_correction.hpp"
 #include "solid/svg_plot.hpp"
 
 namespace mpsfsi {
@@ -409,139 +408,6 @@ void SolidPhysics::load_state(StateReader& r) {
   get_series(r, series_);
   get_series(r, energy_);
   model_->load_state(r);
-}
-
-namespace {
-
-// Zero crossings (upward) of v(t) − mean, linear interpolation; frequency in Hz.
-double measured_frequency(const std::vector<std::pair<double, double>>& s) {
-  if (s.size() < 4) return 0.0;
-  double mean = 0.0;
-  for (const auto& [t, v] : s) mean += v;
-  mean /= static_cast<double>(s.size());
-  std::vector<double> up;
-  for (std::size_t k = 1; k < s.size(); ++k) {
-    const double a = s[k - 1].second - mean, b = s[k].second - mean;
-    if (a < 0.0 && b >= 0.0) up.push_back(s[k - 1].first + (s[k].first - s[k - 1].first) * (-a) / (b - a));
-  }
-  if (up.size() < 2) return 0.0;
-  return static_cast<double>(up.size() - 1) / (up.back() - up.front());
-}
-
-}  // namespace
-
-void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
-  if (!model_) return;
-  const auto& b = model_->bonds();
-  const auto u = model_->displacement();
-  if (cfg_.timoshenko.enabled) {
-    const auto& c = cfg_.timoshenko;
-    const std::size_t tip = nearest(c.origin + Vec2{c.L, 0.0});
-    const MaterialSpec& ms = *mat_[tip];
-    const TimoshenkoBeam beam{c.P, c.L, c.h, ms.young, ms.poisson, cfg_.plane};
-    const Vec2 xt = b.x0[tip] - c.origin;
-    out.push_back(Check::make("solid.cantilever_tip_deflection", u[tip].y, beam.displacement(xt.x, xt.y).y, c.tolerance, true,
-                              "v(L, 0) against Timoshenko PL^3/(3EI) + (1+nu)PLh^2/(4EI) (refdata README); "
-                              "issue 3 asks <= 1% from about 200 particles"));
-    double es = 0.0, et = 0.0, smax = 0.0, tmax = 0.0;
-    const double margin = c.edge_margin * l0_;
-    for (std::size_t k = 0; k < b.size(); ++k) {
-      const Vec2 x = b.x0[k] - c.origin;
-      if (std::abs(x.x - c.stress_x) > 0.5 * l0_) continue;
-      if (std::abs(x.y) > 0.5 * c.h - margin + 1e-9 * l0_) continue;
-      const Sym2& s = model_->stress()[k];
-      es = std::max(es, std::abs(s.xx - beam.sigma_xx(x.x, x.y)));
-      et = std::max(et, std::abs(s.xy - beam.tau_xy(x.y)));
-    }
-    smax = std::abs(beam.sigma_xx(c.stress_x, 0.5 * c.h));
-    tmax = std::abs(beam.tau_xy(0.0));
-    out.push_back(Check::make("solid.cantilever_sigma_xx", es / smax, 0.0, c.stress_tolerance, false,
-                              "max |sigma_x - theory| / max|sigma_x theory| on x = stress_x, |y| <= h/2 - margin"));
-    out.push_back(Check::make("solid.cantilever_tau_xy", et / tmax, 0.0, c.stress_tolerance, false,
-                              "max |tau_xy - theory| / tau_max on x = stress_x, |y| <= h/2 - margin"));
-  }
-  if (cfg_.fe_reference.enabled) {
-    const auto& c = cfg_.fe_reference;
-    std::ifstream in(c.file);
-    std::string line;
-    double err = 0.0, umax = 0.0;
-    const std::size_t centre = nearest(c.origin);
-    int matched = 0;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#' || line[0] == 'y') continue;
-      std::replace(line.begin(), line.end(), ',', ' ');
-      std::istringstream ss(line);
-      double y, ux, uy;
-      if (!(ss >> y >> ux >> uy)) continue;
-      const std::size_t k = nearest(Vec2{c.x, y});
-      if (norm(b.x0[k] - Vec2{c.x, y}) > 0.5 * l0_) continue;  // no particle at this y
-      const Vec2 d = u[k] - u[centre];
-      err = std::max({err, std::abs(d.x - ux), std::abs(d.y - uy)});
-      umax = std::max(umax, std::abs(ux));
-      ++matched;
-    }
-    out.push_back(Check::make("solid.tensile_plate_fe_max_error", matched > 0 ? err / umax : 1e300, 0.0,
-                              c.tolerance, false,
-                              "max over the edge of |u - u_FE| / max|ux_FE| (" + std::to_string(matched) +
-                                  " reference points; tensile_plate_fe_reference.csv)"));
-  }
-  if (cfg_.creep_bar.enabled && !series_.empty()) {
-    const auto& c = cfg_.creep_bar;
-    const MaterialSpec& ms = *mat_[probe_k_];
-    double err = 0.0;
-    for (const auto& [t, v] : series_) {
-      if (t <= 0.0) continue;
-      const double ref = c.length * (c.stress / ms.young + ms.fluidity * (c.stress - c.yield_stress) * t);
-      err = std::max(err, std::abs(std::abs(v) - ref) / std::abs(ref));
-    }
-    out.push_back(Check::make("solid.viscoplastic_bar_end_displacement", err, 0.0, c.tolerance, false,
-                              "max over output times of |u - l[s/E + gamma (s - sY) t]| / u_ref"));
-  }
-  if (cfg_.frequency.enabled) {
-    const auto& c = cfg_.frequency;
-    const MaterialSpec& ms = *mat_[probe_k_];
-    const double E = cfg_.plane == Plane::stress ? ms.young : ms.young / (1.0 - ms.poisson * ms.poisson);
-    const double I = c.h * c.h * c.h / 12.0, A = c.h, beta_l = 1.8751040687119611;
-    const double f_eb = beta_l * beta_l / (2.0 * 3.14159265358979323846) *
-                        std::sqrt(E * I / (ms.density * A * std::pow(c.L, 4)));
-    out.push_back(Check::make("solid.cantilever_first_frequency", measured_frequency(series_), f_eb, c.tolerance,
-                              true, "first bending frequency against Euler-Bernoulli clamped-free (1.8751^2/2pi) "
-                                    "sqrt(EI/(rho A L^4))"));
-    double growth = 0.0;
-    if (!energy_.empty() && energy_.front().second > 0.0)
-      for (const auto& [t, e] : energy_) growth = std::max(growth, e / energy_.front().second - 1.0);
-    out.push_back(Check::make("solid.energy_growth", growth, 0.0, c.energy_tolerance, false,
-                              "max over time of E(t)/E(0) - 1, E = kinetic + elastic"));
-  }
-  if (cfg_.creep_crack.enabled) {
-    out.push_back(Check::make("solid.creep_crack_fractured", fracture_time_ ? 1.0 : 0.0, 1.0, 0.0, false,
-                              fracture_time_ ? "fracture at t_f = " + std::to_string(*fracture_time_)
-                                             : std::string("no fracture within the run")));
-  }
-}
-
-void SolidPhysics::finish(RunContext& ctx) {
-  if (ctx.out_dir.empty() || series_.empty()) return;
-  std::ostringstream os;
-  os.precision(10);
-  if (cfg_.creep_crack.enabled) {
-    const double tf = fracture_time_ ? *fracture_time_ : series_.back().first;
-    const double z0 = series_.front().second;
-    os << "# creep crack: zeta = opening of the probe particles a, b along a->b; zeta0 = the elastic value "
-          "at the first step; Phi = 0.25 (zeta - zeta0)/zeta0 (Eq. 35); t_f = fracture time\n";
-    os << "t,t_over_tf,zeta,Phi\n";
-    for (const auto& [t, z] : series_) os << t << ',' << t / tf << ',' << z << ',' << 0.25 * (z - z0) / z0 << '\n';
-    write_file_atomic(ctx.out_dir / "solid_creep_crack.csv", os.str());
-    std::vector<std::pair<double, double>> pts;
-    for (const auto& [t, z] : series_) pts.emplace_back(t / tf, 0.25 * (z - z0) / z0);
-    write_file_atomic(ctx.out_dir / "solid_creep_crack.svg",
-                      svg_line_plot("creep crack: normalised opening (Eq. 35) against t/t_f", "t / t_f",
-                                    "Phi = 0.25 (zeta - zeta0)/zeta0", pts));
-  } else {
-    os << "t,value\n";
-    for (const auto& [t, v] : series_) os << t << ',' << v << '\n';
-    write_file_atomic(ctx.out_dir / "solid_probe.csv", os.str());
-  }
 }
 
 void register_solid(PhysicsRegistry& r) {
