@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   const double l0 = scene.spacing, rho = fluid.density(), end = scene.time.end;
   const double print_every = std::getenv("PRINT_EVERY") ? std::atof(std::getenv("PRINT_EVERY")) : 0.1;
   double next_print = 0.0, iters = 0.0, ke_peak = 0.0;
+  // Wall pressure: mean over the wall particles (not dummies) each step, and
+  // its time average over the run (to compare PPE tolerances, docs/fluid.md).
+  double wall_p_sum = 0.0;
+  long wall_p_steps = 0;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     while (ctx.time < end - 1e-12) {
@@ -59,10 +63,18 @@ int main(int argc, char** argv) {
           umax = std::max(umax, norm(u[i]));
         }
       ke_peak = std::max(ke_peak, ke);
+      double wp = 0.0;
+      std::size_t nw = 0;
+      auto pr = ps.field<double>("pressure");
+      for (std::size_t i = 0; i < ps.size(); ++i)
+        if (k[i] == Kind::wall) { wp += pr[i]; ++nw; }
+      wp /= static_cast<double>(std::max<std::size_t>(nw, 1));
+      wall_p_sum += wp;
+      ++wall_p_steps;
       if (ctx.time >= next_print - 1e-12) {
-        std::printf("t %.3f  KE %.4e J/m  |u|max %.4f m/s  it/step %.1f  surface %zu  collisions %zu\n", ctx.time, ke,
-                    umax, iters / static_cast<double>(ctx.step), fluid.records().back().surface,
-                    fluid.records().back().collisions);
+        std::printf("t %.3f  KE %.4e J/m  |u|max %.4f m/s  it/step %.1f  surface %zu  collisions %zu  wall p %.6g Pa\n",
+                    ctx.time, ke, umax, iters / static_cast<double>(ctx.step), fluid.records().back().surface,
+                    fluid.records().back().collisions, wp);
         if (!fluid.front_history().empty()) std::printf("    front x %.5f m\n", fluid.front_history().back().second);
         next_print += print_every;
       }
@@ -96,5 +108,7 @@ int main(int argc, char** argv) {
                 c.error, c.tolerance, c.pass ? "PASS" : "FAIL");
   std::printf("%zu particles, %d steps, %.2f s wall, %.1f PPE iterations/step, KE peak %.4e J/m\n", ps.size(),
               static_cast<int>(ctx.step), wall, iters / std::max(1.0, static_cast<double>(ctx.step)), ke_peak);
+  std::printf("wall pressure, time average of the mean over wall particles: %.8g Pa\n",
+              wall_p_sum / static_cast<double>(std::max(1L, wall_p_steps)));
   return 0;
 }

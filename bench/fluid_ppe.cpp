@@ -1,16 +1,22 @@
 // Benchmark of the PPE solvers alone on one dam-break pressure system
 // (issue 4, "Speed"; docs/fluid.md).
 //   bench_fluid_ppe [particles_per_L=100] [tolerance=1e-8] [repeats=3] [warmup_steps=5] [solvers=all]
+//                   [tolerances=1e-4,1e-5,1e-6,1e-7,1e-8]
 // Runs the dam break of bench_fluid_dam_break for warmup_steps (with the
 // first solver of the list), assembles the PPE of the state reached (as MpsFluid::step does:
 // number density, free surface, classic source, Laplacian matrix), then
 // solves it with each solver `repeats` times from zero (cold) and from the
 // last pressure field (warm), and prints ms per solve, iterations and the
-// residual. "cg_ic_double" is cg_ic with the factor applied in double.
+// residual. "cg_ic_float" is cg_ic with the factor applied in single precision.
 // solvers: comma-separated names. Threads: OMP_NUM_THREADS.
+// Then the effect of the tolerance on the wall pressure of this one solve:
+// cg_ic at each of `tolerances` (warm start) against cg_ic at 1e-12: the
+// change of the mean pressure over the wall particles and the largest change
+// at a wall particle, relative to that mean.
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -50,11 +56,11 @@ std::string scene_text(int per_l) {
   return buf;
 }
 
-// cg_ic with the factor in double (Ic0Factor::set_single_precision(false)).
-class CgIcDouble final : public PpeSolver {
+// cg_ic with the factor in float (Ic0Factor::set_single_precision(true)).
+class CgIcFloat final : public PpeSolver {
  public:
-  CgIcDouble(double tol, int max_it) : tol_(tol), max_it_(max_it) { f_.set_single_precision(false); }
-  std::string name() const override { return "cg_ic_double"; }
+  CgIcFloat(double tol, int max_it) : tol_(tol), max_it_(max_it) { f_.set_single_precision(true); }
+  std::string name() const override { return "cg_ic_float"; }
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
     if (!f_.compute(sys)) return {};
     return ic0_cg_solve(sys, f_, x, tol_, max_it_);
@@ -79,13 +85,13 @@ int main(int argc, char** argv) {
     for (std::string s; std::getline(ss, s, ',');) solvers.push_back(s);
   } else {
     solvers = ppe_solver_names();
-    solvers.emplace_back("cg_ic_double");
+    solvers.emplace_back("cg_ic_float");
   }
   const SceneSpec scene = parse_scene(scene_text(per_l), "bench_fluid_ppe");
   ParticleStore ps;
   build_particles(scene, ps);
   FluidConfig cfg;
-  cfg.solver = solvers.front() == "cg_ic_double" ? "cg_ic" : solvers.front();
+  cfg.solver = solvers.front() == "cg_ic_float" ? "cg_ic" : solvers.front();
   MpsFluid fluid(cfg, scene);
   NeighbourSearch ns;
   PhaseTimers timers;
@@ -131,7 +137,7 @@ int main(int argc, char** argv) {
   std::printf("warm guess (last step's pressure): relative residual %.3e\n", std::sqrt(rr / bb));
   for (const auto& name : solvers) {
     std::unique_ptr<PpeSolver> s;
-    if (name == "cg_ic_double") s = std::make_unique<CgIcDouble>(tol, 100000);
+    if (name == "cg_ic_float") s = std::make_unique<CgIcFloat>(tol, 100000);
     else s = make_ppe_solver(name, tol, 100000, PpeFailure::report);
     for (bool is_warm : {false, true}) {
       double best = 1e300;
@@ -145,6 +151,41 @@ int main(int argc, char** argv) {
       std::printf("  %-13s %s: %9.2f ms (best of %d), %5d iterations, residual %.2e%s\n", name.c_str(),
                   is_warm ? "warm" : "cold", 1e3 * best, repeats, info.iterations, info.residual,
                   info.converged ? "" : "  NOT CONVERGED");
+    }
+  }
+  {
+    std::vector<double> tols{1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
+    if (argc > 6) {
+      tols.clear();
+      std::stringstream ss(argv[6]);
+      for (std::string t; std::getline(ss, t, ',');) tols.push_back(std::atof(t.c_str()));
+    }
+    auto kind = ps.kind();
+    auto wall_pressures = [&](const std::vector<double>& x) {
+      std::vector<double> w;
+      for (std::size_t i = 0; i < n; ++i)
+        if (kind[i] == Kind::wall) w.push_back(unknown[i] >= 0 ? x[static_cast<std::size_t>(unknown[i])] : 0.0);
+      return w;
+    };
+    std::vector<double> ref = warm;
+    make_ppe_solver("cg_ic", 1e-12, 100000, PpeFailure::report)->solve(sys, ref);
+    const std::vector<double> wref = wall_pressures(ref);
+    double mref = 0.0;
+    for (double v : wref) mref += v;
+    mref /= static_cast<double>(wref.size());
+    std::printf("wall pressure (%zu wall particles), reference cg_ic at 1e-12: mean %.6g Pa\n", wref.size(), mref);
+    for (double t : tols) {
+      std::vector<double> x = warm;
+      const auto info = make_ppe_solver("cg_ic", t, 100000, PpeFailure::report)->solve(sys, x);
+      const std::vector<double> w = wall_pressures(x);
+      double m = 0.0, dmax = 0.0;
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        m += w[k];
+        dmax = std::max(dmax, std::abs(w[k] - wref[k]));
+      }
+      m /= static_cast<double>(w.size());
+      std::printf("  tol %.0e: %4d iterations, mean wall p changes by %.2e (relative), largest change %.2e of the mean\n",
+                  t, info.iterations, std::abs(m - mref) / std::abs(mref), dmax / std::abs(mref));
     }
   }
   rusage ru{};

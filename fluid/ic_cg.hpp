@@ -25,19 +25,19 @@ class Ic0Factor {
   // z = (L L^T)^{-1} r.
   void apply(const std::vector<double>& r, std::vector<double>& z) const;
   double shift() const { return shift_; }
-  // The triangular sweeps of apply() read L in single precision (default; see
-  // ic_cg.cpp) or in double (kept to measure the difference, bench_fluid_ppe).
+  // The triangular sweeps of apply() read L in double (default) or rounded to
+  // single precision (kept to measure the difference: bench_fluid_ppe's
+  // cg_ic_float; see ic_cg.cpp). Set before compute().
   void set_single_precision(bool on) { single_ = on; }
 
  private:
   bool factor(const PpeSystem& a, double shift);
   std::vector<std::int64_t> start_;  // row starts of L (strictly lower part + diagonal last)
   std::vector<std::int32_t> col_;
-  std::vector<double> val_;   // the factor as computed (double)
-  std::vector<float> fval_;   // what apply() uses: L in float, 1/L_ii in the diagonal slot
-  std::vector<double> dval_;  // the same in double (set_single_precision(false))
+  std::vector<double> val_;   // L (double); after compute() the diagonal slots hold 1/L_ii
+  std::vector<float> fval_;   // the same rounded to float (set_single_precision(true))
   double shift_ = 0.0;
-  bool single_ = true;
+  bool single_ = false;
 };
 
 // Preconditioned CG on A x = b (x: initial guess in, solution out), stopping

@@ -10,7 +10,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace mpsfsi {
@@ -41,6 +43,18 @@ void ensure_mpi() {
   std::atexit(finalize_mpi_at_exit);
 }
 
+// The CSR column indices as HYPRE_BigInt: the array itself when the types
+// agree, else a copy in buffer.
+template <class Big>
+const Big* column_indices(const std::vector<std::int32_t>& column, std::vector<Big>& buffer) {
+  if constexpr (std::is_same_v<Big, std::int32_t>) {
+    return column.data();
+  } else {
+    buffer.assign(column.begin(), column.end());
+    return buffer.data();
+  }
+}
+
 double true_relative_residual(const PpeSystem& a, const std::vector<double>& x) {
   double rr = 0.0, bb = 0.0;
   for (std::size_t i = 0; i < a.rows(); ++i) {
@@ -64,22 +78,26 @@ class HypreAmgSolver final : public PpeSolver {
     if (n == 0) { info.converged = true; return info; }
     const auto last = static_cast<HYPRE_BigInt>(n) - 1;
     MPI_Comm comm = MPI_COMM_WORLD;
-    // Matrix: rows [0, n) on this process.
-    ncols_.resize(n);
+    // Matrix: rows [0, n) on this process. The column indices go in as they
+    // are when HYPRE_BigInt is 32-bit (Debian's build); otherwise through a
+    // copy that is freed before the AMG setup (peak memory, issue 4).
+    std::vector<HYPRE_Int> ncols(n);
     rows_.resize(n);
-    cols_.resize(sys.column.size());
     for (std::size_t i = 0; i < n; ++i) {
-      ncols_[i] = static_cast<HYPRE_Int>(sys.row_start[i + 1] - sys.row_start[i]);
+      ncols[i] = static_cast<HYPRE_Int>(sys.row_start[i + 1] - sys.row_start[i]);
       rows_[i] = static_cast<HYPRE_BigInt>(i);
     }
-    for (std::size_t k = 0; k < sys.column.size(); ++k) cols_[k] = static_cast<HYPRE_BigInt>(sys.column[k]);
     HYPRE_IJMatrix ij_a;
     HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &ij_a);
     HYPRE_IJMatrixSetObjectType(ij_a, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(ij_a, ncols_.data());
+    HYPRE_IJMatrixSetRowSizes(ij_a, ncols.data());
     HYPRE_IJMatrixInitialize(ij_a);
-    HYPRE_IJMatrixSetValues(ij_a, static_cast<HYPRE_Int>(n), ncols_.data(), rows_.data(), cols_.data(),
-                            sys.value.data());
+    {
+      std::vector<HYPRE_BigInt> buffer;
+      HYPRE_IJMatrixSetValues(ij_a, static_cast<HYPRE_Int>(n), ncols.data(), rows_.data(),
+                              column_indices(sys.column, buffer), sys.value.data());
+    }
+    std::vector<HYPRE_Int>().swap(ncols);
     HYPRE_IJMatrixAssemble(ij_a);
     HYPRE_ParCSRMatrix a;
     HYPRE_IJMatrixGetObject(ij_a, reinterpret_cast<void**>(&a));
@@ -147,8 +165,7 @@ class HypreAmgSolver final : public PpeSolver {
  private:
   double tol_;
   int max_it_;
-  std::vector<HYPRE_Int> ncols_;
-  std::vector<HYPRE_BigInt> rows_, cols_;
+  std::vector<HYPRE_BigInt> rows_;  // 0 .. n-1, the IJ row (and vector entry) numbers
 };
 
 }  // namespace
