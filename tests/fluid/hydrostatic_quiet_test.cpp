@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -76,6 +77,19 @@ TEST_F(HydrostaticQuietCase, WallPressureWithinTwoPercent) {
   // Issue 4: 2% of rho g h. Known gap of the quiet state: the p = 0 condition
   // at the centres of the surface particles puts the pressure's zero l0/2 below
   // the check's y_s (top row + l0/2), 2.3% of rho g H at l0 = 1 cm.
+  // The claim that the gap is only that offset: against rho g (y_s - l0/2 - y_b),
+  // i.e. the zero of pressure at the surface particles' centres where the PPE
+  // puts it, the bottom pressure is within the issue's 2% (measured 0.8%).
+  {
+    const auto& h = r_->result;
+    const double l0 = r_->run->scene.spacing, rho = r_->run->fluid->density();
+    const double g = std::abs(r_->run->scene.body_force.y);
+    const double ref_centres = h.bottom_reference - rho * g * 0.5 * l0;
+    const double err_centres = std::abs(h.bottom_pressure - ref_centres) / ref_centres;
+    std::printf("hydrostatic quiet: bottom pressure against the surface-centre zero: %.1f Pa vs %.1f Pa (%.4f)\n",
+                h.bottom_pressure, ref_centres, err_centres);
+    EXPECT_LT(err_centres, 0.02);  // issue 4's 2%, for the PPE's own surface position
+  }
   if (!(r_->result.profile_rms < 0.02 && r_->result.bottom_error < 0.02))
     GTEST_SKIP() << "known gap: quiet hydrostatic wall pressure measured profile RMS " << r_->result.profile_rms
                  << ", bottom " << r_->result.bottom_error

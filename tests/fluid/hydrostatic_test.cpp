@@ -80,7 +80,8 @@ TEST_F(HydrostaticCase, KineticEnergyDecays) {
   if (!(r_->ke_late_mean < 0.1 * r_->ke_early_peak))
     GTEST_SKIP() << "known gap: kinetic energy does not decay: measured late mean " << r_->ke_late_mean
                  << " J/m vs early peak " << r_->ke_early_peak
-                 << " J/m (particle noise at the free surface, see docs/fluid.md)";
+                 << " J/m (a bulk instability of the default Eq. 11 step; cases/hydrostatic/quiet.yaml with the "
+                    "stability options decays, hydrostatic_quiet_test.cpp; docs/fluid.md \"Stability options\")";
   SUCCEED();
 }
 

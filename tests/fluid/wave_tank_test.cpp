@@ -1,9 +1,11 @@
 // cases/wave_tank: the piston wave maker moves the wall region as Eq. (36)
-// says. (The wave-height validation is a known gap, docs/fluid.md: the run
-// diverges at t = 1.76 s before the measuring window; it is not run here.)
+// says, and (issue 4) the wave height at the gauge against linear piston
+// wave-maker theory (refdata README), with the case's stability options.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "fluid/moving_wall.hpp"
 #include "tests/fluid/case_runner.hpp"
@@ -41,6 +43,30 @@ TEST(WaveTankCase, PistonFollowsEq36AndPushesTheWater) {
   // next to it must move the same way on average.
   ASSERT_GT(near, 0);
   EXPECT_GT(fluid_ux / near, 0.0);
+}
+
+TEST(WaveTankCase, WaveHeightWithinTenPercentOfLinearTheory) {
+  // The whole case (t = 4 s, ~3 750 fluid particles: the longest fluid test,
+  // ~55 s on 1 idle core). The check compares max - min of the gauge in the
+  // window [2.6, 4.0] s with H = S 2 (cosh 2kh - 1)/(sinh 2kh + 2kh).
+  test::CaseRun run("cases/wave_tank/scene.yaml");
+  run.run_to(run.scene.time.end);
+  std::vector<Check> checks;
+  run.fluid->checks(*run.ctx, checks);
+  const Check* wave = nullptr;
+  for (const auto& c : checks) {
+    if (c.name == "fluid.wave.height") wave = &c;
+    std::printf("check %s measured %.5g reference %.5g (%s)\n", c.name.c_str(), c.measured, c.reference,
+                c.note.c_str());
+  }
+  ASSERT_NE(wave, nullptr);
+  for (const auto& c : checks) {
+    if (c.name != "fluid.wave.height") {
+      EXPECT_TRUE(c.pass) << c.name << " measured " << c.measured;  // a clean run
+    }
+  }
+  // Issue 4: within 10% of linear wave-maker theory (measured 5.4%; 9.2% at dt = 1.5 ms).
+  EXPECT_LT(std::abs(wave->measured - wave->reference), 0.10 * wave->reference);
 }
 
 }  // namespace
