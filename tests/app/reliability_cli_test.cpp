@@ -29,10 +29,14 @@ using mpsfsi::test::run_binary;
 using mpsfsi::test::slurp;
 using Result = mpsfsi::test::RunResult;
 
-fs::path fresh_dir(const std::string& name) {
+fs::path fresh_dir_path(const std::string& name) {
   std::error_code ec;
   const fs::path base = fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
-  const fs::path d = base / ("mpsfsi_relcli_" + name);
+  return base / ("mpsfsi_relcli_" + name);
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fresh_dir_path(name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -276,12 +280,20 @@ struct TmpfsMount {
 };
 
 TEST(ReliabilityCli, NoSpaceLeftOnDeviceIsAClearErrorAndLeavesNoTruncatedFile) {
+  {  // A mount left by an earlier run of this test that was killed: fresh_dir could not remove it.
+    const fs::path stale = fresh_dir_path("enospc") / "mnt";
+    if (geteuid() == 0 && std::system(("mountpoint -q " + quote(stale.string()) + " 2>/dev/null").c_str()) == 0)
+      (void)std::system(("umount " + quote(stale.string())).c_str());
+  }
   const fs::path dir = fresh_dir("enospc");
   const fs::path scene = dir / "big.yaml";
   std::ofstream(scene) << kScene;
   {
     TmpfsMount mnt(dir / "mnt");
-    if (!mnt.mounted) GTEST_SKIP() << "cannot simulate a full disk: " << mnt.why;
+    if (!mnt.mounted) {
+      fs::remove_all(dir);
+      GTEST_SKIP() << "cannot simulate a full disk: " << mnt.why;
+    }
     const fs::path out = mnt.dir / "out";
     const Result r = run_binary("run " + quote(scene.string()) + " -q --out " + quote(out.string()));
     EXPECT_EQ(r.rc, 1) << r.output;  // an output error, not a crash (-1) or a blow-up (3)
