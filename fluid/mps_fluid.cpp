@@ -270,6 +270,10 @@ void MpsFluid::step(RunContext& ctx, double dt) {
         rec.iterations += info.iterations;
         rec.residual = std::max(rec.residual, info.residual);
         rec.converged = rec.converged && info.converged;
+        if (!std::isfinite(info.residual))
+          throw std::runtime_error("fluid: step " + std::to_string(ctx.step) + " (t = " + std::to_string(ctx.time) +
+                                   " s): the shift pressure solve broke down (residual not finite); "
+                                   "reduce time.dt or shift_relaxation");
       }
       for (std::size_t i = 0; i < n; ++i) {
         const std::int32_t r = unknown_[i];

@@ -29,10 +29,10 @@ physics:
       source: classic
       relaxation: 0.2
       # Stability options (docs/fluid.md): with them the gauge height is within
-      # 5-9% of linear theory (dt 2 / 1.5 ms); without them 21-68% (particle
-      # noise of the order of the orbital velocity).
+      # ~5% of linear theory; without them 21-68% (particle noise of the order
+      # of the orbital velocity).
       gradient: gc_minimum    # Eq. (11) with the corrective matrix (Khayyer & Gotoh 2011)
-      hyperviscosity: 2.0e-7  # m^4/s: damps 2-spacing noise, ~1e-4 1/s on the 1.1 m wave
+      hyperviscosity: 4.0e-7  # m^4/s: damps 2-spacing noise at ~57 1/s, the 1.1 m wave at 4e-4 1/s
       moving_walls:
         - {region: piston, motion: piston, amplitude: 0.01, period: 1.0, phase: two_pi, ramp: 1.0}
       checks:

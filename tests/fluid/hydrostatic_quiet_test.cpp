@@ -62,7 +62,7 @@ QuietRun* HydrostaticQuietCase::r_ = nullptr;
 TEST_F(HydrostaticQuietCase, KineticEnergyDecays) {
   // Issue 4, the criterion of hydrostatic_test.cpp: the mean over the last
   // 0.3 s below a tenth of the settling peak of the first 0.3 s (measured:
-  // about 2% of it, so the factor 10 is not a tuned margin).
+  // 0.6% of it; 2.6% with half the hyperviscosity, 14% with a quarter).
   EXPECT_LT(r_->ke_late_mean, 0.1 * r_->ke_early_peak);
   EXPECT_FALSE(r_->crossed);  // issue 4: no particle crosses a wall
   for (const auto& c : r_->checks) {
@@ -79,7 +79,7 @@ TEST_F(HydrostaticQuietCase, WallPressureWithinTwoPercent) {
   // the check's y_s (top row + l0/2), 2.3% of rho g H at l0 = 1 cm.
   // The claim that the gap is only that offset: against rho g (y_s - l0/2 - y_b),
   // i.e. the zero of pressure at the surface particles' centres where the PPE
-  // puts it, the bottom pressure is within the issue's 2% (measured 0.8%).
+  // puts it, the bottom pressure is within the issue's 2% (measured 0.9%).
   {
     const auto& h = r_->result;
     const double l0 = r_->run->scene.spacing, rho = r_->run->fluid->density();
