@@ -34,21 +34,27 @@ double cpu() {
 }
 
 struct Row {
-  std::string name;
+  std::string name, model;
   double spacing = 0, error = 0, wall = 0, cpu_s = 0;
   std::size_t particles = 0;
 };
 
-Row run(const std::string& scene, const std::string& name, const std::string& check, double spacing) {
+// model "cases": the scene as it is (surface: trapezoid, distribution: consistent);
+// "literal": the paper's model, the overrides in `literal` switch those off.
+Row run(const std::string& scene, const std::string& name, const std::string& check, double spacing,
+        const std::string& model, const std::vector<std::string>& literal) {
   Row r;
   r.name = name;
+  r.model = model;
   r.spacing = spacing;
   std::ostringstream sp;
   sp.precision(17);
   sp << "spacing=" << spacing;
+  std::vector<std::string> sets{sp.str()};
+  if (model == "literal") sets.insert(sets.end(), literal.begin(), literal.end());
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = cpu();
-  SceneSpec s = load_scene(scene, {sp.str()});
+  SceneSpec s = load_scene(scene, sets);
   ParticleStore p;
   build_particles(s, p);
   PhysicsRegistry reg;
@@ -66,15 +72,20 @@ Row run(const std::string& scene, const std::string& name, const std::string& ch
   r.particles = p.size();
   for (const auto& c : checks)
     if (c.name == check) r.error = c.error;
-  std::printf("%-14s spacing %-10g particles %-7zu error %-12.5g wall %.3f s cpu %.3f s\n", name.c_str(), spacing,
-              r.particles, r.error, r.wall, r.cpu_s);
+  std::printf("%-14s %-8s spacing %-10g particles %-7zu error %-12.5g wall %.3f s cpu %.3f s\n", name.c_str(),
+              model.c_str(), spacing, r.particles, r.error, r.wall, r.cpu_s);
   std::fflush(stdout);
   return r;
 }
 
-// A log-log plot of y against x, one polyline with markers, decade grid lines.
+using Series = std::vector<std::pair<double, double>>;
+
+// A log-log plot of y against x, one polyline with markers per series, decade grid lines
+// and a legend.
 std::string svg_loglog(const std::string& title, const std::string& xlabel, const std::string& ylabel,
-                       const std::vector<std::pair<double, double>>& pts) {
+                       const std::vector<std::pair<std::string, Series>>& series) {
+  Series pts;
+  for (const auto& [label, s] : series) pts.insert(pts.end(), s.begin(), s.end());
   const double W = 560, H = 400, L = 70, R = 20, T = 40, B = 55;
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (auto [x, y] : pts) {
@@ -102,10 +113,16 @@ std::string svg_loglog(const std::string& title, const std::string& xlabel, cons
   }
   o << "<rect x='" << L << "' y='" << T << "' width='" << W - L - R << "' height='" << H - T - B
     << "' fill='none' stroke='black'/>\n";
-  o << "<polyline fill='none' stroke='#1f77b4' stroke-width='2' points='";
-  for (auto [x, y] : pts) o << X(x) << ',' << Y(y) << ' ';
-  o << "'/>\n";
-  for (auto [x, y] : pts) o << "<circle cx='" << X(x) << "' cy='" << Y(y) << "' r='4' fill='#1f77b4'/>\n";
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const char* c = colours[k % 3];
+    o << "<polyline fill='none' stroke='" << c << "' stroke-width='2' points='";
+    for (auto [x, y] : series[k].second) o << X(x) << ',' << Y(y) << ' ';
+    o << "'/>\n";
+    for (auto [x, y] : series[k].second) o << "<circle cx='" << X(x) << "' cy='" << Y(y) << "' r='4' fill='" << c << "'/>\n";
+    o << "<text x='" << W - R - 8 << "' y='" << T + 16 + 16 * static_cast<double>(k) << "' text-anchor='end' fill='" << c
+      << "'>" << series[k].first << "</text>\n";
+  }
   o << "<text x='" << (L + W - R) / 2 << "' y='" << H - 15 << "' text-anchor='middle'>" << xlabel << "</text>\n";
   o << "<text x='18' y='" << (T + H - B) / 2 << "' text-anchor='middle' transform='rotate(-90 18 " << (T + H - B) / 2
     << ")'>" << ylabel << "</text>\n</svg>\n";
@@ -128,11 +145,17 @@ int main(int argc, char** argv) {
   std::vector<double> cl = {1.0 / 4, 1.0 / 6, 1.0 / 8, 1.0 / 12, 1.0 / 16, 1.0 / 24, 1.0 / 32};
   std::vector<double> tp = {2.0, 1.0, 0.5, 0.25};
   if (quick) { cl = {1.0 / 4, 1.0 / 8}; tp = {2.0, 1.0}; }
+  const std::vector<std::string> lit_c{"physics.0.solid.surface=literal", "physics.0.solid.boundaries.1.distribution=edge"};
+  const std::vector<std::string> lit_t{"physics.0.solid.surface=literal", "physics.0.solid.boundaries.2.distribution=edge",
+                                       "physics.0.solid.boundaries.3.distribution=edge"};
   try {
-    for (double s : cl)
-      rows.push_back(run(cases + "cantilever/scene.yaml", "cantilever", "solid.cantilever_tip_deflection", s));
-    for (double s : tp)
-      rows.push_back(run(cases + "tensile_plate/scene.yaml", "tensile_plate", "solid.tensile_plate_fe_max_error", s));
+    for (const std::string model : {"cases", "literal"}) {
+      for (double s : cl)
+        rows.push_back(run(cases + "cantilever/scene.yaml", "cantilever", "solid.cantilever_tip_deflection", s, model, lit_c));
+      for (double s : tp)
+        rows.push_back(run(cases + "tensile_plate/scene.yaml", "tensile_plate", "solid.tensile_plate_fe_max_error", s, model,
+                           lit_t));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_solid_convergence: %s\n", e.what());
     return 1;
@@ -140,16 +163,24 @@ int main(int argc, char** argv) {
   std::ofstream csv(out / "solid_convergence.csv");
   csv << "# error: cantilever |v_tip - Timoshenko|/Timoshenko; tensile_plate max|u - u_FE|/max ux_FE on x = 32\n";
   csv << "# wall_s, cpu_s: scene load + particles + bonds + assembly + factorisation + solve + stresses + checks\n";
-  csv << "case,spacing,particles,error,wall_s,cpu_s\n";
+  csv << "# model: cases = the case scene (surface: trapezoid, distribution: consistent); literal = the paper's model\n";
+  csv << "case,model,spacing,particles,error,wall_s,cpu_s\n";
   for (const auto& r : rows)
-    csv << r.name << ',' << r.spacing << ',' << r.particles << ',' << r.error << ',' << r.wall << ',' << r.cpu_s << '\n';
+    csv << r.name << ',' << r.model << ',' << r.spacing << ',' << r.particles << ',' << r.error << ',' << r.wall << ','
+        << r.cpu_s << '\n';
   for (const std::string name : {"cantilever", "tensile_plate"}) {
-    std::vector<std::pair<double, double>> ep, et;
-    for (const auto& r : rows)
-      if (r.name == name && r.error > 0) {
-        ep.emplace_back(static_cast<double>(r.particles), r.error);
-        et.emplace_back(std::max(r.wall, 1e-4), r.error);
-      }
+    std::vector<std::pair<std::string, Series>> ep, et;
+    for (const std::string model : {"cases", "literal"}) {
+      Series a, b;
+      for (const auto& r : rows)
+        if (r.name == name && r.model == model && r.error > 0) {
+          a.emplace_back(static_cast<double>(r.particles), r.error);
+          b.emplace_back(std::max(r.wall, 1e-4), r.error);
+        }
+      const std::string label = model == "cases" ? "trapezoid + consistent (cases)" : "literal (paper)";
+      ep.emplace_back(label, a);
+      et.emplace_back(label, b);
+    }
     std::ofstream(out / (name + "_error_vs_particles.svg")) << svg_loglog(name + ": error against particles", "particles", "relative error", ep);
     std::ofstream(out / (name + "_error_vs_time.svg")) << svg_loglog(name + ": error against wall time", "wall time (s)", "relative error", et);
   }
