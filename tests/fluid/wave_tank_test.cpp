@@ -47,7 +47,7 @@ TEST(WaveTankCase, PistonFollowsEq36AndPushesTheWater) {
 
 TEST(WaveTankCase, WaveHeightWithinTenPercentOfLinearTheory) {
   // The whole case (t = 4 s, ~3 750 fluid particles: the longest fluid test,
-  // ~55 s on 1 idle core). The check compares max - min of the gauge in the
+  // ~50 s on 1 core). The check compares max - min of the gauge in the
   // window [2.6, 4.0] s with H = S 2 (cosh 2kh - 1)/(sinh 2kh + 2kh).
   test::CaseRun run("cases/wave_tank/scene.yaml");
   run.run_to(run.scene.time.end);
@@ -65,7 +65,8 @@ TEST(WaveTankCase, WaveHeightWithinTenPercentOfLinearTheory) {
       EXPECT_TRUE(c.pass) << c.name << " measured " << c.measured;  // a clean run
     }
   }
-  // Issue 4: within 10% of linear wave-maker theory (measured 5.4%; 9.2% at dt = 1.5 ms).
+  // Issue 4: within 10% of linear wave-maker theory (measured 5.3%; 5.9% at
+  // dt = 1.5 ms, 4.9-9.2% over the hyperviscosity values tried, docs/fluid.md).
   EXPECT_LT(std::abs(wave->measured - wave->reference), 0.10 * wave->reference);
 }
 
