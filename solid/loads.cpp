@@ -30,18 +30,18 @@ std::vector<Vec2> edge_forces(std::span<const Vec2> x, const std::function<Vec2(
       len[order[q]] = 0.5 * (hi - lo);
     }
   }
-  Vec2 sum{};
-  for (std::size_t k = 0; k < n; ++k) {
-    F[k] = traction(x[k]) * len[k];
-    sum += F[k];
-  }
-  if (resultant) {
-    const bool use_x = std::abs(resultant->x) >= std::abs(resultant->y);
-    const double have = use_x ? sum.x : sum.y, want = use_x ? resultant->x : resultant->y;
-    if (have != 0.0)
-      for (auto& f : F) f *= want / have;
-  }
+  for (std::size_t k = 0; k < n; ++k) F[k] = traction(x[k]) * len[k];
+  if (resultant) scale_to_resultant(F, *resultant);
   return F;
+}
+
+void scale_to_resultant(std::span<Vec2> F, const Vec2& resultant) {
+  Vec2 sum{};
+  for (const auto& f : F) sum += f;
+  const bool use_x = std::abs(resultant.x) >= std::abs(resultant.y);
+  const double have = use_x ? sum.x : sum.y, want = use_x ? resultant.x : resultant.y;
+  if (have != 0.0)
+    for (auto& f : F) f *= want / have;
 }
 
 }  // namespace mpsfsi

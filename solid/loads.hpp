@@ -19,4 +19,8 @@ namespace mpsfsi {
 std::vector<Vec2> edge_forces(std::span<const Vec2> x, const std::function<Vec2(const Vec2&)>& traction,
                               double fallback_length, std::optional<Vec2> resultant = std::nullopt);
 
+// Scales the forces F so that their sum has exactly the component of `resultant` along
+// its larger component (x or y); a zero sum is left as it is.
+void scale_to_resultant(std::span<Vec2> F, const Vec2& resultant);
+
 }  // namespace mpsfsi

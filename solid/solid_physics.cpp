@@ -230,20 +230,13 @@ void SolidPhysics::apply_loads(double t) {
         continue;
       }
       const TractionSpread& sp = *spread_[q];
-      std::vector<std::pair<std::size_t, Vec2>> F;
-      Vec2 sum{};
+      std::vector<Vec2> F;
       for (const auto& sh : sp.shares) {
         const Vec2 t_k = traction(xs[sh.edge]);
-        F.emplace_back(sh.j, sh.wn * dot(t_k, sp.n) + sh.ws * dot(t_k, sp.s));
-        sum += F.back().second;
+        F.push_back(sh.wn * dot(t_k, sp.n) + sh.ws * dot(t_k, sp.s));
       }
-      if (b.resultant) {  // as edge_forces: scale to the resultant's larger component
-        const bool use_x = std::abs(b.resultant->x) >= std::abs(b.resultant->y);
-        const double have = use_x ? sum.x : sum.y, want = use_x ? b.resultant->x : b.resultant->y;
-        if (have != 0.0)
-          for (auto& f : F) f.second *= want / have;
-      }
-      for (const auto& [j, f] : F) model_->add_point_force(j, f);
+      if (b.resultant) scale_to_resultant(F, *b.resultant);
+      for (std::size_t m = 0; m < F.size(); ++m) model_->add_point_force(sp.shares[m].j, F[m]);
     }
   }
 }
