@@ -4,7 +4,14 @@
 # is missing the build goes on without the solver (ppe_solver_names() omits it).
 option(MPSFSI_WITH_HYPRE "Build the hypre BoomerAMG PPE solver when hypre and MPI are found" ON)
 set(MPSFSI_HYPRE_FOUND OFF)
-if(MPSFSI_WITH_HYPRE)
+if(MPSFSI_WITH_HYPRE AND MPSFSI_SANITIZE)
+  # OpenMPI's MPI_Init leaks by LeakSanitizer's count (measured: 122 kB in
+  # 3 357 allocations for MPI_Init + HYPRE_Init + finalize, on Debian 12's
+  # OpenMPI 4.1.4), which would fail every amg_hypre test under
+  # ASAN_OPTIONS=detect_leaks=1. The sanitizer build tests the build without
+  # hypre instead.
+  message(STATUS "MPSFSI_SANITIZE: PPE solver amg_hypre left out (OpenMPI leaks under LeakSanitizer)")
+elseif(MPSFSI_WITH_HYPRE)
   find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
   find_library(HYPRE_LIBRARY HYPRE)
   if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY)
