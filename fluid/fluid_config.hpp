@@ -26,6 +26,13 @@ enum class PressureGradient {
 
 enum class DtMode { fixed, adaptive };
 
+// Time integration of the whole MPS step (fluid/mps_fluid_rk2.cpp, docs/fluid.md
+// "Runge-Kutta option"): euler = one semi-implicit step per dt; rk2 = Heun
+// (two stages, velocities averaged, positions by the trapezoid of the stage
+// velocities: exact for constant acceleration); rk2_ssp = Shu & Osher's SSP-RK2
+// (the average of the start state and the twice-stepped state).
+enum class FluidIntegrator { euler, rk2, rk2_ssp };
+
 // Eq. (36): the paper prints sin(t/T); linear wave theory uses sin(2 pi t/T).
 enum class PistonPhase { two_pi, paper };
 
@@ -100,6 +107,7 @@ struct FluidConfig {
   bool collision = true;
   double collision_distance = 0.5;   // in spacings
   double collision_coefficient = 0.2;  // restitution e
+  FluidIntegrator integrator = FluidIntegrator::euler;
   DtMode dt_mode = DtMode::fixed;
   double courant = 0.2;         // C of dt <= C l0 / |u|max
   double viscous_factor = 0.125;  // dt <= factor l0^2 / nu

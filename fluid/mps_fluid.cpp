@@ -142,11 +142,7 @@ void MpsFluid::gradient(const NeighbourList& nd, std::span<const Vec2> pos, std:
 void MpsFluid::step(RunContext& ctx, double dt) {
   ParticleStore& ps = ctx.particles;
   const std::size_t n = ps.size();
-  auto pos = ps.position();
   auto u = ps.field<Vec2>("velocity");
-  auto p = ps.field<double>("pressure");
-  auto nd_field = ps.field<double>("number_density");
-  auto surface = ps.field<std::uint8_t>("free_surface");
   role_.resize(n);
   roles_from_kinds(ps.kind(), role_);
   ustar_.resize(n);
@@ -160,7 +156,32 @@ void MpsFluid::step(RunContext& ctx, double dt) {
     if (role_[i] == Role::fluid) umax0 = std::max(umax0, norm(u[i]));
   const double courant0 = dt * umax0 / l0_;
   rec.time = ctx.time + dt;
+  if (cfg_.integrator == FluidIntegrator::euler)
+    advance(ctx, dt, rec);
+  else
+    rk2_step(ctx, dt, rec);
+  // A step that breaks the time-step limits is reported, not silently taken.
+  const double visc = nu_ > 0.0 ? cfg_.viscous_factor * l0_ * l0_ / nu_ : std::numeric_limits<double>::infinity();
+  max_courant_ = std::max(max_courant_, courant0);
+  if (courant0 > cfg_.courant * (1.0 + 1e-9) || dt > visc * (1.0 + 1e-9)) {
+    if (dt_violations_ == 0)
+      std::cerr << "fluid: warning: step " << ctx.step << " (t = " << ctx.time << " s) breaks the time-step limit: "
+                << "Courant number " << courant0 << " (limit " << cfg_.courant << "), dt " << dt
+                << " s (viscous limit " << visc << " s); use dt: {mode: adaptive} or a smaller time.dt\n";
+    ++dt_violations_;
+  }
+  records_.push_back(rec);
+  accumulate_checks(ctx);
+}
 
+void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
+  ParticleStore& ps = ctx.particles;
+  const std::size_t n = ps.size();
+  auto pos = ps.position();
+  auto u = ps.field<Vec2>("velocity");
+  auto p = ps.field<double>("pressure");
+  auto nd_field = ps.field<double>("number_density");
+  auto surface = ps.field<std::uint8_t>("free_surface");
   {
     auto t = ctx.timers.scope("explicit");
     // Wall velocities over this step first: they enter the viscous term.
@@ -317,18 +338,6 @@ void MpsFluid::step(RunContext& ctx, double dt) {
                                  "number) or enable collision");
     rec.courant = dt * std::sqrt(umax2) / l0_;
   }
-  // A step that breaks the time-step limits is reported, not silently taken.
-  const double visc = nu_ > 0.0 ? cfg_.viscous_factor * l0_ * l0_ / nu_ : std::numeric_limits<double>::infinity();
-  max_courant_ = std::max(max_courant_, courant0);
-  if (courant0 > cfg_.courant * (1.0 + 1e-9) || dt > visc * (1.0 + 1e-9)) {
-    if (dt_violations_ == 0)
-      std::cerr << "fluid: warning: step " << ctx.step << " (t = " << ctx.time << " s) breaks the time-step limit: "
-                << "Courant number " << courant0 << " (limit " << cfg_.courant << "), dt " << dt
-                << " s (viscous limit " << visc << " s); use dt: {mode: adaptive} or a smaller time.dt\n";
-    ++dt_violations_;
-  }
-  records_.push_back(rec);
-  accumulate_checks(ctx);
 }
 
 }  // namespace mpsfsi

@@ -11,6 +11,9 @@
 // The neighbour lists are rebuilt once per step, at r*; step 1 of the next
 // step uses them (particles have moved by dt^2/rho |grad p| since, a small
 // fraction of l0; only the weights of the viscous term are affected).
+// `integrator: rk2 | rk2_ssp` runs this step twice per dt (two Runge-Kutta
+// stages) and combines the stages (fluid/mps_fluid_rk2.cpp); euler (the
+// default) is the step above once.
 #pragma once
 
 #include <cstdint>
@@ -87,6 +90,13 @@ class MpsFluid final : public Physics {
 
  private:
   void move_walls(RunContext& ctx, double t_end, double dt);
+  // One semi-implicit MPS step (items 1-6 above) from ctx.time over dt: the
+  // whole step of integrator euler, one stage of rk2. Fills rec's solver,
+  // surface, collision and Courant fields.
+  void advance(RunContext& ctx, double dt, FluidStepRecord& rec);
+  // integrator rk2 / rk2_ssp: two advance() stages and their combination
+  // (fluid/mps_fluid_rk2.cpp).
+  void rk2_step(RunContext& ctx, double dt, FluidStepRecord& rec);
   void accumulate_checks(RunContext& ctx);
   // The configured pressure gradient (cfg_.gradient) of p into out.
   void gradient(const NeighbourList& nd, std::span<const Vec2> pos, std::span<const double> p, std::span<Vec2> out);
@@ -100,6 +110,8 @@ class MpsFluid final : public Physics {
   std::unique_ptr<PpeSolver> solver_;
   std::vector<Role> role_;
   std::vector<Vec2> ustar_, grad_, shift_grad_;
+  std::vector<Vec2> rk_x0_, rk_u0_, rk_x1_, rk_u1_;  // rk2: state at the start and after stage 1
+  std::vector<double> rk_p1_;                        // rk2: pressure of stage 1
   std::vector<double> pmin_;
   std::vector<double> source_, x_;
   std::vector<std::int32_t> unknown_;

@@ -116,6 +116,11 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
     c.finish();
   }
   {
+    const std::string it = r.get_string("integrator", std::string("euler"), {"euler", "rk2", "rk2_ssp"});
+    cfg.integrator = it == "rk2" ? FluidIntegrator::rk2 : it == "rk2_ssp" ? FluidIntegrator::rk2_ssp
+                                                                          : FluidIntegrator::euler;
+  }
+  {
     SceneReader d = r.child("dt");
     cfg.dt_mode = d.get_string("mode", std::string("fixed"), {"fixed", "adaptive"}) == "adaptive" ? DtMode::adaptive
                                                                                                : DtMode::fixed;

@@ -95,5 +95,14 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
             std::string::npos);
 }
 
+TEST(FluidConfig, Integrator) {
+  EXPECT_EQ(read("{}").integrator, FluidIntegrator::euler);  // default: the semi-implicit step once
+  EXPECT_EQ(read("{integrator: rk2}").integrator, FluidIntegrator::rk2);
+  EXPECT_EQ(read("{integrator: rk2_ssp}").integrator, FluidIntegrator::rk2_ssp);
+  const std::string e = error_of("{integrator: rk4}");
+  EXPECT_NE(e.find("physics[0].fluid.integrator"), std::string::npos) << e;  // names the key
+  EXPECT_NE(e.find("rk2"), std::string::npos) << e;                         // and the allowed values
+}
+
 }  // namespace
 }  // namespace mpsfsi
