@@ -80,6 +80,15 @@ TEST(FluidIntegrator, HeunIsExactForFreeFall) {
   EXPECT_LT(f.x_drift, kRound);
 }
 
+TEST(FluidIntegrator, HeunWithTheDensityShiftIsStillExactForFreeFall) {
+  // The shift's position-only corrections d_s enter x^{n+1} as their mean; in
+  // free fall the shift PPE's source (n* - n0) is at rounding level, so the
+  // parabola must come out as without it.
+  const Fall f = run_free_fall("rk2, shift: true", 50);
+  EXPECT_LT(f.y_error, kRound);
+  EXPECT_LT(f.v_error, kRound);
+}
+
 TEST(FluidIntegrator, EulerHasTheFirstOrderErrorOfSymplecticEuler) {
   // euler: u^{n+1} = u^n + g dt, x^{n+1} = x^n + dt u^{n+1}, so after N steps
   // x = x0 + g dt^2 N (N + 1)/2 = exact + g t dt/2 (t = N dt): 9.81 * 0.1 *
