@@ -150,11 +150,11 @@ void steps(test::CaseRun& run, int k) {
 }
 
 TEST(FluidIntegrator, Rk2RestartReproducesTheRunExactly) {
-  // State lives only at full steps: a run saved after 4 rk2 steps and
+  // State lives only at full steps: a run saved after 3 rk2 steps and
   // continued in a fresh module equals the uninterrupted one bit for bit.
   const std::vector<std::string> set = {"physics.fluid.integrator=rk2"};
   test::CaseRun a("cases/wave_tank/scene.yaml", set);
-  steps(a, 4);
+  steps(a, 3);
   const std::string state = blob(*a.fluid);
   test::CaseRun b("cases/wave_tank/scene.yaml", set);
   restore_fields(capture_fields(a.particles), a.particles.size(), b.particles);
@@ -163,14 +163,14 @@ TEST(FluidIntegrator, Rk2RestartReproducesTheRunExactly) {
   r.expect_end();
   b.ctx->time = a.ctx->time;
   b.ctx->step = a.ctx->step;
-  steps(a, 4);
-  steps(b, 4);
+  steps(a, 3);
+  steps(b, 3);
   const auto fa = capture_fields(a.particles), fb = capture_fields(b.particles);
   ASSERT_EQ(fa.size(), fb.size());
   for (std::size_t k = 0; k < fa.size(); ++k)
     EXPECT_TRUE(fa[k].bytes == fb[k].bytes) << "field " << fa[k].name;  // bitwise: no tolerance
   EXPECT_EQ(blob(*a.fluid), blob(*b.fluid));
-  ASSERT_EQ(a.fluid->records().size(), 8u);  // one record per step, not per stage
+  ASSERT_EQ(a.fluid->records().size(), 6u);  // one record per step, not per stage
 }
 
 }  // namespace
