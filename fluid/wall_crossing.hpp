@@ -12,8 +12,9 @@
 // r: the step's position updates (prediction, collision, correction) add up
 // to dt times the final velocity, so r - dt u is where the step started.
 // (A position-only correction, such as the fluid's optional shift, moves r
-// without u: the start is then off by that correction, a small fraction of
-// a spacing; the end r, which decides most crossings, is exact.)
+// without u, and the two-stage integrators (rk2) average positions and
+// velocities differently: the start is then off by a small fraction of a
+// spacing; the end r, which decides most crossings, is exact.)
 //
 // Moving walls (fluid/moving_wall.hpp) move rigidly: their band is shifted by
 // the region's current displacement (position minus "fluid_wall_origin").
