@@ -19,7 +19,6 @@ enum class PpeSource {
 // Pressure gradient of the correction step.
 enum class PressureGradient {
   minimum,  // Eq. (11) with the neighbourhood minimum p^_i (Koshizuka & Oka 1996)
-  cmps,     // Khayyer & Gotoh (2008): (p_i + p_j) - (p^_i + p^_j), antisymmetric
   gc,       // Khayyer & Gotoh (2011) corrective matrix, p_j - p_i (exact for linear fields)
   gc_minimum,  // the corrective matrix with Eq. (11)'s p_j - p^_i
 };

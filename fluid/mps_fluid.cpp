@@ -125,10 +125,6 @@ void MpsFluid::move_walls(RunContext& ctx, double t_end, double dt) {
 void MpsFluid::gradient(const NeighbourList& nd, std::span<const Vec2> pos, std::span<const double> p,
                         std::span<Vec2> out) {
   switch (cfg_.gradient) {
-    case PressureGradient::cmps:
-      pmin_.resize(p.size());
-      pressure_gradient_cmps(nd, role_, pos, p, n0_n_, pmin_, out);
-      break;
     case PressureGradient::gc:
     case PressureGradient::gc_minimum:
       pressure_gradient_corrected(nd, role_, pos, p, n0_n_, cfg_.gradient == PressureGradient::gc_minimum, out);

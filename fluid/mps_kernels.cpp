@@ -198,31 +198,6 @@ void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std:
   });
 }
 
-void pressure_gradient_cmps(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
-                            std::span<const double> p, double n0, std::span<double> pmin, std::span<Vec2> out) {
-  const double c = kD / n0;
-  for_particles(nd.particles(), [&](std::size_t i) {
-    double m = p[i];
-    if (in_pressure_set(role[i]))
-      for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
-        const std::size_t j = nd.index[k];
-        if (in_pressure_set(role[j])) m = std::min(m, p[j]);
-      }
-    pmin[i] = m;
-  });
-  for_particles(nd.particles(), [&](std::size_t i) {
-    if (role[i] != Role::fluid) { out[i] = Vec2{}; return; }
-    Vec2 s{};
-    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
-      const std::size_t j = nd.index[k];
-      if (!in_pressure_set(role[j])) continue;
-      const double r = nd.distance[k];
-      s += (p[i] + p[j] - pmin[i] - pmin[j]) / (r * r) * nd.weight[k] * (pos[j] - pos[i]);
-    }
-    out[i] = c * s;
-  });
-}
-
 void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
                                  std::span<const double> p, double n0, bool use_minimum, std::span<Vec2> out) {
   const double c = kD / n0;

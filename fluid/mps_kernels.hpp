@@ -113,15 +113,6 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
 void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
                        std::span<const double> p, double n0, std::span<Vec2> out);
 
-// Corrected MPS gradient (Khayyer & Gotoh 2008, "CMPS"): the antisymmetric,
-// momentum-conserving form of Eq. (11),
-//   <grad p>_i = d/n0 sum_j ((p_i + p_j) - (p^_i + p^_j))/r_ij^2 (x_j - x_i) w_ij,
-// p^ the neighbourhood minimum of Eq. (11) (p^_j over j's own neighbours, so
-// every pair term is repulsive and equal and opposite between two fluid
-// particles). Same roles as pressure_gradient; pmin is scratch (size of p).
-void pressure_gradient_cmps(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
-                            std::span<const double> p, double n0, std::span<double> pmin, std::span<Vec2> out);
-
 // Gradient-corrected Eq. (11) (Khayyer & Gotoh 2011, "GC"; the corrective
 // matrix of Randles & Libersky 1996 in MPS form):
 //   <grad p>_i = C_i d/n0 sum_j (p_j - q_i)/r_ij^2 (x_j - x_i) w_ij,

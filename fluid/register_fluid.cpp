@@ -93,9 +93,8 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.ecs = r.get_bool("ecs", false);
   cfg.hs_gamma = r.get_double("hs_gamma", 0.0, Bounds::closed(0.0, 1.0), "1");
   {
-    const std::string g = r.get_string("gradient", std::string("minimum"), {"minimum", "cmps", "gc", "gc_minimum"});
-    cfg.gradient = g == "cmps" ? PressureGradient::cmps
-                   : g == "gc" ? PressureGradient::gc
+    const std::string g = r.get_string("gradient", std::string("minimum"), {"minimum", "gc", "gc_minimum"});
+    cfg.gradient = g == "gc" ? PressureGradient::gc
                    : g == "gc_minimum" ? PressureGradient::gc_minimum
                                        : PressureGradient::minimum;
   }

@@ -1,6 +1,6 @@
 // Unit tests of the stabilised options (docs/fluid.md, "Stability options"):
-// the higher-order source of Khayyer & Gotoh (2009) with ECS (2011) and the
-// CMPS gradient of Khayyer & Gotoh (2008), each on a case with a known answer.
+// the higher-order source of Khayyer & Gotoh (2009) with ECS (2011), the
+// gradient-corrected Eq. (11) and the hyperviscosity, each on a case with a known answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,40 +80,6 @@ TEST(HsSource, EcsAndGammaTermsAddTheirClosedForms) {
                         std::abs(dt * rate / n0) * rho / (dt * dt) * err + gamma * rho / (dt * dt) * err;
   EXPECT_NEAR(s[0], expect, 1e-12 * std::abs(expect));  // same arithmetic: rounding only
   EXPECT_NEAR(s[1], expect, 1e-12 * std::abs(expect));  // symmetric pair
-}
-
-TEST(CmpsGradient, ConservesMomentumAndVanishesForUniformPressure) {
-  // Khayyer & Gotoh (2008): the pair terms are antisymmetric, so over a
-  // cluster of fluid particles the gradients sum to zero for any pressure.
-  const int nx = 12;
-  auto pos = lattice(nx, nx, l0);
-  std::mt19937 gen(7);
-  std::uniform_real_distribution<double> d(-0.2 * l0, 0.2 * l0), pd(0.0, 500.0);
-  for (auto& q : pos) q += Vec2{d(gen), d(gen)};
-  const double re = 2.1 * l0;
-  auto nl = list_for(pos, re);
-  const auto c = square_lattice_constants(l0, re);
-  std::vector<Role> role(pos.size(), Role::fluid);
-  std::vector<double> p(pos.size()), pmin(pos.size());
-  for (auto& v : p) v = pd(gen);
-  std::vector<Vec2> g(pos.size());
-  pressure_gradient_cmps(nl, role, pos, p, c.n0, pmin, g);
-  Vec2 sum{};
-  double mag = 0.0;
-  for (const auto& v : g) { sum += v; mag += norm(v); }
-  ASSERT_GT(mag, 0.0);
-  EXPECT_LT(norm(sum), 1e-12 * mag);  // antisymmetric pairs: rounding only
-  // Eq. (11) does not conserve momentum for the same field (the contrast the
-  // option exists for): its sum is a sizeable fraction of the magnitudes.
-  std::vector<Vec2> g11(pos.size());
-  pressure_gradient(nl, role, pos, p, c.n0, g11);
-  Vec2 s11{};
-  for (const auto& v : g11) s11 += v;
-  EXPECT_GT(norm(s11), 1e-3 * mag);  // random pressures: no cancellation expected
-  // Uniform pressure: every p - p^ is 0, the gradient vanishes exactly.
-  std::fill(p.begin(), p.end(), 321.0);
-  pressure_gradient_cmps(nl, role, pos, p, c.n0, pmin, g);
-  for (const auto& v : g) EXPECT_EQ(norm(v), 0.0);  // exact: all terms are 0
 }
 
 TEST(CorrectedGradient, ExactForALinearFieldOnADisorderedCloud) {
