@@ -201,7 +201,10 @@ void step_module(Physics& m, RunContext& ctx, double dt) {
   } catch (const std::exception& e) {
     const std::string what = e.what();
     const std::string name(m.name());
-    throw BlowUp(what.rfind(name + ":", 0) == 0 ? what : name + ": " + what);
+    std::ostringstream where;
+    where.precision(9);
+    where << "step " << ctx.step << ", t = " << ctx.time << " s: ";
+    throw BlowUp(where.str() + (what.rfind(name + ":", 0) == 0 ? what : name + ": " + what));
   }
 }
 

@@ -48,7 +48,9 @@ TEST_P(BlowUpTest, StopsWithExitCode3MessageFrameAndCheckpoint) {
   EXPECT_NE(m.find("step " + std::to_string(step)), std::string::npos) << m;
   EXPECT_NE(m.find("likely cause"), std::string::npos) << m;
   if (mode == "fail") {
-    EXPECT_EQ(m.rfind("bomb: ", 0), 0u) << m;  // the module that failed is named
+    // The driver names where (step, time), then the module that failed.
+    EXPECT_EQ(m.rfind("step 7, t = ", 0), 0u) << m;
+    EXPECT_NE(m.find(" s: bomb: "), std::string::npos) << m;
   }
   if (!thrown) {
     EXPECT_NE(m.find("t = 0.008 s"), std::string::npos) << m;

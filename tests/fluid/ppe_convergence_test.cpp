@@ -43,7 +43,7 @@ TEST_P(PpeNonConvergence, MaxIterationsOneStopsTheRunWithExit3) {
   EXPECT_EQ(r.summary.status, "failed");
   const std::string& m = r.summary.message;
   std::printf("message: %s\n", m.c_str());
-  EXPECT_EQ(m.rfind("fluid: ", 0), 0u) << m;  // the module is named
+  EXPECT_EQ(m.rfind("step 0, t = 0 s: fluid: ", 0), 0u) << m;  // where (the first step), then the module
   EXPECT_NE(m.find("solver '" + solver + "'"), std::string::npos) << m;
   EXPECT_NE(m.find("did not converge"), std::string::npos) << m;
   EXPECT_NE(m.find("after 1 iterations (max_iterations 1)"), std::string::npos) << m;
