@@ -41,6 +41,26 @@ std::vector<WallBand> wall_bands(const SceneSpec& scene) {
   const Vec2 o = scene.lattice_origin;
   for (std::size_t r = 0; r < scene.regions.size(); ++r) {
     const RegionSpec& g = scene.regions[r];
+    if (g.shape == Shape::rectangle && (g.kind == Kind::wall || g.kind == Kind::dummy)) {
+      // The outer lattice rows of the block, then half a spacing inwards.
+      auto rows = [&](double a, double b, double origin, double& lo, double& hi) {
+        const double first = origin + h * std::ceil((a - origin) / h - kTol);
+        const double last = origin + h * std::floor((b - origin) / h + kTol);
+        if (last - first >= h * (1.0 - kTol)) {
+          lo = first + 0.5 * h;
+          hi = last - 0.5 * h;
+        } else {
+          lo = hi = 0.5 * (first + last);  // one row: its centre line
+        }
+      };
+      WallBand b;
+      b.region = static_cast<int>(r);
+      b.block = true;
+      rows(g.min.x, g.max.x, o.x, b.lo.x, b.hi.x);
+      rows(g.min.y, g.max.y, o.y, b.lo.y, b.hi.y);
+      if (b.lo.x <= b.hi.x && b.lo.y <= b.hi.y) bands.push_back(b);
+      continue;
+    }
     if (g.shape != Shape::wall || g.layers + g.dummy_layers < 1) continue;
     const double rows = g.layers + g.dummy_layers - 1;  // rows behind the first
     // Depth of the first row and of the band's front and back, per side.
@@ -183,13 +203,20 @@ void check_wall_crossing(const RunContext& ctx, double dt) {
     if (r >= 0 && static_cast<std::size_t>(r) < scene.regions.size())
       m << ", region '" << scene.regions[static_cast<std::size_t>(r)].name << "'";
   }
-  m << ") crossed the " << side_name(b.side) << " wall of region '" << wall.name << "' (" << wall.key_path
-    << ", " << wall.layers << " wall + " << wall.dummy_layers << " dummy layers): it moved from ("
-    << c->from.x << ", " << c->from.y << ") to (" << c->to.x << ", " << c->to.y << ") in one step of "
-    << dt << " s at " << speed << " m/s (" << speed * dt / h
+  if (b.block)
+    m << ") entered the wall block of region '" << wall.name << "' (" << wall.key_path << ", a rectangle of kind "
+      << (wall.kind == Kind::dummy ? "dummy" : "wall") << ")";
+  else
+    m << ") crossed the " << side_name(b.side) << " wall of region '" << wall.name << "' (" << wall.key_path
+      << ", " << wall.layers << " wall + " << wall.dummy_layers << " dummy layers)";
+  m << ": it moved from (" << c->from.x << ", " << c->from.y << ") to (" << c->to.x << ", " << c->to.y
+    << ") in one step of " << dt << " s at " << speed << " m/s (" << speed * dt / h
     << " particle spacings); likely cause: a time step too large for the velocity (reduce time.dt or use "
-       "dt: {mode: adaptive} in the fluid section) or a wall too thin for the impact (add layers: "
-    << wall.key_path << ".layers / .dummy_layers)";
+       "dt: {mode: adaptive} in the fluid section) or a wall too thin for the impact ";
+  if (b.block)
+    m << "(make the block " << wall.key_path << " thicker)";
+  else
+    m << "(add layers: " << wall.key_path << ".layers / .dummy_layers)";
   throw BlowUp(m.str());
 }
 

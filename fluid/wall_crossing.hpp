@@ -18,8 +18,11 @@
 //
 // Moving walls (fluid/moving_wall.hpp) move rigidly: their band is shifted by
 // the region's current displacement (position minus "fluid_wall_origin").
-// Walls built from rectangles or polygons of kind wall are not checked (no
-// fluid side is known for them).
+// A `rectangle` region of kind wall or dummy (a solid block: an obstacle, a
+// breakwater) gets one band: the block's particle box shrunk by half a spacing on
+// every side (its centre line when it is one row thick), so a fluid particle
+// that gets more than half a spacing past the block's outer row, or jumps over
+// it, has crossed it. Disks and polygons of kind wall are not checked yet.
 #pragma once
 
 #include <cstddef>
@@ -37,6 +40,7 @@ namespace mpsfsi {
 struct WallBand {
   int region = -1;                // index into SceneSpec::regions
   WallSide side = WallSide::left;
+  bool block = false;             // a rectangle of kind wall/dummy (side unused)
   Vec2 lo{}, hi{};                // the band, m, at the wall's rest position
 };
 
@@ -46,8 +50,9 @@ struct WallBand {
 // In (0, h]; h when the edge lies on the lattice.
 double first_layer_depth(double edge, double origin, double h, int outward);
 
-// The bands of every side of every `wall` region of the scene, in region order
-// and, per region, in the order of RegionSpec::sides.
+// The bands of every side of every `wall` region of the scene and of every
+// rectangle of kind wall or dummy, in region order and, per wall region, in the
+// order of RegionSpec::sides.
 std::vector<WallBand> wall_bands(const SceneSpec& scene);
 
 // Whether the segment from a to b meets the closed box [lo, hi] (Liang-Barsky

@@ -137,6 +137,39 @@ TEST(WallCrossing, FindsParticlesThatEndInOrJumpOverAWall) {
   EXPECT_EQ(b.bands[c->band].side, WallSide::right);
 }
 
+TEST(WallCrossing, RectangleBlocksOfKindWallAreChecked) {
+  // The tank plus a solid block of kind wall (a breakwater) x in [0.12, 0.15], y in [0, 0.06]
+  // and a one-row dummy strip at y = 0.2: the block's band is its particle box shrunk by
+  // half a spacing, [0.125, 0.145] x [0.005, 0.055]; the strip's band is its centre line.
+  std::string text = tank(2, 2);
+  text.replace(text.find("physics:"), 8,
+               "  - {name: breakwater, kind: wall, shape: rectangle, min: [0.12, 0.0], max: [0.15, 0.06]}\n"
+               "  - {name: strip, kind: dummy, shape: rectangle, min: [0.1, 0.2], max: [0.18, 0.2]}\nphysics:");
+  Built b(text);
+  ASSERT_EQ(b.bands.size(), 5u);  // 3 tank sides, the block, the strip
+  const WallBand& blk = b.bands[3];
+  EXPECT_TRUE(blk.block);
+  EXPECT_EQ(blk.region, 2);
+  EXPECT_NEAR(blk.lo.x, 0.125, kGeomTol);  // a few additions of 0.01: ulps
+  EXPECT_NEAR(blk.hi.x, 0.145, kGeomTol);
+  EXPECT_NEAR(blk.lo.y, 0.005, kGeomTol);
+  EXPECT_NEAR(blk.hi.y, 0.055, kGeomTol);
+  EXPECT_NEAR(b.bands[4].lo.y, 0.2, kGeomTol);
+  EXPECT_NEAR(b.bands[4].hi.y, 0.2, kGeomTol);
+  EXPECT_FALSE(b.find().has_value());  // at rest, the block's own particles are not fluid
+  const std::size_t i = b.fluid;
+  b.move(i, {0.10, 0.03}, {0.117, 0.03});  // up to 0.3 spacing short of the block's outer row
+  EXPECT_FALSE(b.find().has_value());
+  b.move(i, {0.10, 0.03}, {0.127, 0.03});  // 0.7 spacing past it: inside the band
+  auto c = b.find();
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->band, 3u);
+  b.move(i, {0.14, 0.21}, {0.14, 0.19});  // through the one-row strip
+  c = b.find();
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->band, 4u);
+}
+
 TEST(WallCrossing, PassingOverTheOpenTopOrBesideTheTankIsNoCrossing) {
   Built b(tank(2, 2));
   const std::size_t i = b.fluid;
