@@ -13,6 +13,7 @@
 #include <numeric>
 #include <vector>
 
+#include "common/allocator_tuning.hpp"
 #include "solid/analytic.hpp"
 #include "solid/loads.hpp"
 #include "solid/solid_model.hpp"
@@ -111,6 +112,7 @@ void run(const char* label, double L, double h, double l0) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tune_allocator_for_large_arrays();  // as the mpsfsi binary does (common/allocator_tuning.hpp)
   bool skip_large = argc > 1 && std::strcmp(argv[1], "--skip-large") == 0;
   run("cantilever 4257", 4.0, 1.0, 1.0 / 32.0);
   if (!skip_large) run("static solid 1e5 (beam 40 x 2.5, spacing 1/32)", 40.0, 2.5, 1.0 / 32.0);

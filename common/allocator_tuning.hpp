@@ -1,0 +1,17 @@
+// Allocator settings for runs with large sparse factorisations (docs/solid.md, "Speed").
+//
+// glibc serves every allocation above its mmap threshold (at most 32 MiB by default)
+// with a fresh mmap and gives it back on free, so a sparse Cholesky factorisation, which
+// allocates and frees large work arrays, pays a page fault on every first touch again
+// and again: at 10^5 solid particles 13 s of system time out of 36 s. Raising the
+// threshold (1 GiB) and the trim threshold keeps those blocks in the heap for reuse:
+// the 10^5 static solve drops from 22.6 s to 14.4 s wall (2 threads), at a higher peak
+// RSS (3.0 instead of 2.6 GiB). Call once at the start of main(); a no-op where the C
+// library is not glibc.
+#pragma once
+
+namespace mpsfsi {
+
+void tune_allocator_for_large_arrays();
+
+}  // namespace mpsfsi
