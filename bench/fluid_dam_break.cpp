@@ -19,26 +19,12 @@
 #include "common/phase_timer.hpp"
 #include "common/physics.hpp"
 #include "common/scene/scene_spec.hpp"
+#include "bench/dam_break_scene.hpp"
 #include "fluid/mps_fluid.hpp"
 
 using namespace mpsfsi;
 
 namespace {
-
-std::string scene_text(int per_l) {
-  const double L = 0.1, l0 = L / per_l;
-  char buf[2048];
-  std::snprintf(buf, sizeof buf,
-                "name: bench\nspacing: %.10g\ndomain: {min: [-0.05, -0.05], max: [0.55, 0.35]}\n"
-                "body_force: [0, -9.81]\ntime: {end: 1, dt: %.10g}\n"
-                "materials: {water: {type: fluid, density: 1000, viscosity: 1.0e-6}}\n"
-                "regions:\n"
-                "  - {name: water, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [%.10g, %.10g]}\n"
-                "  - {name: tank, kind: wall, shape: wall, min: [0, 0], max: [0.5, 0.3], sides: [left, right, bottom],"
-                " layers: 2, dummy_layers: 2}\n",
-                l0, 0.1 * l0 / 1.0, L - l0, 2 * L - l0);
-  return buf;
-}
 
 struct Result {
   double seconds = 0.0, iterations = 0.0;
@@ -74,7 +60,7 @@ int main(int argc, char** argv) {
   const std::string solver = argc > 3 ? argv[3] : "cg_ic";
   const double tolerance = argc > 4 ? std::atof(argv[4]) : 1e-8;
   const std::string starts = argc > 5 ? argv[5] : "warm,cold";
-  const SceneSpec scene = parse_scene(scene_text(per_l), "bench_fluid_dam_break");
+  const SceneSpec scene = parse_scene(bench::dam_break_scene_text(per_l), "bench_fluid_dam_break");
   ParticleStore probe;
   build_particles(scene, probe);
   const double n = static_cast<double>(probe.size());

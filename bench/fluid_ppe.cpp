@@ -33,6 +33,7 @@
 #include "common/physics.hpp"
 #include "common/scene/scene_spec.hpp"
 #include "fluid/ic_cg.hpp"
+#include "bench/dam_break_scene.hpp"
 #include "fluid/mps_fluid.hpp"
 #include "fluid/mps_kernels.hpp"
 #include "fluid/ppe_solver.hpp"
@@ -40,21 +41,6 @@
 using namespace mpsfsi;
 
 namespace {
-
-std::string scene_text(int per_l) {
-  const double L = 0.1, l0 = L / per_l;
-  char buf[2048];
-  std::snprintf(buf, sizeof buf,
-                "name: bench\nspacing: %.10g\ndomain: {min: [-0.05, -0.05], max: [0.55, 0.35]}\n"
-                "body_force: [0, -9.81]\ntime: {end: 1, dt: %.10g}\n"
-                "materials: {water: {type: fluid, density: 1000, viscosity: 1.0e-6}}\n"
-                "regions:\n"
-                "  - {name: water, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [%.10g, %.10g]}\n"
-                "  - {name: tank, kind: wall, shape: wall, min: [0, 0], max: [0.5, 0.3], sides: [left, right, bottom],"
-                " layers: 2, dummy_layers: 2}\n",
-                l0, 0.1 * l0 / 1.0, L - l0, 2 * L - l0);
-  return buf;
-}
 
 // cg_ic with the factor in float (Ic0Factor::set_single_precision(true)).
 class CgIcFloat final : public PpeSolver {
@@ -87,7 +73,7 @@ int main(int argc, char** argv) {
     solvers = ppe_solver_names();
     solvers.emplace_back("cg_ic_float");
   }
-  const SceneSpec scene = parse_scene(scene_text(per_l), "bench_fluid_ppe");
+  const SceneSpec scene = parse_scene(bench::dam_break_scene_text(per_l), "bench_fluid_ppe");
   ParticleStore ps;
   build_particles(scene, ps);
   FluidConfig cfg;

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/checkpoint/state_stream.hpp"
 #include "common/neighbour_search.hpp"
 #include "common/particle_store.hpp"
 #include "common/phase_timer.hpp"
@@ -27,14 +29,22 @@ struct CaseRun {
   // Loads the scene (path relative to the source tree) with --set overrides.
   explicit CaseRun(const std::string& rel, const std::vector<std::string>& overrides = {}) {
     scene = load_scene(std::string(MPSFSI_SOURCE_DIR) + "/" + rel, overrides);
-    build_particles(scene, particles);
-    const PhysicsSection* sec = nullptr;
-    for (const auto& s : scene.physics)
-      if (s.name == "fluid") sec = &s;
-    if (sec == nullptr) throw std::runtime_error(rel + ": no fluid section");
-    fluid = std::make_unique<MpsFluid>(read_fluid_config(*sec, scene), scene);
-    ctx = std::make_unique<RunContext>(RunContext{scene, particles, neighbours, timers, {}, 0.0, 0});
-    fluid->setup(*ctx);
+    start(rel);
+  }
+  // A scene given as YAML text (in-memory tests).
+  struct Text { std::string yaml; };
+  explicit CaseRun(const Text& text) {
+    scene = parse_scene(text.yaml, "t.yaml");
+    start("t.yaml");
+  }
+
+  // Steps k times with the scene's dt.
+  void steps(int k) {
+    for (int s = 0; s < k; ++s) {
+      fluid->step(*ctx, scene.time.dt);
+      ctx->time += scene.time.dt;
+      ++ctx->step;
+    }
   }
 
   // Steps to `end` (s) with the scene's dt (or the fluid's adaptive limit);
@@ -50,6 +60,25 @@ struct CaseRun {
     }
   }
   void run_to(double end) { run_to(end, [] {}); }
+
+ private:
+  void start(const std::string& name) {
+    build_particles(scene, particles);
+    const PhysicsSection* sec = nullptr;
+    for (const auto& s : scene.physics)
+      if (s.name == "fluid") sec = &s;
+    if (sec == nullptr) throw std::runtime_error(name + ": no fluid section");
+    fluid = std::make_unique<MpsFluid>(read_fluid_config(*sec, scene), scene);
+    ctx = std::make_unique<RunContext>(RunContext{scene, particles, neighbours, timers, {}, 0.0, 0});
+    fluid->setup(*ctx);
+  }
 };
+
+// The fluid's saved state, for bitwise comparisons of runs.
+inline std::string state_blob(const MpsFluid& f) {
+  StateWriter w;
+  f.save_state(w);
+  return w.take();
+}
 
 }  // namespace mpsfsi::test

@@ -14,12 +14,6 @@
 namespace mpsfsi {
 namespace {
 
-std::string blob(const MpsFluid& f) {
-  StateWriter w;
-  f.save_state(w);
-  return w.take();
-}
-
 // Steps a fixed number of times (the CaseRun's run_to steps to a time).
 void steps(test::CaseRun& run, int k) {
   for (int s = 0; s < k; ++s) {
@@ -75,10 +69,10 @@ TEST(FluidState, DamBreakRestartReproducesTheRunExactly) {
   // Dam break: adaptive dt, front history, moving free surface (2 000+ particles).
   test::CaseRun a("cases/dam_break/scene.yaml");
   steps(a, 15);
-  const std::string state = blob(*a.fluid);
+  const std::string state = test::state_blob(*a.fluid);
   test::CaseRun b("cases/dam_break/scene.yaml");
   restore_into(a, state, b);
-  EXPECT_EQ(blob(*b.fluid), state);  // the round trip gives the same bytes
+  EXPECT_EQ(test::state_blob(*b.fluid), state);  // the round trip gives the same bytes
   steps(a, 15);
   steps(b, 15);
   EXPECT_EQ(a.ctx->time, b.ctx->time);
@@ -96,14 +90,14 @@ TEST(FluidState, DamBreakRestartReproducesTheRunExactly) {
   EXPECT_EQ(a.fluid->front_history(), b.fluid->front_history());
   EXPECT_EQ(a.fluid->front_history().size(), 30u);
   expect_same_checks(a, b);
-  EXPECT_EQ(blob(*a.fluid), blob(*b.fluid));
+  EXPECT_EQ(test::state_blob(*a.fluid), test::state_blob(*b.fluid));
 }
 
 TEST(FluidState, HydrostaticAveragesContinueAcrossTheRestart) {
   const std::vector<std::string> set = {"physics.0.fluid.checks.hydrostatic.average_from=0"};
   test::CaseRun a("cases/hydrostatic/scene.yaml", set);
   steps(a, 10);
-  const std::string state = blob(*a.fluid);
+  const std::string state = test::state_blob(*a.fluid);
   test::CaseRun b("cases/hydrostatic/scene.yaml", set);
   restore_into(a, state, b);
   steps(a, 10);
@@ -136,7 +130,7 @@ TEST(FluidState, WithoutTheSavedNeighbourPositionsTheRestartDiffers) {
 TEST(FluidState, ACorruptStreamIsRefused) {
   test::CaseRun a("cases/hydrostatic/scene.yaml");
   steps(a, 2);
-  const std::string state = blob(*a.fluid);
+  const std::string state = test::state_blob(*a.fluid);
   test::CaseRun b("cases/hydrostatic/scene.yaml");
   {
     const std::string cut = state.substr(0, state.size() - 3);

@@ -10,6 +10,9 @@
 
 namespace mpsfsi::test {
 
+// Index of the lattice point (a, b) of an nx-wide lattice built by lattice().
+inline std::size_t at(int a, int b, int nx) { return static_cast<std::size_t>(b * nx + a); }
+
 // nx x ny lattice points of spacing l0 from (0,0), row by row.
 inline std::vector<Vec2> lattice(int nx, int ny, double l0) {
   std::vector<Vec2> p;

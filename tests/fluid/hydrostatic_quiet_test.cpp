@@ -8,56 +8,18 @@
 #include <cstdio>
 #include <memory>
 
-#include "tests/fluid/case_runner.hpp"
+#include "tests/fluid/hydrostatic_run.hpp"
 
 namespace mpsfsi {
 namespace {
 
-struct QuietRun {
-  std::unique_ptr<test::CaseRun> run;
-  double ke_early_peak = 0.0, ke_late_mean = 0.0;
-  bool crossed = false;
-  MpsFluid::HydrostaticResult result;
-  std::vector<Check> checks;
-};
-
 class HydrostaticQuietCase : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    r_ = new QuietRun;
-    r_->run = std::make_unique<test::CaseRun>("cases/hydrostatic/quiet.yaml");
-    auto& run = *r_->run;
-    const double l0 = run.scene.spacing, rho = run.fluid->density(), end = run.scene.time.end;
-    double late = 0.0;
-    int nl = 0;
-    run.run_to(end, [&] {
-      const double t = run.ctx->time;
-      auto u = run.particles.field<Vec2>("velocity");
-      auto pos = run.particles.position();
-      auto kind = run.particles.kind();
-      double ke = 0.0;
-      for (std::size_t i = 0; i < run.particles.size(); ++i) {
-        if (kind[i] != Kind::fluid) continue;
-        ke += 0.5 * rho * l0 * l0 * norm2(u[i]);
-        // The walls' first layers are at x = -l0, x = 0.2 + l0 and y = -l0.
-        if (pos[i].x < -l0 || pos[i].x > 0.2 + l0 || pos[i].y < -l0) r_->crossed = true;
-      }
-      if (t <= 0.3) r_->ke_early_peak = std::max(r_->ke_early_peak, ke);
-      if (t >= end - 0.3) { late += ke; ++nl; }
-    });
-    r_->ke_late_mean = late / nl;
-    r_->result = run.fluid->hydrostatic_result(*run.ctx);
-    run.fluid->checks(*run.ctx, r_->checks);
-    const auto& h = r_->result;
-    std::printf("hydrostatic quiet: profile RMS %.4f, bottom p %.1f Pa vs %.1f Pa (%.4f), y_s %.4f m, "
-                "KE peak t<=0.3 s %.3e J/m, mean over the last 0.3 s %.3e J/m\n",
-                h.profile_rms, h.bottom_pressure, h.bottom_reference, h.bottom_error, h.surface_y, r_->ke_early_peak,
-                r_->ke_late_mean);
-  }
+  static void SetUpTestSuite() { r_ = test::run_hydrostatic("cases/hydrostatic/quiet.yaml", "hydrostatic quiet").release(); }
   static void TearDownTestSuite() { delete r_; r_ = nullptr; }
-  static QuietRun* r_;
+  static test::HydrostaticRun* r_;
 };
-QuietRun* HydrostaticQuietCase::r_ = nullptr;
+test::HydrostaticRun* HydrostaticQuietCase::r_ = nullptr;
 
 TEST_F(HydrostaticQuietCase, KineticEnergyDecays) {
   // Issue 4, the criterion of hydrostatic_test.cpp: the mean over the last

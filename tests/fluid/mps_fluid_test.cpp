@@ -7,6 +7,7 @@
 #include "common/scene/scene_spec.hpp"
 #include "fluid/mps_fluid.hpp"
 #include "fluid/register_fluid.hpp"
+#include "tests/fluid/case_runner.hpp"
 
 namespace mpsfsi {
 namespace {
@@ -24,35 +25,18 @@ std::string scene(const std::string& gravity, const std::string& velocity, const
          fluid + "\n";
 }
 
-struct Small {
-  SceneSpec spec;
-  ParticleStore ps;
-  NeighbourSearch ns;
-  PhaseTimers timers;
-  std::unique_ptr<MpsFluid> fluid;
-  std::unique_ptr<RunContext> ctx;
-  explicit Small(const std::string& text) : spec(parse_scene(text, "t.yaml")) {
-    build_particles(spec, ps);
-    fluid = std::make_unique<MpsFluid>(read_fluid_config(spec.physics.at(0), spec), spec);
-    ctx = std::make_unique<RunContext>(RunContext{spec, ps, ns, timers, {}, 0.0, 0});
-    fluid->setup(*ctx);
-  }
-  void steps(int k) {
-    for (int s = 0; s < k; ++s) { fluid->step(*ctx, spec.time.dt); ctx->time += spec.time.dt; ++ctx->step; }
-  }
-};
 
 TEST(MpsFluid, WaterAtRestWithoutGravityStaysAtRest) {
   // Lattice with n = n0 inside, no body force: sources vanish up to rounding,
   // so pressure, velocity and positions stay (numerically) zero / unchanged.
-  Small s(scene("[0, 0]", "[0, 0]", "{}"));
-  auto pos0 = std::vector<Vec2>(s.ps.position().begin(), s.ps.position().end());
+  test::CaseRun s(test::CaseRun::Text{scene("[0, 0]", "[0, 0]", "{}")});
+  auto pos0 = std::vector<Vec2>(s.particles.position().begin(), s.particles.position().end());
   s.steps(5);
-  auto u = s.ps.field<Vec2>("velocity");
-  auto p = s.ps.field<double>("pressure");
-  auto pos = s.ps.position();
+  auto u = s.particles.field<Vec2>("velocity");
+  auto p = s.particles.field<double>("pressure");
+  auto pos = s.particles.position();
   double umax = 0.0, pmax = 0.0, dmax = 0.0;
-  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
     umax = std::max(umax, norm(u[i]));
     pmax = std::max(pmax, std::abs(p[i]));
     dmax = std::max(dmax, norm(pos[i] - pos0[i]));
@@ -65,7 +49,7 @@ TEST(MpsFluid, WaterAtRestWithoutGravityStaysAtRest) {
 
 TEST(MpsFluid, FastStepIsReportedNotSilentlyTaken) {
   // u = 3 m/s, dt = 1 ms, l0 = 1 cm: Courant number 0.3 > 0.2.
-  Small s(scene("[0, 0]", "[3, 0]", "{}"));
+  test::CaseRun s(test::CaseRun::Text{scene("[0, 0]", "[3, 0]", "{}")});
   s.steps(1);
   std::vector<Check> c;
   s.fluid->checks(*s.ctx, c);
@@ -74,15 +58,15 @@ TEST(MpsFluid, FastStepIsReportedNotSilentlyTaken) {
   EXPECT_EQ(c[0].measured, 1.0);  // exactly one step counted
   EXPECT_FALSE(c[0].pass);
   // Adaptive mode proposes the limit instead: 0.2 l0 / 3 m/s.
-  Small a(scene("[0, 0]", "[3, 0]", "{dt: {mode: adaptive}}"));
+  test::CaseRun a(test::CaseRun::Text{scene("[0, 0]", "[3, 0]", "{dt: {mode: adaptive}}")});
   EXPECT_NEAR(a.fluid->max_dt(*a.ctx), 0.2 * 0.01 / 3.0, 1e-15);  // rounding only
 }
 
 TEST(MpsFluid, UnmeasuredHydrostaticCheckFails) {
   // average_from after the end: nothing is averaged, the check must not pass.
-  Small s(scene("[0, -9.81]", "[0, 0]",
+  test::CaseRun s(test::CaseRun::Text{scene("[0, -9.81]", "[0, 0]",
                 "{checks: {hydrostatic: {wall_region: tank, average_from: 10, bottom_y_min: -0.015, "
-                "bottom_y_max: -0.005}}}"));
+                "bottom_y_max: -0.005}}}")});
   s.steps(2);
   std::vector<Check> c;
   s.fluid->checks(*s.ctx, c);

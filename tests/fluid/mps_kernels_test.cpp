@@ -15,12 +15,10 @@ namespace mpsfsi {
 namespace {
 
 using test::lattice;
+using test::at;
 using test::list_for;
 
 constexpr double l0 = 0.01;
-
-// Index of the lattice point (a, b) of an nx-wide lattice.
-std::size_t at(int a, int b, int nx) { return static_cast<std::size_t>(b * nx + a); }
 
 TEST(ExplicitVelocity, QuadraticFieldAndGravityOnFullLattice) {
   // u = (y^2 / l0, 0): lap u_x = 2/l0 exactly for the lambda0 Laplacian on a

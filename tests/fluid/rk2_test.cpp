@@ -135,27 +135,13 @@ TEST(FluidIntegrator, PistonIsAtItsEndOfStepPositionAfterAnRk2Step) {
   EXPECT_GT(moved, 0u);
 }
 
-std::string blob(const MpsFluid& f) {
-  StateWriter w;
-  f.save_state(w);
-  return w.take();
-}
-
-void steps(test::CaseRun& run, int k) {
-  for (int s = 0; s < k; ++s) {
-    run.fluid->step(*run.ctx, run.scene.time.dt);
-    run.ctx->time += run.scene.time.dt;
-    ++run.ctx->step;
-  }
-}
-
 TEST(FluidIntegrator, Rk2RestartReproducesTheRunExactly) {
   // State lives only at full steps: a run saved after 3 rk2 steps and
   // continued in a fresh module equals the uninterrupted one bit for bit.
   const std::vector<std::string> set = {"physics.fluid.integrator=rk2"};
   test::CaseRun a("cases/wave_tank/scene.yaml", set);
-  steps(a, 3);
-  const std::string state = blob(*a.fluid);
+  a.steps(3);
+  const std::string state = test::state_blob(*a.fluid);
   test::CaseRun b("cases/wave_tank/scene.yaml", set);
   restore_fields(capture_fields(a.particles), a.particles.size(), b.particles);
   StateReader r(state, "test");
@@ -163,13 +149,13 @@ TEST(FluidIntegrator, Rk2RestartReproducesTheRunExactly) {
   r.expect_end();
   b.ctx->time = a.ctx->time;
   b.ctx->step = a.ctx->step;
-  steps(a, 3);
-  steps(b, 3);
+  a.steps(3);
+  b.steps(3);
   const auto fa = capture_fields(a.particles), fb = capture_fields(b.particles);
   ASSERT_EQ(fa.size(), fb.size());
   for (std::size_t k = 0; k < fa.size(); ++k)
     EXPECT_TRUE(fa[k].bytes == fb[k].bytes) << "field " << fa[k].name;  // bitwise: no tolerance
-  EXPECT_EQ(blob(*a.fluid), blob(*b.fluid));
+  EXPECT_EQ(test::state_blob(*a.fluid), test::state_blob(*b.fluid));
   ASSERT_EQ(a.fluid->records().size(), 6u);  // one record per step, not per stage
 }
 

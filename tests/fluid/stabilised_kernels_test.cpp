@@ -15,11 +15,10 @@ namespace mpsfsi {
 namespace {
 
 using test::lattice;
+using test::at;
 using test::list_for;
 
 constexpr double l0 = 0.01;
-
-std::size_t at(int a, int b, int nx) { return static_cast<std::size_t>(b * nx + a); }
 
 TEST(HsSource, RateOfAUniformExpansionMatchesTheNumberDensityDerivative) {
   // u = a x stretches the lattice by (1 + a t): n_i(t) = sum_j w(r_ij (1 + a t)).

@@ -12,6 +12,7 @@
 #include "fluid/mps_fluid.hpp"
 #include "fluid/register_fluid.hpp"
 #include "fluid/wall_crossing.hpp"
+#include "tests/fluid/case_runner.hpp"
 
 namespace mpsfsi {
 namespace {
@@ -202,20 +203,6 @@ TEST(WallCrossing, MovingWallBandFollowsTheWall) {
   EXPECT_FALSE(b.find(shift).has_value());  // 0.2 spacing past it
 }
 
-struct FluidRun {
-  SceneSpec spec;
-  ParticleStore ps;
-  NeighbourSearch ns;
-  PhaseTimers timers;
-  std::unique_ptr<MpsFluid> fluid;
-  std::unique_ptr<RunContext> ctx;
-  explicit FluidRun(const std::string& text) : spec(parse_scene(text, "t.yaml")) {
-    build_particles(spec, ps);
-    fluid = std::make_unique<MpsFluid>(read_fluid_config(spec.physics.at(0), spec), spec);
-    ctx = std::make_unique<RunContext>(RunContext{spec, ps, ns, timers, {}, 0.0, 0});
-    fluid->setup(*ctx);
-  }
-};
 
 std::string blowup_message(const RunContext& ctx, double dt) {
   try {
@@ -227,41 +214,41 @@ std::string blowup_message(const RunContext& ctx, double dt) {
 }
 
 TEST(WallCrossing, CheckNamesStepTimeParticleWallAndCause) {
-  FluidRun r(tank(2, 2));
+  test::CaseRun r(test::CaseRun::Text{tank(2, 2)});
   r.ctx->step = 7;
   r.ctx->time = 0.007;
   EXPECT_EQ(blowup_message(*r.ctx, 0.001), "");  // at rest
   std::size_t i = 0;
-  while (r.ps.kind()[i] != Kind::fluid) ++i;
-  r.ps.position()[i] = {0.1, -0.03};
-  r.ps.field<Vec2>("velocity")[i] = {0.0, -40.0};  // from y = 0.01, 4 spacings in a step of 1 ms
+  while (r.particles.kind()[i] != Kind::fluid) ++i;
+  r.particles.position()[i] = {0.1, -0.03};
+  r.particles.field<Vec2>("velocity")[i] = {0.0, -40.0};  // from y = 0.01, 4 spacings in a step of 1 ms
   const std::string m = blowup_message(*r.ctx, 0.001);
-  for (const std::string& part : std::vector<std::string>{"step 7, t = 0.007 s", "particle id " + std::to_string(r.ps.id()[i]), "region 'water'",
+  for (const std::string& part : std::vector<std::string>{"step 7, t = 0.007 s", "particle id " + std::to_string(r.particles.id()[i]), "region 'water'",
         "crossed the bottom wall of region 'tank' (regions[1], 2 wall + 2 dummy layers)", "to (0.1, -0.03)",
         "40 m/s (4 particle spacings)", "time step too large", "add layers: regions[1].layers"})
     EXPECT_NE(m.find(part), std::string::npos) << "'" << part << "' missing in: " << m;
 }
 
 TEST(WallCrossing, CheckShiftsMovingWallsByTheirDisplacement) {
-  FluidRun r(tank(2, 2));
+  test::CaseRun r(test::CaseRun::Text{tank(2, 2)});
   // As MpsFluid keeps them: rest positions in "fluid_wall_origin"; the tank moved by +0.02 in x.
-  auto x0 = r.ps.add_field<Vec2>("fluid_wall_origin");
-  auto pos = r.ps.position();
+  auto x0 = r.particles.add_field<Vec2>("fluid_wall_origin");
+  auto pos = r.particles.position();
   std::copy(pos.begin(), pos.end(), x0.begin());
-  const auto region = r.ps.field<std::int32_t>("region");
-  for (std::size_t k = 0; k < r.ps.size(); ++k)
+  const auto region = r.particles.field<std::int32_t>("region");
+  for (std::size_t k = 0; k < r.particles.size(); ++k)
     if (region[k] == 1) pos[k].x += 0.02;
   std::size_t i = 0;
-  while (r.ps.kind()[i] != Kind::fluid) ++i;
+  while (r.particles.kind()[i] != Kind::fluid) ++i;
   pos[i] = {0.0, 0.1};  // in front of the tank at rest, 0.5 l0 past the moved left wall's first row
-  r.ps.field<Vec2>("velocity")[i] = {-30.0, 0.0};
+  r.particles.field<Vec2>("velocity")[i] = {-30.0, 0.0};
   EXPECT_NE(blowup_message(*r.ctx, 0.001).find("left wall of region 'tank'"), std::string::npos);
 }
 
 TEST(WallCrossing, FluidStepWithFarTooLargeDtThroughAThinFloorStops) {
   // The block falls at 20 m/s onto a floor of one wall and one dummy row; dt =
   // 5 ms moves it 10 spacings per step: through the floor in the first step.
-  FluidRun r(tank(1, 1, "[0, -20]", "0.005"));
+  test::CaseRun r(test::CaseRun::Text{tank(1, 1, "[0, -20]", "0.005")});
   try {
     r.fluid->step(*r.ctx, 0.005);
     FAIL() << "no BlowUp";
@@ -269,7 +256,7 @@ TEST(WallCrossing, FluidStepWithFarTooLargeDtThroughAThinFloorStops) {
     EXPECT_NE(std::string(e.what()).find("bottom wall of region 'tank'"), std::string::npos) << e.what();
   }
   // The same block at rest takes its steps.
-  FluidRun calm(tank(1, 1));
+  test::CaseRun calm(test::CaseRun::Text{tank(1, 1)});
   EXPECT_NO_THROW(for (int k = 0; k < 5; ++k) calm.fluid->step(*calm.ctx, 0.001));
 }
 
