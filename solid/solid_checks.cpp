@@ -46,7 +46,8 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
     out.push_back(Check::make("solid.cantilever_tip_deflection", u[tip].y, beam.displacement(xt.x, xt.y).y, c.tolerance, true,
                               "v(L, 0) against Timoshenko PL^3/(3EI) + (1+nu)PLh^2/(4EI) (refdata README); "
                               "issue 3 asks <= 1% from about 200 particles"));
-    double es = 0.0, et = 0.0, smax = 0.0, tmax = 0.0;
+    double es = 0.0, et = 0.0;
+    int points = 0;
     const double margin = c.edge_margin * l0_;
     for (std::size_t k = 0; k < b.size(); ++k) {
       const Vec2 x = b.x0[k] - c.origin;
@@ -55,13 +56,19 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
       const Sym2& s = model_->stress()[k];
       es = std::max(es, std::abs(s.xx - beam.sigma_xx(x.x, x.y)));
       et = std::max(et, std::abs(s.xy - beam.tau_xy(x.y)));
+      ++points;
     }
-    smax = std::abs(beam.sigma_xx(c.stress_x, 0.5 * c.h));
-    tmax = std::abs(beam.tau_xy(0.0));
-    out.push_back(Check::make("solid.cantilever_sigma_xx", es / smax, 0.0, c.stress_tolerance, false,
-                              "max |sigma_x - theory| / max|sigma_x theory| on x = stress_x, |y| <= h/2 - margin"));
-    out.push_back(Check::make("solid.cantilever_tau_xy", et / tmax, 0.0, c.stress_tolerance, false,
-                              "max |tau_xy - theory| / tau_max on x = stress_x, |y| <= h/2 - margin"));
+    const double smax = std::abs(beam.sigma_xx(c.stress_x, 0.5 * c.h));
+    const double tmax = std::abs(beam.tau_xy(0.0));
+    // Fewer than 3 particles away from the edges (e.g. only y = 0, where σx = 0): no
+    // profile to compare, so the check cannot pass.
+    const bool enough = points >= 3;
+    const std::string where = " on x = stress_x, |y| <= h/2 - margin (" + std::to_string(points) + " particles" +
+                              (enough ? ")" : "; too few: refine or lower edge_margin)");
+    out.push_back(Check::make("solid.cantilever_sigma_xx", enough ? es / smax : 1e300, 0.0, c.stress_tolerance, false,
+                              "max |sigma_x - theory| / max|sigma_x theory|" + where));
+    out.push_back(Check::make("solid.cantilever_tau_xy", enough ? et / tmax : 1e300, 0.0, c.stress_tolerance, false,
+                              "max |tau_xy - theory| / tau_max" + where));
   }
   if (cfg_.fe_reference.enabled) {
     const auto& c = cfg_.fe_reference;
