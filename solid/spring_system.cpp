@@ -151,7 +151,14 @@ struct SpringSolver::Impl {
 };
 
 SpringSolver::SpringSolver() : impl_(std::make_unique<Impl>()) {
-  impl_->llt.cholmod().print = 0;  // failures are reported as exceptions, not on stdout
+  cholmod_common& c = impl_->llt.cholmod();
+  c.print = 0;  // failures are reported as exceptions, not on stdout
+  // Larger relaxed supernodes than CHOLMOD's defaults (nrelax 4/16/48, zrelax 0.8/0.1/0.05):
+  // the D and R terms give A a 2-ring stencil whose fundamental supernodes are small, and
+  // merging them trades a few explicit zeros for dense BLAS work. Cantilever at 4257
+  // particles: 211 -> 69 supernodes, repeated factorisation 0.11 -> 0.06 s (same fill).
+  c.nrelax[0] = 32; c.nrelax[1] = 128; c.nrelax[2] = 384;
+  c.zrelax[0] = 0.8; c.zrelax[1] = 0.3; c.zrelax[2] = 0.2;
 }
 SpringSolver::~SpringSolver() = default;
 SpringSolver::SpringSolver(SpringSolver&&) noexcept = default;
@@ -168,39 +175,59 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     if (fixed[d]) { cmap[d] = static_cast<int>(fixed_.size()); fixed_.push_back(d); }
     else { map[d] = static_cast<int>(free_.size()); free_.push_back(d); }
   }
-  // Split A into A_ff and A_fc column by column (CSC, rows stay sorted: the maps are monotone).
+  // Split A into A_ff and A_fc column by column, straight into the CSC arrays (rows stay
+  // sorted: the maps are monotone). CHOLMOD reads only the lower triangle, so for it A_ff
+  // keeps only that: half the copy, and fresh memory is expensive (page faults cost about
+  // 10 us each on the 2-core CI machine, about 0.1 s for the two full copies at 4257 particles).
   const int nf = static_cast<int>(free_.size()), nc = static_cast<int>(fixed_.size());
-  std::vector<int> fo(nf + 1, 0), co(nc + 1, 0), fi, ci;
-  std::vector<double> fv, cv;
-  fi.reserve(A.nonZeros());
-  fv.reserve(A.nonZeros());
-  for (int c = 0; c < nd; ++c) {
-    const bool fcol = map[c] >= 0;
-    bool diag_done = shift.empty() || !fcol;
-    for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (map[r] < 0) continue;
-      if (fcol) {
-        double v = it.value();
-        if (r == c && !shift.empty()) { v += shift[c]; diag_done = true; }
-        if (!diag_done && r > c) {  // the diagonal entry is structurally absent: insert the shift
-          fi.push_back(map[c]); fv.push_back(shift[c]); diag_done = true;
+  const bool lower_only = solver == LinearSolver::cholmod;
+  SparseMatrixD& Aff = impl_->Aff;
+  SparseMatrixD& Afc = impl_->Afc;
+  Aff.resize(nf, nf);
+  Afc.resize(nf, nc);
+  // pass 0 counts the entries of each column, pass 1 writes them.
+  for (int pass = 0; pass < 2; ++pass) {
+    int* fo = Aff.outerIndexPtr();
+    int* co = Afc.outerIndexPtr();
+    int* fi = pass ? Aff.innerIndexPtr() : nullptr;
+    double* fv = pass ? Aff.valuePtr() : nullptr;
+    int* ci = pass ? Afc.innerIndexPtr() : nullptr;
+    double* cv = pass ? Afc.valuePtr() : nullptr;
+    int pf = 0, pc = 0;
+    const auto put_f = [&](int r, double v) {
+      if (pass) { fi[pf] = r; fv[pf] = v; }
+      ++pf;
+    };
+    for (int c = 0; c < nd; ++c) {
+      const bool fcol = map[c] >= 0;
+      bool diag_done = shift.empty() || !fcol;
+      for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
+        const int r = static_cast<int>(it.row());
+        if (map[r] < 0) continue;
+        if (fcol) {
+          if (lower_only && r < c) continue;
+          double v = it.value();
+          if (r == c && !shift.empty()) { v += shift[c]; diag_done = true; }
+          if (!diag_done && r > c) { put_f(map[c], shift[c]); diag_done = true; }  // structurally absent diagonal
+          put_f(map[r], v);
+        } else {
+          if (pass) { ci[pc] = map[r]; cv[pc] = it.value(); }
+          ++pc;
         }
-        fi.push_back(map[r]); fv.push_back(v);
-      } else {
-        ci.push_back(map[r]); cv.push_back(it.value());
       }
+      if (!diag_done) put_f(map[c], shift[c]);
+      if (fcol) fo[map[c] + 1] = pf;
+      else co[cmap[c] + 1] = pc;
     }
-    if (!diag_done) { fi.push_back(map[c]); fv.push_back(shift[c]); }
-    if (fcol) fo[map[c] + 1] = static_cast<int>(fi.size());
-    else co[cmap[c] + 1] = static_cast<int>(ci.size());
+    if (pass == 0) {
+      Aff.resizeNonZeros(pf);
+      Afc.resizeNonZeros(pc);
+    }
   }
-  impl_->Aff = Eigen::Map<const SparseMatrixD>(nf, nf, static_cast<int>(fi.size()), fo.data(), fi.data(), fv.data());
-  impl_->Afc = Eigen::Map<const SparseMatrixD>(nf, nc, static_cast<int>(ci.size()), co.data(), ci.data(), cv.data());
   used_ = solver;
   bool ok = false;
   if (solver == LinearSolver::cholmod) {
-    impl_->llt.compute(impl_->Aff);
+    impl_->llt.compute(Aff);
     ok = impl_->llt.info() == Eigen::Success;
     if (ok) {
       // A singular positive semi-definite matrix (a free rigid-body mode) may factorise
@@ -217,7 +244,7 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // failed Cholesky means a singular matrix: ok stays false and the error below is thrown.
   }
   if (solver == LinearSolver::umfpack) {
-    impl_->lu.compute(impl_->Aff);
+    impl_->lu.compute(Aff);
     ok = impl_->lu.info() == Eigen::Success;
     if (ok && nf > 0) {
       // Condition estimate: κ >= |x| |A| / |b| for A x = b; a rigid-body mode makes it huge.
@@ -225,7 +252,7 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
       const Eigen::VectorXd x = impl_->lu.solve(bb);
       double anorm = 0.0;
       for (int c = 0; c < nf; ++c)
-        for (SparseMatrixD::InnerIterator it(impl_->Aff, c); it; ++it) anorm = std::max(anorm, std::abs(it.value()));
+        for (SparseMatrixD::InnerIterator it(Aff, c); it; ++it) anorm = std::max(anorm, std::abs(it.value()));
       const double kappa = x.lpNorm<Eigen::Infinity>() * anorm * 30.0;
       if (!std::isfinite(kappa) || kappa > 1e13) ok = false;
     }
