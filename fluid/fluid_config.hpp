@@ -93,6 +93,10 @@ struct FluidConfig {
   bool shift = false;
   double shift_relaxation = 0.2;
   double hyperviscosity = 0.0;  // nu4 (m^4/s) of the fourth-order artificial dissipation (0 = off)
+  // Dirichlet value of the surface particles: p = 0 (the paper) or p = 0 extrapolated
+  // from the surface surface_depth spacings beyond the centre (fluid/surface_pressure.hpp).
+  bool surface_extrapolated = false;
+  double surface_depth = 0.5;  // spacings
   // Artificial compressibility of the PPE (1/Pa): adds rho*compressibility/dt^2 to
   // -(lap p) of every unknown, as in the public MPS code of Koshizuka's group
   // (0.45e-9). Keeps the matrix positive definite for clusters that touch no

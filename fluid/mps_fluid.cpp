@@ -12,6 +12,7 @@
 #include "common/operators.hpp"
 #include "fluid/fluid_measure.hpp"
 #include "fluid/moving_wall.hpp"
+#include "fluid/surface_pressure.hpp"
 #include "fluid/wall_crossing.hpp"
 
 namespace mpsfsi {
@@ -238,8 +239,14 @@ void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
       mixed_source(nd, role_, pos, ustar_, nd_field, n0_n_, rho_, dt, cfg_.mixed_gamma, source_);
     else
       hs_source(nd, pos, ustar_, nd_field, n0_n_, cfg_.re_n * l0_, rho_, dt, cfg_.ecs, cfg_.hs_gamma, source_);
+    if (cfg_.surface_extrapolated) {
+      surface_q_.resize(n);
+      extrapolated_surface_pressure(nd, role_, pos, surface, g_, rho_, cfg_.surface_depth * l0_, 0.5 * l0_,
+                                    surface_q_);
+    }
     assemble_ppe(lap, role_, surface, source_, n0_lap_, lambda_lap_, sys_, unknown_,
-                 rho_ * cfg_.compressibility / (dt * dt));
+                 rho_ * cfg_.compressibility / (dt * dt),
+                 cfg_.surface_extrapolated ? std::span<const double>(surface_q_) : std::span<const double>());
     x_.assign(sys_.rows(), 0.0);
     if (cfg_.warm_start)
       for (std::size_t i = 0; i < n; ++i)
@@ -262,7 +269,7 @@ void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
     std::size_t ns = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const std::int32_t r = unknown_[i];
-      double v = r >= 0 ? x_[static_cast<std::size_t>(r)] : 0.0;
+      double v = r >= 0 ? x_[static_cast<std::size_t>(r)] : (cfg_.surface_extrapolated ? surface_q_[i] : 0.0);
       if (cfg_.clip_negative && v < 0.0) v = 0.0;
       p[i] = v;
       ns += surface[i] ? 1 : 0;

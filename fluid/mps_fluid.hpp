@@ -114,6 +114,7 @@ class MpsFluid final : public Physics {
   std::vector<double> rk_p1_;                        // rk2: pressure of stage 1
   std::vector<double> pmin_;
   std::vector<double> source_, x_;
+  std::vector<double> surface_q_;  // extrapolated Dirichlet values (surface_pressure: extrapolated)
   std::vector<std::int32_t> unknown_;
   PpeSystem sys_;
   std::vector<FluidStepRecord> records_;

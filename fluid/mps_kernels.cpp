@@ -115,7 +115,7 @@ void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<con
 
 void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
                   std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
-                  std::vector<std::int32_t>& unknown, double compress) {
+                  std::vector<std::int32_t>& unknown, double compress, std::span<const double> surface_value) {
   const std::size_t np = lap.particles();
   unknown.assign(np, -1);
   std::int32_t rows = 0;
@@ -145,7 +145,7 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
     const std::size_t i = row_particle[r];
     const auto base = static_cast<std::size_t>(sys.row_start[r]);
     std::size_t m = base;
-    double diag = 0.0;
+    double diag = 0.0, known = 0.0;
     for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
       const std::size_t j = lap.index[k];
       if (!in_pressure_set(role[j])) continue;
@@ -155,6 +155,8 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
         sys.column[m] = unknown[j];
         sys.value[m] = -w;
         ++m;
+      } else if (!surface_value.empty()) {
+        known += w * surface_value[j];  // Dirichlet neighbour moved to the right-hand side
       }
     }
     sys.column[m] = static_cast<std::int32_t>(r);
@@ -173,7 +175,7 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
       sys.column[b] = c;
       sys.value[b] = v;
     }
-    sys.rhs[r] = scale * source[i];
+    sys.rhs[r] = scale * source[i] + known;
   });
 }
 

@@ -97,13 +97,16 @@ void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<con
 //   A_ii = sum_j w_ij (j fluid or wall),  A_ij = -w_ij (j unknown),
 //   b_i  = lambda0 n0/(2d) s_i.
 // Surface particles are Dirichlet p = 0 (their columns drop out); dummies do
-// not take part. unknown[i] gets the row of particle i or -1.
+// not take part. unknown[i] gets the row of particle i or -1. With
+// surface_value (size of the particles; empty = all zero) a surface particle j
+// is Dirichlet p_j = surface_value[j] instead: b_i += w_ij surface_value[j].
 // compress (1/m^2) is the artificial compressibility term rho*kappa/dt^2 of
 // the equation  -<lap p>_i + compress p_i = s_i  (kappa in 1/Pa; public MPS
 // code of Koshizuka's group): A_ii gets lambda0 n0/(2d) compress in addition.
 void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
                   std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
-                  std::vector<std::int32_t>& unknown, double compress = 0.0);
+                  std::vector<std::int32_t>& unknown, double compress = 0.0,
+                  std::span<const double> surface_value = {});
 
 // Eq. (11) with the neighbourhood minimum pressure (Koshizuka & Oka 1996):
 //   <grad p>_i = d/n0 sum_j (p_j - p^_i)/r_ij^2 (x_j - x_i) w_ij,

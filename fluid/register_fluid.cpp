@@ -101,6 +101,9 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.shift = r.get_bool("shift", false);
   cfg.shift_relaxation = r.get_double("shift_relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
   cfg.hyperviscosity = r.get_double("hyperviscosity", 0.0, Bounds::closed(0.0, 1.0), "m^4/s");
+  cfg.surface_extrapolated =
+      r.get_string("surface_pressure", std::string("zero"), {"zero", "extrapolated"}) == "extrapolated";
+  cfg.surface_depth = r.get_double("surface_depth", 0.5, Bounds::closed(0.0, 2.0), "spacings");
   cfg.compressibility = r.get_double("compressibility", 0.45e-9, Bounds::closed(0.0, 1e-3), "1/Pa");
   cfg.solver = r.get_string("solver", std::string("cg_ic"), ppe_solver_names());
   cfg.tolerance = r.get_double("tolerance", 1e-8, Bounds{0.0, 1.0, true, true}, "1");

@@ -2,8 +2,17 @@
 # Check: after settling, the time-averaged pressure of the left wall's inner
 # layer within 2% of rho g (y_s - y) (RMS over the depth, relative to rho g H)
 # and the bottom layer's pressure within 2% of rho g (y_s - y_b); y_s is the
-# mean height of the free-surface particles. Coarse (l0 = 1 cm, ~700 particles)
-# so that the regression test runs in seconds.
+# mean height of the free-surface particles + l0/2. Coarse (l0 = 1 cm, ~700
+# particles) so that the regression test runs in seconds.
+#
+# Options (docs/fluid.md, "Stability options" and "Surface pressure"): the
+# gradient-corrected Eq. (11) (gc_minimum, Khayyer & Gotoh 2011) and a
+# fourth-order artificial dissipation (hyperviscosity) make the kinetic energy
+# decay (0.85% of the settling peak over the last 0.3 s); the extrapolated
+# surface pressure puts p = 0 at the surface, l0/2 above the surface particles'
+# centres, instead of at the centres. Measured: wall profile 1.15% RMS, bottom
+# pressure 0.55%. cases/hydrostatic/plain.yaml is the same tank with the
+# paper's defaults (pressure passes, kinetic energy does not decay).
 name: hydrostatic
 description: water column at rest in a tank; wall pressure against rho g h
 spacing: 0.01            # m
@@ -23,6 +32,9 @@ physics:
       tolerance: 1.0e-8
       source: classic
       relaxation: 0.2      # see docs/fluid.md: relaxation 1.0, or dt = 0.001 s, diverge here
+      gradient: gc_minimum # Eq. (11) with the corrective matrix (Khayyer & Gotoh 2011)
+      hyperviscosity: 4.0e-7  # m^4/s: damps 2-spacing noise at ~57 1/s, a 10 l0 wave at ~6 1/s
+      surface_pressure: extrapolated  # p = 0 at the surface, l0/2 above the surface particles
       checks:
         hydrostatic:
           wall_region: tank

@@ -104,5 +104,18 @@ TEST(FluidConfig, Integrator) {
   EXPECT_NE(e.find("rk2"), std::string::npos) << e;                         // and the allowed values
 }
 
+TEST(FluidConfig, SurfacePressure) {
+  EXPECT_FALSE(read("{}").surface_extrapolated);  // default: the paper's p = 0 at the surface particles
+  EXPECT_DOUBLE_EQ(read("{}").surface_depth, 0.5);
+  const FluidConfig c = read("{surface_pressure: extrapolated, surface_depth: 0.4}");
+  EXPECT_TRUE(c.surface_extrapolated);
+  EXPECT_DOUBLE_EQ(c.surface_depth, 0.4);
+  const std::string e = error_of("{surface_pressure: ghost}");
+  EXPECT_NE(e.find("physics[0].fluid.surface_pressure"), std::string::npos) << e;
+  EXPECT_NE(e.find("extrapolated"), std::string::npos) << e;
+  const std::string d = error_of("{surface_depth: -1}");
+  EXPECT_NE(d.find("physics[0].fluid.surface_depth"), std::string::npos) << d;
+}
+
 }  // namespace
 }  // namespace mpsfsi

@@ -1,5 +1,7 @@
-// Regression: cases/hydrostatic (issue 4). Water column at rest in a tank;
-// one run of the case is shared by the tests of this suite.
+// Regression: cases/hydrostatic (issue 4). Water column at rest in a tank, with
+// gc_minimum, hyperviscosity and the extrapolated surface pressure (the scene's
+// comment); one run of the case is shared by the tests of this suite. Measured:
+// wall profile 1.15% RMS, bottom 0.55%, late kinetic energy 0.85% of the peak.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,13 +34,9 @@ TEST_F(HydrostaticCase, WallPressureWithinTwoPercentAndNoCrossing) {
 TEST_F(HydrostaticCase, KineticEnergyDecays) {
   // Issue 4: after settling the kinetic energy must decay. Criterion: the mean
   // over the last 0.3 s below a tenth of the peak of the first 0.3 s (the
-  // settling of the initial lattice).
-  if (!(r_->ke_late_mean < 0.1 * r_->ke_early_peak))
-    GTEST_SKIP() << "known gap: kinetic energy does not decay: measured late mean " << r_->ke_late_mean
-                 << " J/m vs early peak " << r_->ke_early_peak
-                 << " J/m (a bulk instability of the default Eq. 11 step; cases/hydrostatic/quiet.yaml with the "
-                    "stability options decays, hydrostatic_quiet_test.cpp; docs/fluid.md \"Stability options\")";
-  SUCCEED();
+  // settling of the initial lattice). Measured: 0.85% of it (scene.yaml's
+  // gc_minimum + hyperviscosity; the paper's defaults in plain.yaml do not decay).
+  EXPECT_LT(r_->ke_late_mean, 0.1 * r_->ke_early_peak);
 }
 
 }  // namespace

@@ -1,18 +1,13 @@
-# Hydrostatic tank, quiet variant: cases/hydrostatic/scene.yaml with the two
-# stability options of docs/fluid.md ("Stability options") that make the
-# kinetic energy decay: the gradient-corrected Eq. (11) (gc_minimum, Khayyer &
-# Gotoh 2011) and a fourth-order artificial dissipation (hyperviscosity).
-# Measured: KE at t = 1.5 s ~0.1% of the settling peak (the plain case: ~3x
-# the peak); the wall pressure then shows the O(l0/2) offset of the p = 0
-# surface condition (see docs/fluid.md), 2.9% profile RMS against the check's y_s.
-#
 # Hydrostatic tank: a water column at rest in a tank (issue 4, docs/fluid.md).
 # Check: after settling, the time-averaged pressure of the left wall's inner
 # layer within 2% of rho g (y_s - y) (RMS over the depth, relative to rho g H)
 # and the bottom layer's pressure within 2% of rho g (y_s - y_b); y_s is the
 # mean height of the free-surface particles. Coarse (l0 = 1 cm, ~700 particles)
 # so that the regression test runs in seconds.
-name: hydrostatic_quiet
+# This is the tank with the paper's defaults (Eq. 11 with the minimum, p = 0 at
+# the surface particles): the wall pressure passes (1.1% / 1.0%) but the
+# kinetic energy does not decay; cases/hydrostatic/scene.yaml passes both.
+name: hydrostatic_plain
 description: water column at rest in a tank; wall pressure against rho g h
 spacing: 0.01            # m
 domain: {min: [-0.1, -0.1], max: [0.35, 0.5]}
@@ -31,8 +26,6 @@ physics:
       tolerance: 1.0e-8
       source: classic
       relaxation: 0.2      # see docs/fluid.md: relaxation 1.0, or dt = 0.001 s, diverge here
-      gradient: gc_minimum # Eq. (11) with the corrective matrix (Khayyer & Gotoh 2011)
-      hyperviscosity: 4.0e-7  # m^4/s: damps 2-spacing noise at ~57 1/s, a 10 l0 wave at ~6 1/s
       checks:
         hydrostatic:
           wall_region: tank
