@@ -121,6 +121,27 @@ int main(int argc, char** argv) {
               warmup, n, sys.rows(), sys.value.size(),
               static_cast<double>(sys.value.size()) / static_cast<double>(sys.rows()), omp_get_max_threads(), tol);
   std::printf("warm guess (last step's pressure): relative residual %.3e\n", std::sqrt(rr / bb));
+  {
+    // The floor of any Krylov PPE solve: one CSR matrix-vector product, OpenMP
+    // over rows (best of 50). A PCG iteration costs at least one, plus its
+    // preconditioner's sweeps.
+    std::vector<double> y(sys.rows()), xv(warm);
+    const auto rows = static_cast<std::ptrdiff_t>(sys.rows());
+    double best = 1e300;
+    for (int r = 0; r < 50; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t i = 0; i < rows; ++i) {
+        double acc = 0.0;
+        for (auto k = sys.row_start[static_cast<std::size_t>(i)]; k < sys.row_start[static_cast<std::size_t>(i) + 1]; ++k)
+          acc += sys.value[static_cast<std::size_t>(k)] * xv[static_cast<std::size_t>(sys.column[static_cast<std::size_t>(k)])];
+        y[static_cast<std::size_t>(i)] = acc;
+      }
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      xv[0] += 1e-300 * y[0];  // keep the product live
+    }
+    std::printf("matrix-vector product: %.3f ms (best of 50, %d threads)\n", 1e3 * best, omp_get_max_threads());
+  }
   for (const auto& name : solvers) {
     std::unique_ptr<PpeSolver> s;
     if (name == "cg_ic_float") s = std::make_unique<CgIcFloat>(tol, 100000);
