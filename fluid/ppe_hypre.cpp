@@ -90,7 +90,15 @@ class HypreAmgSolver final : public PpeSolver {
     HYPRE_IJMatrix ij_a;
     HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &ij_a);
     HYPRE_IJMatrixSetObjectType(ij_a, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(ij_a, ncols.data());
+    {
+      // One process owns every row, so every column is in the diagonal block:
+      // sizing the blocks directly (no off-process entries) skips the IJ
+      // interface's auxiliary row storage (build 6-13 -> 2.4-3.9 ms per step
+      // at 24 444 particles). A distributed PPE must pass its real off-diagonal counts.
+      const std::vector<HYPRE_Int> offd(n, 0);
+      HYPRE_IJMatrixSetDiagOffdSizes(ij_a, ncols.data(), offd.data());
+      HYPRE_IJMatrixSetMaxOffProcElmts(ij_a, 0);
+    }
     HYPRE_IJMatrixInitialize(ij_a);
     {
       std::vector<HYPRE_BigInt> buffer;
@@ -115,8 +123,8 @@ class HypreAmgSolver final : public PpeSolver {
 
     // One BoomerAMG V-cycle as the preconditioner: HMIS coarsening with
     // extended+i interpolation truncated to 4 entries, one level of
-    // aggressive coarsening, l1-scaled symmetric hybrid Gauss-Seidel
-    // smoothing (a symmetric preconditioner, as PCG needs), Gaussian
+    // aggressive coarsening, l1-scaled Jacobi
+    // smoothing (a symmetric preconditioner, as PCG needs; see below), Gaussian
     // elimination on the coarsest level. Strength threshold 0.8: the PPE
     // couples ~46 neighbours per row with a smooth weight, so the default
     // 0.25 keeps nearly all as strong and makes dense coarse levels. Measured
@@ -132,7 +140,11 @@ class HypreAmgSolver final : public PpeSolver {
     HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
     HYPRE_BoomerAMGSetStrongThreshold(amg, 0.8);
     HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
-    HYPRE_BoomerAMGSetRelaxType(amg, 8);
+    // l1-scaled Jacobi (18): symmetric, as PCG needs; 11 PCG iterations instead
+    // of 7.2 with l1 hybrid symmetric Gauss-Seidel (8), but each is cheaper: solve
+    // 24 instead of 29.5 ms per step at 24 444 particles (+6-10 % particle-steps/s,
+    // 3 interleaved runs each; at 847 404: 12 iterations, 2.2e5 against 1.7e5).
+    HYPRE_BoomerAMGSetRelaxType(amg, 18);
     HYPRE_BoomerAMGSetNumSweeps(amg, 1);
     HYPRE_BoomerAMGSetMaxIter(amg, 1);
     HYPRE_BoomerAMGSetTol(amg, 0.0);
