@@ -105,6 +105,7 @@ struct FluidConfig {
   std::string solver = "cg_ic";  // cg_ic | cg_diag | cholmod
   double tolerance = 1e-8;       // relative residual |b - A p| / |b|
   int max_iterations = 2000;
+  int amg_setup_every = 1;  // amg_hypre: rebuild the BoomerAMG hierarchy every that many steps
   bool warm_start = true;
   bool clip_negative = true;
   bool collision = true;

@@ -56,7 +56,8 @@ MpsFluid::MpsFluid(FluidConfig cfg, const SceneSpec& scene) : cfg_(std::move(cfg
   lattice_neighbours_n_ = cn.neighbours;
   n0_lap_ = cl.n0;
   lambda_lap_ = cl.lambda0;
-  solver_ = make_ppe_solver(cfg_.solver, cfg_.tolerance, cfg_.max_iterations);
+  solver_ = make_ppe_solver(cfg_.solver, cfg_.tolerance, cfg_.max_iterations, PpeFailure::throw_error,
+                            cfg_.amg_setup_every);
   time_end_ = scene.time.end;
 }
 

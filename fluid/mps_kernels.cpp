@@ -122,8 +122,13 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
   for (std::size_t i = 0; i < np; ++i)
     if (role[i] != Role::dummy && !surface[i]) unknown[i] = rows++;
   std::vector<std::size_t> row_particle(static_cast<std::size_t>(rows));
+  sys.row_particle.resize(static_cast<std::size_t>(rows));
+  sys.particles = np;
   for (std::size_t i = 0; i < np; ++i)
-    if (unknown[i] >= 0) row_particle[static_cast<std::size_t>(unknown[i])] = i;
+    if (unknown[i] >= 0) {
+      row_particle[static_cast<std::size_t>(unknown[i])] = i;
+      sys.row_particle[static_cast<std::size_t>(unknown[i])] = static_cast<std::int32_t>(i);
+    }
 
   // Counting pass: the diagonal plus every unknown neighbour.
   sys.row_start.assign(static_cast<std::size_t>(rows) + 1, 0);

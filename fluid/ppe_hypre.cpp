@@ -8,10 +8,12 @@
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -67,88 +69,193 @@ double true_relative_residual(const PpeSystem& a, const std::vector<double>& x) 
   return bb > 0.0 ? std::sqrt(rr / bb) : std::sqrt(rr);
 }
 
-class HypreAmgSolver final : public PpeSolver {
- public:
-  HypreAmgSolver(double tol, int max_it) : tol_(tol), max_it_(max_it) { ensure_mpi(); }
-  std::string name() const override { return "amg_hypre"; }
+// PCG's preconditioner set-up hook when the BoomerAMG hierarchy is built (or
+// kept) by HypreAmgSolver itself.
+HYPRE_Int no_setup(HYPRE_Solver, HYPRE_Matrix, HYPRE_Vector, HYPRE_Vector) { return 0; }
 
-  PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
-    PpeSolveInfo info;
+// A CSR system as hypre objects: the IJ matrix and the right-hand side and
+// solution vectors on rows [0, n) of this process.
+class IjSystem {
+ public:
+  IjSystem(const PpeSystem& sys, const double* x0, std::vector<HYPRE_BigInt>& rows) {
     const std::size_t n = sys.rows();
-    if (n == 0) { info.converged = true; return info; }
     const auto last = static_cast<HYPRE_BigInt>(n) - 1;
     MPI_Comm comm = MPI_COMM_WORLD;
-    // Matrix: rows [0, n) on this process. The column indices go in as they
-    // are when HYPRE_BigInt is 32-bit (Debian's build); otherwise through a
-    // copy that is freed before the AMG setup (peak memory, issue 4).
+    // The column indices go in as they are when HYPRE_BigInt is 32-bit
+    // (Debian's build); otherwise through a copy that is freed before the
+    // AMG setup (peak memory, issue 4).
     std::vector<HYPRE_Int> ncols(n);
-    rows_.resize(n);
+    rows.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       ncols[i] = static_cast<HYPRE_Int>(sys.row_start[i + 1] - sys.row_start[i]);
-      rows_[i] = static_cast<HYPRE_BigInt>(i);
+      rows[i] = static_cast<HYPRE_BigInt>(i);
     }
-    HYPRE_IJMatrix ij_a;
-    HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &ij_a);
-    HYPRE_IJMatrixSetObjectType(ij_a, HYPRE_PARCSR);
+    HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &ij_a_);
+    HYPRE_IJMatrixSetObjectType(ij_a_, HYPRE_PARCSR);
     {
       // One process owns every row, so every column is in the diagonal block:
       // sizing the blocks directly (no off-process entries) skips the IJ
       // interface's auxiliary row storage (build 6-13 -> 2.4-3.9 ms per step
       // at 24 444 particles). A distributed PPE must pass its real off-diagonal counts.
       const std::vector<HYPRE_Int> offd(n, 0);
-      HYPRE_IJMatrixSetDiagOffdSizes(ij_a, ncols.data(), offd.data());
-      HYPRE_IJMatrixSetMaxOffProcElmts(ij_a, 0);
+      HYPRE_IJMatrixSetDiagOffdSizes(ij_a_, ncols.data(), offd.data());
+      HYPRE_IJMatrixSetMaxOffProcElmts(ij_a_, 0);
     }
-    HYPRE_IJMatrixInitialize(ij_a);
+    HYPRE_IJMatrixInitialize(ij_a_);
     {
       std::vector<HYPRE_BigInt> buffer;
-      HYPRE_IJMatrixSetValues(ij_a, static_cast<HYPRE_Int>(n), ncols.data(), rows_.data(),
+      HYPRE_IJMatrixSetValues(ij_a_, static_cast<HYPRE_Int>(n), ncols.data(), rows.data(),
                               column_indices(sys.column, buffer), sys.value.data());
     }
     std::vector<HYPRE_Int>().swap(ncols);
-    HYPRE_IJMatrixAssemble(ij_a);
-    HYPRE_ParCSRMatrix a;
-    HYPRE_IJMatrixGetObject(ij_a, reinterpret_cast<void**>(&a));
-    HYPRE_IJVector ij_b, ij_x;
-    HYPRE_ParVector b, xv;
-    for (auto [v, data] : {std::pair{&ij_b, sys.rhs.data()}, std::pair{&ij_x, static_cast<const double*>(x.data())}}) {
+    HYPRE_IJMatrixAssemble(ij_a_);
+    HYPRE_IJMatrixGetObject(ij_a_, reinterpret_cast<void**>(&a));
+    for (auto [v, data] : {std::pair{&ij_b_, sys.rhs.data()}, std::pair{&ij_x_, x0}}) {
       HYPRE_IJVectorCreate(comm, 0, last, v);
       HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR);
       HYPRE_IJVectorInitialize(*v);
-      HYPRE_IJVectorSetValues(*v, static_cast<HYPRE_Int>(n), rows_.data(), data);
+      HYPRE_IJVectorSetValues(*v, static_cast<HYPRE_Int>(n), rows.data(), data);
       HYPRE_IJVectorAssemble(*v);
     }
-    HYPRE_IJVectorGetObject(ij_b, reinterpret_cast<void**>(&b));
-    HYPRE_IJVectorGetObject(ij_x, reinterpret_cast<void**>(&xv));
+    HYPRE_IJVectorGetObject(ij_b_, reinterpret_cast<void**>(&b));
+    HYPRE_IJVectorGetObject(ij_x_, reinterpret_cast<void**>(&x));
+  }
+  ~IjSystem() {
+    HYPRE_IJVectorDestroy(ij_x_);
+    HYPRE_IJVectorDestroy(ij_b_);
+    HYPRE_IJMatrixDestroy(ij_a_);
+  }
+  IjSystem(const IjSystem&) = delete;
+  IjSystem& operator=(const IjSystem&) = delete;
 
+  void set_x(const std::vector<HYPRE_BigInt>& rows, const double* v) {
+    HYPRE_IJVectorSetValues(ij_x_, static_cast<HYPRE_Int>(rows.size()), rows.data(), v);
+  }
+  void get_x(const std::vector<HYPRE_BigInt>& rows, double* v) {
+    HYPRE_IJVectorGetValues(ij_x_, static_cast<HYPRE_Int>(rows.size()), rows.data(), v);
+  }
+
+  HYPRE_ParCSRMatrix a = nullptr;
+  HYPRE_ParVector b = nullptr, x = nullptr;
+
+ private:
+  HYPRE_IJMatrix ij_a_ = nullptr;
+  HYPRE_IJVector ij_b_ = nullptr, ij_x_ = nullptr;
+};
+
+// PCG preconditioned by one BoomerAMG V-cycle. With setup_every = 1 the
+// hierarchy is built for every system and dropped after the solve. With
+// setup_every = K > 1 it is built every K solves and kept in between (the
+// PPE changes little from one step to the next; issue 4, speed): the system
+// is then embedded in the particle numbering (PpeSystem::row_particle), so
+// that its size and order stay the same while particles join and leave the
+// free surface. A particle without a row (surface, dummy) gets an identity
+// row of diagonal twice the mean diagonal (about the l1 norm of an interior
+// row, so that the l1-Jacobi smoother's stored norms stay of the right size
+// when a row changes between the two kinds), right-hand side 0 and guess 0.
+// A kept hierarchy whose PCG misses the tolerance is rebuilt and the solve
+// repeated from the same guess; one that needs more than twice the iterations
+// of the solve after its setup (+ 5) is rebuilt at the next solve.
+class HypreAmgSolver final : public PpeSolver {
+ public:
+  HypreAmgSolver(double tol, int max_it, int setup_every)
+      : tol_(tol), max_it_(max_it), setup_every_(std::max(1, setup_every)) {
+    ensure_mpi();
+  }
+  ~HypreAmgSolver() override { drop_hierarchy(); }
+  HypreAmgSolver(const HypreAmgSolver&) = delete;
+  HypreAmgSolver& operator=(const HypreAmgSolver&) = delete;
+  std::string name() const override { return "amg_hypre"; }
+
+  PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
+    PpeSolveInfo info;
+    const std::size_t n = sys.rows();
+    if (n == 0) { info.converged = true; return info; }
+    const bool embed = setup_every_ > 1 && sys.row_particle.size() == n && sys.particles >= n;
+    if (embed) embed_system(sys, x);
+    const PpeSystem& s = embed ? emb_ : sys;
+    std::vector<double>& xs = embed ? emb_x_ : x;
+    guess_ = xs;
+    IjSystem ij(s, xs.data(), rows_);
+    const bool fresh = !embed || amg_ == nullptr || amg_rows_ != s.rows() || since_setup_ >= setup_every_;
+    if (fresh) build_hierarchy(ij, s.rows());
+    int its = pcg(ij);
+    ij.get_x(rows_, xs.data());
+    if (embed) unembed(sys, x);
+    info.residual = true_relative_residual(sys, x);
+    bool ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
+    bool rebuilt = false;
+    if (fresh) {
+      fresh_iterations_ = its;
+    } else if (!ok) {
+      // The kept hierarchy no longer preconditions this system: rebuild, redo.
+      rebuilt = true;
+      ij.set_x(rows_, guess_.data());
+      build_hierarchy(ij, s.rows());
+      const int again = pcg(ij);
+      fresh_iterations_ = again;
+      its += again;
+      ij.get_x(rows_, xs.data());
+      unembed(sys, x);
+      info.residual = true_relative_residual(sys, x);
+      ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
+    } else if (its > 2 * fresh_iterations_ + 5) {
+      since_setup_ = setup_every_;  // worn out: rebuild at the next solve
+    }
+    ++since_setup_;
+    if (!embed) drop_hierarchy();
+    info.iterations = its;
+    info.converged = ok;
+    info.reused_preconditioner = !fresh && !rebuilt;
+    return info;
+  }
+
+ private:
+  void build_hierarchy(IjSystem& ij, std::size_t rows) {
+    drop_hierarchy();
     // One BoomerAMG V-cycle as the preconditioner: HMIS coarsening with
     // extended+i interpolation truncated to 4 entries, one level of
-    // aggressive coarsening, l1-scaled Jacobi
-    // smoothing (a symmetric preconditioner, as PCG needs; see below), Gaussian
-    // elimination on the coarsest level. Strength threshold 0.8: the PPE
-    // couples ~46 neighbours per row with a smooth weight, so the default
-    // 0.25 keeps nearly all as strong and makes dense coarse levels. Measured
-    // on bench_fluid_ppe (24 444 particles, tol 1e-8, 1 thread, noisy
-    // machine): theta 0.25 -> 11 iterations, ~100 ms; 0.5 -> 9, ~80 ms; 0.8
-    // -> 8, ~55 ms; without aggressive coarsening 6-8 iterations but 90-165
-    // ms; PMIS coarsening 14 iterations; P max 2 entries 17 iterations.
-    HYPRE_Solver amg, pcg;
-    HYPRE_BoomerAMGCreate(&amg);
-    HYPRE_BoomerAMGSetPrintLevel(amg, 0);
-    HYPRE_BoomerAMGSetCoarsenType(amg, 10);
-    HYPRE_BoomerAMGSetInterpType(amg, 6);
-    HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg, 0.8);
-    HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
+    // aggressive coarsening, l1-scaled Jacobi smoothing (a symmetric
+    // preconditioner, as PCG needs; see below), Gaussian elimination on the
+    // coarsest level. Strength threshold 0.8: the PPE couples ~46 neighbours
+    // per row with a smooth weight, so the default 0.25 keeps nearly all as
+    // strong and makes dense coarse levels. Measured on bench_fluid_ppe
+    // (24 444 particles, tol 1e-8, 1 thread, noisy machine): theta 0.25 -> 11
+    // iterations, ~100 ms; 0.5 -> 9, ~80 ms; 0.8 -> 8, ~55 ms; without
+    // aggressive coarsening 6-8 iterations but 90-165 ms; PMIS coarsening 14
+    // iterations; P max 2 entries 17 iterations.
+    HYPRE_BoomerAMGCreate(&amg_);
+    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);
+    HYPRE_BoomerAMGSetInterpType(amg_, 6);
+    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
+    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.8);
+    HYPRE_BoomerAMGSetAggNumLevels(amg_, 1);
     // l1-scaled Jacobi (18): symmetric, as PCG needs; 11 PCG iterations instead
     // of 7.2 with l1 hybrid symmetric Gauss-Seidel (8), but each is cheaper: solve
     // 24 instead of 29.5 ms per step at 24 444 particles (+6-10 % particle-steps/s,
     // 3 interleaved runs each; at 847 404: 12 iterations, 2.2e5 against 1.7e5).
-    HYPRE_BoomerAMGSetRelaxType(amg, 18);
-    HYPRE_BoomerAMGSetNumSweeps(amg, 1);
-    HYPRE_BoomerAMGSetMaxIter(amg, 1);
-    HYPRE_BoomerAMGSetTol(amg, 0.0);
-    HYPRE_ParCSRPCGCreate(comm, &pcg);
+    HYPRE_BoomerAMGSetRelaxType(amg_, 18);
+    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
+    HYPRE_BoomerAMGSetMaxIter(amg_, 1);
+    HYPRE_BoomerAMGSetTol(amg_, 0.0);
+    HYPRE_BoomerAMGSetup(amg_, ij.a, ij.b, ij.x);
+    HYPRE_ClearAllErrors();
+    amg_rows_ = rows;
+    since_setup_ = 0;
+  }
+
+  void drop_hierarchy() {
+    if (amg_ != nullptr) HYPRE_BoomerAMGDestroy(amg_);
+    amg_ = nullptr;
+    amg_rows_ = 0;
+  }
+
+  // PCG to the tolerance with the current hierarchy (BoomerAMGSolve takes the
+  // system's matrix as its finest level); returns the iterations.
+  int pcg(IjSystem& ij) {
+    HYPRE_Solver pcg;
+    HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg);
     HYPRE_PCGSetTol(pcg, tol_);
     HYPRE_PCGSetAbsoluteTol(pcg, 0.0);
     HYPRE_PCGSetMaxIter(pcg, max_it_);
@@ -156,36 +263,72 @@ class HypreAmgSolver final : public PpeSolver {
     HYPRE_PCGSetRelChange(pcg, 0);
     HYPRE_PCGSetPrintLevel(pcg, 0);
     HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
-    HYPRE_ParCSRPCGSetup(pcg, a, b, xv);
-    HYPRE_ParCSRPCGSolve(pcg, a, b, xv);
+                        reinterpret_cast<HYPRE_PtrToSolverFcn>(no_setup), amg_);
+    HYPRE_ParCSRPCGSetup(pcg, ij.a, ij.b, ij.x);
+    HYPRE_ParCSRPCGSolve(pcg, ij.a, ij.b, ij.x);
     HYPRE_Int its = 0;
     HYPRE_PCGGetNumIterations(pcg, &its);
-    HYPRE_ClearAllErrors();  // a non-converged PCG sets an error flag; judged below
-    HYPRE_IJVectorGetValues(ij_x, static_cast<HYPRE_Int>(n), rows_.data(), x.data());
+    HYPRE_ClearAllErrors();  // a non-converged PCG sets an error flag; judged by the caller
     HYPRE_ParCSRPCGDestroy(pcg);
-    HYPRE_BoomerAMGDestroy(amg);
-    HYPRE_IJVectorDestroy(ij_x);
-    HYPRE_IJVectorDestroy(ij_b);
-    HYPRE_IJMatrixDestroy(ij_a);
-    info.iterations = static_cast<int>(its);
-    info.residual = true_relative_residual(sys, x);
-    info.converged = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
-    return info;
+    return static_cast<int>(its);
   }
 
- private:
+  // emb_ = sys in the particle numbering (rows of sys are in increasing
+  // particle order, so the mapped columns stay sorted), emb_x_ = x likewise.
+  void embed_system(const PpeSystem& sys, const std::vector<double>& x) {
+    const std::size_t n = sys.rows(), np = sys.particles;
+    double dsum = 0.0;
+    for (std::size_t r = 0; r < n; ++r)
+      for (auto k = static_cast<std::size_t>(sys.row_start[r]); k < static_cast<std::size_t>(sys.row_start[r + 1]); ++k)
+        if (sys.column[k] == static_cast<std::int32_t>(r)) dsum += sys.value[k];
+    const double d_id = 2.0 * dsum / static_cast<double>(n);
+    emb_.row_start.assign(np + 1, 0);
+    emb_.column.clear();
+    emb_.value.clear();
+    emb_.column.reserve(sys.column.size() + (np - n));
+    emb_.value.reserve(sys.value.size() + (np - n));
+    emb_.rhs.assign(np, 0.0);
+    emb_x_.assign(np, 0.0);
+    std::size_t r = 0;
+    for (std::size_t p = 0; p < np; ++p) {
+      if (r < n && static_cast<std::size_t>(sys.row_particle[r]) == p) {
+        for (auto k = static_cast<std::size_t>(sys.row_start[r]); k < static_cast<std::size_t>(sys.row_start[r + 1]); ++k) {
+          emb_.column.push_back(sys.row_particle[static_cast<std::size_t>(sys.column[k])]);
+          emb_.value.push_back(sys.value[k]);
+        }
+        emb_.rhs[p] = sys.rhs[r];
+        emb_x_[p] = x[r];
+        ++r;
+      } else {
+        emb_.column.push_back(static_cast<std::int32_t>(p));
+        emb_.value.push_back(d_id);
+      }
+      emb_.row_start[p + 1] = static_cast<std::int64_t>(emb_.column.size());
+    }
+  }
+
+  void unembed(const PpeSystem& sys, std::vector<double>& x) const {
+    for (std::size_t r = 0; r < sys.rows(); ++r) x[r] = emb_x_[static_cast<std::size_t>(sys.row_particle[r])];
+  }
+
   double tol_;
   int max_it_;
+  int setup_every_;
+  HYPRE_Solver amg_ = nullptr;
+  std::size_t amg_rows_ = 0;
+  int since_setup_ = 0;
+  int fresh_iterations_ = 0;
   std::vector<HYPRE_BigInt> rows_;  // 0 .. n-1, the IJ row (and vector entry) numbers
+  PpeSystem emb_;                   // the embedded system (setup_every > 1)
+  std::vector<double> emb_x_, guess_;
 };
 
 }  // namespace
 
 bool hypre_ppe_available() { return true; }
 
-std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_iterations) {
-  return std::make_unique<HypreAmgSolver>(tolerance, max_iterations);
+std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_iterations, int setup_every) {
+  return std::make_unique<HypreAmgSolver>(tolerance, max_iterations, setup_every);
 }
 
 }  // namespace mpsfsi
@@ -195,7 +338,7 @@ std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_itera
 namespace mpsfsi {
 
 bool hypre_ppe_available() { return false; }
-std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double, int) { return nullptr; }
+std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double, int, int) { return nullptr; }
 
 }  // namespace mpsfsi
 

@@ -18,6 +18,8 @@ namespace mpsfsi {
 bool hypre_ppe_available();
 // nullptr when hypre is not built in. MPI is initialised on the first call
 // (if the program has not done so itself) and finalised at exit.
-std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_iterations);
+// setup_every: build the BoomerAMG hierarchy every that many solves and keep
+// it in between (1 = for every solve; see HypreAmgSolver in ppe_hypre.cpp).
+std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_iterations, int setup_every = 1);
 
 }  // namespace mpsfsi

@@ -190,14 +190,16 @@ class ThrowOnFailure final : public PpeSolver {
   int max_it_;
 };
 
-std::unique_ptr<PpeSolver> make_plain_solver(const std::string& name, double tolerance, int max_iterations) {
+std::unique_ptr<PpeSolver> make_plain_solver(const std::string& name, double tolerance, int max_iterations,
+                                             int amg_setup_every) {
   if (name == "cg_ic") return std::make_unique<CgIcSolver>(tolerance, max_iterations);
   if (name == "cg_diag")
     return std::make_unique<CgSolver<Eigen::DiagonalPreconditioner<double>>>("cg_diag", tolerance,
                                                                               max_iterations);
   if (name == "cholmod") return std::make_unique<CholmodSolver>();
   if (name == "cg_ic_eigen") return std::make_unique<CgIcEigenSolver>(tolerance, max_iterations);
-  if (name == "amg_hypre" && hypre_ppe_available()) return make_hypre_ppe_solver(tolerance, max_iterations);
+  if (name == "amg_hypre" && hypre_ppe_available())
+    return make_hypre_ppe_solver(tolerance, max_iterations, amg_setup_every);
   throw std::invalid_argument("unknown PPE solver '" + name + "'");
 }
 
@@ -210,8 +212,8 @@ std::vector<std::string> ppe_solver_names() {
 }
 
 std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations,
-                                           PpeFailure on_failure) {
-  auto s = make_plain_solver(name, tolerance, max_iterations);
+                                           PpeFailure on_failure, int amg_setup_every) {
+  auto s = make_plain_solver(name, tolerance, max_iterations, amg_setup_every);
   if (on_failure == PpeFailure::report) return s;
   return std::make_unique<ThrowOnFailure>(std::move(s), tolerance, max_iterations);
 }

@@ -19,6 +19,11 @@ struct PpeSystem {
   std::vector<std::int32_t> column;        // sorted within each row
   std::vector<double> value;
   std::vector<double> rhs;
+  // Optional (assemble_ppe fills them): the particle of each row, in
+  // increasing order, and the number of particles. A solver may use them to
+  // keep a system of fixed size and order from step to step.
+  std::vector<std::int32_t> row_particle;
+  std::size_t particles = 0;
   std::size_t rows() const { return row_start.size() - 1; }
 };
 
@@ -26,6 +31,7 @@ struct PpeSolveInfo {
   int iterations = 0;     // Krylov iterations (0 for a direct solve)
   double residual = 0.0;  // |b - A x| / |b| at exit
   bool converged = false;
+  bool reused_preconditioner = false;  // amg_hypre: a hierarchy kept from an earlier solve served
 };
 
 class PpeSolver {
@@ -55,8 +61,10 @@ enum class PpeFailure {
 // tolerance: relative residual |b - A x| / |b|; max_iterations for the
 // iterative ones. Throws std::invalid_argument for an unknown name (the scene
 // reader checks names first; see ppe_solver_names()).
+// amg_setup_every: amg_hypre's hierarchy is rebuilt every that many solves
+// (1 = every solve; ignored by the other solvers).
 std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations,
-                                           PpeFailure on_failure = PpeFailure::throw_error);
+                                           PpeFailure on_failure = PpeFailure::throw_error, int amg_setup_every = 1);
 std::vector<std::string> ppe_solver_names();
 
 }  // namespace mpsfsi

@@ -104,6 +104,13 @@ TEST(FluidConfig, Integrator) {
   EXPECT_NE(e.find("rk2"), std::string::npos) << e;                         // and the allowed values
 }
 
+TEST(FluidConfig, AmgSetupEvery) {
+  EXPECT_EQ(read("{}").amg_setup_every, 1);  // default: a fresh BoomerAMG hierarchy every step
+  EXPECT_EQ(read("{amg_setup_every: 8}").amg_setup_every, 8);  // read with any solver (used by amg_hypre only)
+  const std::string e = error_of("{amg_setup_every: 0}");
+  EXPECT_NE(e.find("physics[0].fluid.amg_setup_every"), std::string::npos) << e;
+}
+
 TEST(FluidConfig, SurfacePressure) {
   EXPECT_FALSE(read("{}").surface_extrapolated);  // default: the paper's p = 0 at the surface particles
   EXPECT_DOUBLE_EQ(read("{}").surface_depth, 0.5);

@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/kernel.hpp"
+#include "fluid/mps_kernels.hpp"
 #include "fluid/ppe_hypre.hpp"
 #include "fluid/ppe_solver.hpp"
+#include "tests/fluid/fluid_test_util.hpp"
 
 namespace mpsfsi {
 namespace {
@@ -69,6 +72,77 @@ TEST(PpeHypre, SolvesAGridLaplacianToTheTolerance) {
   const PpeSolveInfo warm = s->solve(sys, x);
   EXPECT_TRUE(warm.converged);
   EXPECT_LE(warm.iterations, 1);
+}
+
+// A sequence of MPS pressure systems that change like successive steps: a
+// 30 x 30 lattice whose particles move by up to 0.1 l0 per step and whose
+// free-surface set (the top rows, of varying depth, plus scattered particles)
+// changes every step. Solved with the hierarchy kept for 4 solves, each
+// solution must meet the tolerance and match the direct solve (CHOLMOD).
+TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
+  if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
+  constexpr int nx = 30;
+  constexpr double l0 = 0.01;
+  auto base = test::lattice(nx, nx, l0);
+  const std::size_t np = base.size();
+  const auto c = square_lattice_constants(l0, 4.0 * l0);
+  std::vector<Role> role(np, Role::fluid);
+  for (std::size_t i = 0; i < np; ++i)
+    if (i < 2 * nx) role[i] = Role::wall;  // the bottom two rows: wall particles, in the PPE
+  auto kept = make_ppe_solver("amg_hypre", 1e-9, 500, PpeFailure::report, 4);
+  auto exact = make_ppe_solver("cholmod", 1e-9, 1);
+  int reused = 0;
+  for (int step = 0; step < 10; ++step) {
+    std::vector<Vec2> pos = base;
+    std::vector<std::uint8_t> surface(np, 0);
+    std::vector<double> src(np);
+    for (std::size_t i = 0; i < np; ++i) {
+      const double t = 0.37 * step + 0.011 * static_cast<double>(i);
+      if (role[i] == Role::fluid) pos[i] += Vec2{0.1 * l0 * std::sin(7.0 * t), 0.1 * l0 * std::cos(5.0 * t)};
+      const int row = static_cast<int>(i) / nx;
+      surface[i] = (row >= nx - 1 - step % 3 || (i * 7 + static_cast<std::size_t>(step) * 13) % 97 == 0) ? 1 : 0;
+      src[i] = 1000.0 * std::sin(0.3 * row + 0.1 * step);
+    }
+    auto lap = test::list_for(pos, 4.0 * l0);
+    PpeSystem sys;
+    std::vector<std::int32_t> unknown;
+    assemble_ppe(lap, role, surface, src, c.n0, c.lambda0, sys, unknown, 1e-3);
+    ASSERT_EQ(sys.particles, np);
+    ASSERT_EQ(sys.row_particle.size(), sys.rows());
+    std::vector<double> x(sys.rows(), 0.0), y(sys.rows(), 0.0);
+    const PpeSolveInfo info = kept->solve(sys, x);
+    ASSERT_TRUE(info.converged) << "step " << step << ": residual " << info.residual;
+    EXPECT_LE(info.residual, 1e-9 * 1.0001);
+    // A kept hierarchy may need more iterations than a fresh one, not many more
+    // (30 here would mean it no longer preconditions; measured: 9-11).
+    EXPECT_LT(info.iterations, 30) << "step " << step;
+    reused += info.reused_preconditioner ? 1 : 0;
+    ASSERT_TRUE(exact->solve(sys, y).converged);
+    double err = 0.0, ref = 0.0;
+    for (std::size_t r = 0; r < x.size(); ++r) {
+      err = std::max(err, std::abs(x[r] - y[r]));
+      ref = std::max(ref, std::abs(y[r]));
+    }
+    // Relative residual 1e-9 and cond(A) ~ 1e3-1e4: 1e-5 leaves margin.
+    EXPECT_LT(err / ref, 1e-5) << "step " << step;
+  }
+  // Set up at solves 0, 4 and 8 (and again after a kept one failed): the other
+  // seven solves ran on a kept hierarchy unless it had to be rebuilt.
+  EXPECT_GE(reused, 5);
+  // A system of another size (fewer particles) takes a fresh hierarchy.
+  std::vector<double> ex;
+  const PpeSystem grid = grid_system(20, ex);
+  PpeSystem g = grid;
+  g.row_particle.resize(g.rows());
+  for (std::size_t r = 0; r < g.rows(); ++r) g.row_particle[r] = static_cast<std::int32_t>(r);
+  g.particles = g.rows();
+  std::vector<double> xg(g.rows(), 0.0);
+  const PpeSolveInfo gi = kept->solve(g, xg);
+  EXPECT_TRUE(gi.converged);
+  EXPECT_FALSE(gi.reused_preconditioner);
+  double eg = 0.0;
+  for (std::size_t i = 0; i < xg.size(); ++i) eg = std::max(eg, std::abs(xg[i] - ex[i]));
+  EXPECT_LT(eg, 1e-6);
 }
 
 }  // namespace

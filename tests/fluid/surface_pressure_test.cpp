@@ -24,13 +24,15 @@ constexpr double l0 = 0.01, rho = 1000.0, g = 9.81;
 TEST(ExtrapolatedSurfacePressure, FlatSurfaceGetsRhoGHalfASpacing) {
   // The top row of a lattice block: the outward normal is +y by symmetry, so
   // q = rho g l0/2 = 49.05 Pa exactly (up to the rounding of the moment sum).
-  const int nx = 12, ny = 8;
+  constexpr int nx = 12, ny = 8;
+  constexpr std::size_t np = static_cast<std::size_t>(nx) * ny;
   auto pos = lattice(nx, ny, l0);
+  ASSERT_EQ(pos.size(), np);
   auto nl = list_for(pos, 2.1 * l0);
-  std::vector<Role> role(pos.size(), Role::fluid);
-  std::vector<std::uint8_t> surface(pos.size(), 0);
-  for (int a = 0; a < nx; ++a) surface[at(a, ny - 1, nx)] = 1;
-  std::vector<double> q(pos.size(), -1.0);
+  std::vector<Role> role(np, Role::fluid);
+  std::vector<std::uint8_t> surface(np, 0);
+  for (std::size_t i = np - nx; i < np; ++i) surface[i] = 1;  // the top row
+  std::vector<double> q(np, -1.0);
   extrapolated_surface_pressure(nl, role, pos, surface, Vec2{0.0, -g}, rho, 0.5 * l0, 0.5 * l0, q);
   for (int a = 2; a < nx - 2; ++a) EXPECT_NEAR(q[at(a, ny - 1, nx)], rho * g * 0.5 * l0, 1e-9);
   // The corner particles see their neighbours below and to one side: the normal
@@ -42,15 +44,17 @@ TEST(ExtrapolatedSurfacePressure, FlatSurfaceGetsRhoGHalfASpacing) {
 }
 
 TEST(ExtrapolatedSurfacePressure, VerticalFaceAndSplashesGetZero) {
-  const int nx = 10, ny = 10;
+  constexpr int nx = 10, ny = 10;
+  constexpr std::size_t np = static_cast<std::size_t>(nx) * ny + 1;
   auto pos = lattice(nx, ny, l0);
   pos.push_back({0.5, 0.5});  // an isolated splash, far from the block
+  ASSERT_EQ(pos.size(), np);
   auto nl = list_for(pos, 2.1 * l0);
-  std::vector<Role> role(pos.size(), Role::fluid);
-  std::vector<std::uint8_t> surface(pos.size(), 0);
+  std::vector<Role> role(np, Role::fluid);
+  std::vector<std::uint8_t> surface(np, 0);
   for (int b = 3; b < ny - 3; ++b) surface[at(nx - 1, b, nx)] = 1;  // the right face, away from the corners
-  surface.back() = 1;
-  std::vector<double> q(pos.size(), -1.0);
+  surface[np - 1] = 1;
+  std::vector<double> q(np, -1.0);
   extrapolated_surface_pressure(nl, role, pos, surface, Vec2{0.0, -g}, rho, 0.5 * l0, 0.5 * l0, q);
   // Outward normal +x, perpendicular to g: no hydrostatic gradient across the face.
   for (int b = 3; b < ny - 3; ++b) EXPECT_NEAR(q[at(nx - 1, b, nx)], 0.0, 1e-9);
