@@ -145,5 +145,42 @@ TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
   EXPECT_LT(eg, 1e-6);
 }
 
+// The fallback: a kept hierarchy built for a very different matrix (a 1D
+// chain) does not precondition a 2D grid Laplacian of the same size within the
+// iteration limit; the solver must rebuild it and still meet the tolerance.
+TEST(PpeHypre, KeptHierarchyThatFailsIsRebuilt) {
+  if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
+  constexpr int m = 30;
+  std::vector<double> exact;
+  PpeSystem grid = grid_system(m, exact);
+  const std::size_t n = grid.rows();
+  PpeSystem chain;
+  chain.row_start = {0};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) { chain.column.push_back(static_cast<std::int32_t>(i - 1)); chain.value.push_back(-1.0); }
+    chain.column.push_back(static_cast<std::int32_t>(i));
+    chain.value.push_back(4.0);  // diagonally dominant: a few iterations
+    if (i + 1 < n) { chain.column.push_back(static_cast<std::int32_t>(i + 1)); chain.value.push_back(-1.0); }
+    chain.row_start.push_back(static_cast<std::int64_t>(chain.column.size()));
+    chain.rhs.push_back(1.0);
+  }
+  for (PpeSystem* s : {&grid, &chain}) {
+    s->row_particle.resize(n);
+    for (std::size_t r = 0; r < n; ++r) s->row_particle[r] = static_cast<std::int32_t>(r);
+    s->particles = n;
+  }
+  auto solver = make_ppe_solver("amg_hypre", 1e-8, 15, PpeFailure::report, 100);
+  std::vector<double> xc(n, 0.0), xg(n, 0.0);
+  const PpeSolveInfo first = solver->solve(chain, xc);
+  ASSERT_TRUE(first.converged) << first.iterations << " iterations, residual " << first.residual;
+  const PpeSolveInfo second = solver->solve(grid, xg);
+  EXPECT_TRUE(second.converged) << second.iterations << " iterations, residual " << second.residual;
+  EXPECT_FALSE(second.reused_preconditioner);  // rebuilt after the kept one failed
+  EXPECT_GT(second.iterations, 15);            // the failed attempt's 15 are counted too
+  double err = 0.0;
+  for (std::size_t i = 0; i < n; ++i) err = std::max(err, std::abs(xg[i] - exact[i]));
+  EXPECT_LT(err, 1e-5);  // relative residual 1e-8, cond ~ 400, max|x*| ~ 1.5
+}
+
 }  // namespace
 }  // namespace mpsfsi
