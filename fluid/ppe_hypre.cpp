@@ -156,6 +156,9 @@ class IjSystem {
 // A kept hierarchy whose PCG misses the tolerance is rebuilt and the solve
 // repeated from the same guess; one that needs more than twice the iterations
 // of the solve after its setup (+ 5) is rebuilt at the next solve.
+// The kept hierarchy is solver state outside the checkpoint: with K > 1 a
+// restarted run rebuilds it at its first solve, so it agrees with the
+// uninterrupted run to the tolerance, not bitwise.
 class HypreAmgSolver final : public PpeSolver {
  public:
   HypreAmgSolver(double tol, int max_it, int setup_every)
