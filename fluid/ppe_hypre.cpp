@@ -178,7 +178,7 @@ class HypreAmgSolver final : public PpeSolver {
     if (embed) embed_system(sys, x);
     const PpeSystem& s = embed ? emb_ : sys;
     std::vector<double>& xs = embed ? emb_x_ : x;
-    guess_ = xs;
+    if (embed) guess_ = xs;  // for a repeat after a kept hierarchy fails (embedded only)
     IjSystem ij(s, xs.data(), rows_);
     const bool fresh = !embed || amg_ == nullptr || amg_rows_ != s.rows() || since_setup_ >= setup_every_;
     if (fresh) build_hierarchy(ij, s.rows());

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/checkpoint/checkpoint.hpp"
 #include "common/checkpoint/state_stream.hpp"
 #include "common/neighbour_search.hpp"
 #include "common/particle_store.hpp"
@@ -79,6 +80,18 @@ inline std::string state_blob(const MpsFluid& f) {
   StateWriter w;
   f.save_state(w);
   return w.take();
+}
+
+// Continues `from` in the fresh run `to` as a restart does: setup() (done by
+// the CaseRun), the particle fields, then load_state() of `state`, in the
+// driver's order; time and step follow.
+inline void restore_into(const CaseRun& from, const std::string& state, CaseRun& to) {
+  restore_fields(capture_fields(from.particles), from.particles.size(), to.particles);
+  StateReader r(state, "test");
+  to.fluid->load_state(r);
+  r.expect_end();
+  to.ctx->time = from.ctx->time;
+  to.ctx->step = from.ctx->step;
 }
 
 }  // namespace mpsfsi::test

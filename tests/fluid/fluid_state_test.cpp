@@ -24,17 +24,6 @@ void steps(test::CaseRun& run, int k) {
   }
 }
 
-// Continues `from` in a fresh run: setup() (in the CaseRun), the particle
-// fields, then load_state(), in the driver's order.
-void restore_into(const test::CaseRun& from, const std::string& state, test::CaseRun& to) {
-  restore_fields(capture_fields(from.particles), from.particles.size(), to.particles);
-  StateReader r(state, "test");
-  to.fluid->load_state(r);
-  r.expect_end();
-  to.ctx->time = from.ctx->time;
-  to.ctx->step = from.ctx->step;
-}
-
 bool same_fields(const ParticleStore& a, const ParticleStore& b) {
   const auto fa = capture_fields(a), fb = capture_fields(b);
   if (fa.size() != fb.size()) return false;
@@ -71,7 +60,7 @@ TEST(FluidState, DamBreakRestartReproducesTheRunExactly) {
   steps(a, 15);
   const std::string state = test::state_blob(*a.fluid);
   test::CaseRun b("cases/dam_break/scene.yaml");
-  restore_into(a, state, b);
+  test::restore_into(a, state, b);
   EXPECT_EQ(test::state_blob(*b.fluid), state);  // the round trip gives the same bytes
   steps(a, 15);
   steps(b, 15);
@@ -99,7 +88,7 @@ TEST(FluidState, HydrostaticAveragesContinueAcrossTheRestart) {
   steps(a, 10);
   const std::string state = test::state_blob(*a.fluid);
   test::CaseRun b("cases/hydrostatic/scene.yaml", set);
-  restore_into(a, state, b);
+  test::restore_into(a, state, b);
   steps(a, 10);
   steps(b, 10);
   expect_same_fields(a.particles, b.particles);

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "common/checkpoint/checkpoint.hpp"
-#include "common/checkpoint/state_stream.hpp"
 #include "common/scene/scene_spec.hpp"
 #include "fluid/moving_wall.hpp"
 #include "fluid/mps_fluid.hpp"
@@ -143,12 +142,7 @@ TEST(FluidIntegrator, Rk2RestartReproducesTheRunExactly) {
   a.steps(3);
   const std::string state = test::state_blob(*a.fluid);
   test::CaseRun b("cases/wave_tank/scene.yaml", set);
-  restore_fields(capture_fields(a.particles), a.particles.size(), b.particles);
-  StateReader r(state, "test");
-  b.fluid->load_state(r);
-  r.expect_end();
-  b.ctx->time = a.ctx->time;
-  b.ctx->step = a.ctx->step;
+  test::restore_into(a, state, b);
   a.steps(3);
   b.steps(3);
   const auto fa = capture_fields(a.particles), fb = capture_fields(b.particles);
