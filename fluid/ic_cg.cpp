@@ -1,35 +1,11 @@
 #include "fluid/ic_cg.hpp"
 
+#include "fluid/pcg.hpp"
+
 #include <cmath>
 #include <cstddef>
 
 namespace mpsfsi {
-
-namespace {
-
-// Vector operations are serial: one parallel region per CG iteration (the
-// matrix-vector product) keeps the barrier count low, which matters on a
-// shared, oversubscribed machine (measured: 5 regions per iteration made 2
-// threads 10x slower than 1 under a load average of 3 on 2 cores).
-double dot_par(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
-
-void spmv(const PpeSystem& a, const std::vector<double>& x, std::vector<double>& y) {
-  const auto n = static_cast<std::ptrdiff_t>(a.rows());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    double s = 0.0;
-    for (auto k = static_cast<std::size_t>(a.row_start[i]); k < static_cast<std::size_t>(a.row_start[i + 1]); ++k)
-      s += a.value[k] * x[static_cast<std::size_t>(a.column[k])];
-    y[i] = s;
-  }
-}
-
-}  // namespace
 
 bool Ic0Factor::compute(const PpeSystem& a) {
   for (double s : {0.0, 1e-3, 1e-2, 1e-1, 1.0}) {
@@ -151,59 +127,7 @@ void Ic0Factor::apply(const std::vector<double>& r, std::vector<double>& z) cons
 }
 
 PpeSolveInfo ic0_cg_solve(const PpeSystem& a, const Ic0Factor& m, std::vector<double>& x, double tol, int max_it) {
-  PpeSolveInfo info;
-  const std::size_t n = a.rows();
-  if (n == 0) { info.converged = true; return info; }
-  std::vector<double> r(n), z(n), p(n), q(n);
-  const double nb = std::sqrt(dot_par(a.rhs, a.rhs));
-  const double target = tol * (nb > 0.0 ? nb : 1.0);
-  const auto nn = static_cast<std::ptrdiff_t>(n);
-  int it = 0;
-  double true_res = 0.0;
-  // The recursive residual drifts from the true one: CG is restarted from the
-  // current x (at most 4 times) until the true residual meets the tolerance.
-  for (int restart = 0; restart < 5; ++restart) {
-    spmv(a, x, q);
-    for (std::size_t i = 0; i < n; ++i) r[i] = a.rhs[i] - q[i];
-    double nr = std::sqrt(dot_par(r, r));
-    true_res = nr;
-    if (nr <= target || !std::isfinite(nr) || it >= max_it) break;
-    m.apply(r, z);
-    p = z;
-    double rz = dot_par(r, z);
-    while (it < max_it) {
-      spmv(a, p, q);
-      const double pq = dot_par(p, q);
-      if (!(pq > 0.0)) break;  // breakdown (not SPD or exact solution)
-      const double alpha = rz / pq;
-      for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
-        const auto i = static_cast<std::size_t>(ii);
-        x[i] += alpha * p[i];
-        r[i] -= alpha * q[i];
-      }
-      ++it;
-      nr = std::sqrt(dot_par(r, r));
-      if (!std::isfinite(nr) || nr <= target) break;
-      m.apply(r, z);
-      const double rz_new = dot_par(r, z);
-      const double beta = rz_new / rz;
-      rz = rz_new;
-      for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
-        const auto i = static_cast<std::size_t>(ii);
-        p[i] = z[i] + beta * p[i];
-      }
-    }
-    spmv(a, x, q);
-    double s = 0.0;
-    for (std::size_t i = 0; i < n; ++i) s += (a.rhs[i] - q[i]) * (a.rhs[i] - q[i]);
-    true_res = std::sqrt(s);
-    if (true_res <= target || !std::isfinite(true_res)) break;
-  }
-  const double s2 = true_res * true_res;
-  info.iterations = it;
-  info.residual = nb > 0.0 ? std::sqrt(s2) / nb : std::sqrt(s2);
-  info.converged = std::isfinite(info.residual) && info.residual <= tol * 1.0001;
-  return info;
+  return pcg_solve(a, [&m](const std::vector<double>& r, std::vector<double>& z) { m.apply(r, z); }, x, tol, max_it);
 }
 
 }  // namespace mpsfsi

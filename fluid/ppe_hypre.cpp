@@ -7,6 +7,7 @@
 #include <HYPRE.h>
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_ls.h>  // hypre_ParAMGData: the hierarchy, copied into AmgHierarchy
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,9 @@
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#include "fluid/amg_hierarchy.hpp"
+#include "fluid/pcg.hpp"
 
 namespace mpsfsi {
 
@@ -69,9 +73,27 @@ double true_relative_residual(const PpeSystem& a, const std::vector<double>& x) 
   return bb > 0.0 ? std::sqrt(rr / bb) : std::sqrt(rr);
 }
 
-// PCG's preconditioner set-up hook when the BoomerAMG hierarchy is built (or
-// kept) by HypreAmgSolver itself.
-HYPRE_Int no_setup(HYPRE_Solver, HYPRE_Matrix, HYPRE_Vector, HYPRE_Vector) { return 0; }
+// The local rows of a ParCSR matrix as an AmgCsr. One process owns every row,
+// so the off-diagonal block must be empty.
+AmgCsr copy_local_rows(hypre_ParCSRMatrix* m, const char* what) {
+  hypre_CSRMatrix* offd = hypre_ParCSRMatrixOffd(m);
+  if (offd != nullptr && hypre_CSRMatrixNumRows(offd) > 0 && hypre_CSRMatrixI(offd) != nullptr &&
+      hypre_CSRMatrixI(offd)[hypre_CSRMatrixNumRows(offd)] > 0)
+    throw std::runtime_error(std::string("amg_hypre: the ") + what + " couples rows of other MPI processes; "
+                             "the PPE runs on one process (start mpsfsi without mpirun)");
+  hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(m);
+  AmgCsr c;
+  c.rows = static_cast<std::size_t>(hypre_CSRMatrixNumRows(d));
+  c.cols = static_cast<std::size_t>(hypre_CSRMatrixNumCols(d));
+  const HYPRE_Int* ia = hypre_CSRMatrixI(d);
+  const HYPRE_Int* ja = hypre_CSRMatrixJ(d);
+  const HYPRE_Real* va = hypre_CSRMatrixData(d);
+  const auto nnz = static_cast<std::size_t>(ia[c.rows]);
+  c.start.assign(ia, ia + c.rows + 1);
+  c.column.assign(ja, ja + nnz);
+  c.value.assign(va, va + nnz);
+  return c;
+}
 
 // A CSR system as hypre objects: the IJ matrix and the right-hand side and
 // solution vectors on rows [0, n) of this process.
@@ -128,13 +150,6 @@ class IjSystem {
   IjSystem(const IjSystem&) = delete;
   IjSystem& operator=(const IjSystem&) = delete;
 
-  void set_x(const std::vector<HYPRE_BigInt>& rows, const double* v) {
-    HYPRE_IJVectorSetValues(ij_x_, static_cast<HYPRE_Int>(rows.size()), rows.data(), v);
-  }
-  void get_x(const std::vector<HYPRE_BigInt>& rows, double* v) {
-    HYPRE_IJVectorGetValues(ij_x_, static_cast<HYPRE_Int>(rows.size()), rows.data(), v);
-  }
-
   HYPRE_ParCSRMatrix a = nullptr;
   HYPRE_ParVector b = nullptr, x = nullptr;
 
@@ -143,16 +158,20 @@ class IjSystem {
   HYPRE_IJVector ij_b_ = nullptr, ij_x_ = nullptr;
 };
 
-// PCG preconditioned by one BoomerAMG V-cycle. With setup_every = 1 the
-// hierarchy is built for every system and dropped after the solve. With
+// PCG preconditioned by one V-cycle on a BoomerAMG hierarchy. hypre builds
+// the hierarchy (BoomerAMGSetup); it is then copied into an AmgHierarchy and
+// hypre's objects are freed, and our own PCG (fluid/pcg.hpp) and V-cycle
+// (fluid/amg_hierarchy.hpp) run it on all OpenMP threads (Debian's hypre has
+// no OpenMP: its PCG and V-cycle ran on one thread, 80 % of the step).
+// With setup_every = 1 the hierarchy is built for every system. With
 // setup_every = K > 1 it is built every K solves and kept in between (the
 // PPE changes little from one step to the next; issue 4, speed): the system
 // is then embedded in the particle numbering (PpeSystem::row_particle), so
 // that its size and order stay the same while particles join and leave the
 // free surface. A particle without a row (surface, dummy) gets an identity
 // row of diagonal twice the mean diagonal (about the l1 norm of an interior
-// row, so that the l1-Jacobi smoother's stored norms stay of the right size
-// when a row changes between the two kinds), right-hand side 0 and guess 0.
+// row), right-hand side 0 and guess 0. The finest level of the cycle is
+// always the current system's matrix (its l1 norms recomputed each solve).
 // A kept hierarchy whose PCG misses the tolerance is rebuilt and the solve
 // repeated from the same guess; one that needs more than twice the iterations
 // of the solve after its setup (+ 5) is rebuilt at the next solve.
@@ -165,9 +184,6 @@ class HypreAmgSolver final : public PpeSolver {
       : tol_(tol), max_it_(max_it), setup_every_(std::max(1, setup_every)) {
     ensure_mpi();
   }
-  ~HypreAmgSolver() override { drop_hierarchy(); }
-  HypreAmgSolver(const HypreAmgSolver&) = delete;
-  HypreAmgSolver& operator=(const HypreAmgSolver&) = delete;
   std::string name() const override { return "amg_hypre"; }
 
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
@@ -179,11 +195,9 @@ class HypreAmgSolver final : public PpeSolver {
     const PpeSystem& s = embed ? emb_ : sys;
     std::vector<double>& xs = embed ? emb_x_ : x;
     if (embed) guess_ = xs;  // for a repeat after a kept hierarchy fails (embedded only)
-    IjSystem ij(s, xs.data(), rows_);
-    const bool fresh = !embed || amg_ == nullptr || amg_rows_ != s.rows() || since_setup_ >= setup_every_;
-    if (fresh) build_hierarchy(ij, s.rows());
-    int its = pcg(ij);
-    ij.get_x(rows_, xs.data());
+    const bool fresh = !embed || hier_.empty() || hier_.fine_rows() != s.rows() || since_setup_ >= setup_every_;
+    if (fresh) build_hierarchy(s, xs);
+    int its = pcg(s, xs);
     if (embed) unembed(sys, x);
     info.residual = true_relative_residual(sys, x);
     bool ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
@@ -193,12 +207,11 @@ class HypreAmgSolver final : public PpeSolver {
     } else if (!ok) {
       // The kept hierarchy no longer preconditions this system: rebuild, redo.
       rebuilt = true;
-      ij.set_x(rows_, guess_.data());
-      build_hierarchy(ij, s.rows());
-      const int again = pcg(ij);
+      xs = guess_;
+      build_hierarchy(s, xs);
+      const int again = pcg(s, xs);
       fresh_iterations_ = again;
       its += again;
-      ij.get_x(rows_, xs.data());
       unembed(sys, x);
       info.residual = true_relative_residual(sys, x);
       ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
@@ -206,7 +219,7 @@ class HypreAmgSolver final : public PpeSolver {
       since_setup_ = setup_every_;  // worn out: rebuild at the next solve
     }
     ++since_setup_;
-    if (!embed) drop_hierarchy();
+    if (!embed) hier_ = AmgHierarchy();
     info.iterations = its;
     info.converged = ok;
     info.reused_preconditioner = !fresh && !rebuilt;
@@ -214,66 +227,59 @@ class HypreAmgSolver final : public PpeSolver {
   }
 
  private:
-  void build_hierarchy(IjSystem& ij, std::size_t rows) {
-    drop_hierarchy();
-    // One BoomerAMG V-cycle as the preconditioner: HMIS coarsening with
+  // BoomerAMG's setup on s, copied into hier_; hypre's objects are freed.
+  void build_hierarchy(const PpeSystem& s, const std::vector<double>& x0) {
+    hier_ = AmgHierarchy();
+    IjSystem ij(s, x0.data(), rows_);
+    HYPRE_Solver amg = nullptr;
+    // BoomerAMG's coarsening and interpolation: HMIS coarsening with
     // extended+i interpolation truncated to 4 entries, one level of
-    // aggressive coarsening, l1-scaled Jacobi smoothing (a symmetric
-    // preconditioner, as PCG needs; see below), Gaussian elimination on the
-    // coarsest level. Strength threshold 0.8: the PPE couples ~46 neighbours
-    // per row with a smooth weight, so the default 0.25 keeps nearly all as
-    // strong and makes dense coarse levels. Measured on bench_fluid_ppe
-    // (24 444 particles, tol 1e-8, 1 thread, noisy machine): theta 0.25 -> 11
+    // aggressive coarsening. Strength threshold 0.8: the PPE couples ~46
+    // neighbours per row with a smooth weight, so the default 0.25 keeps
+    // nearly all as strong and makes dense coarse levels. Measured on
+    // bench_fluid_ppe (24 444 particles, tol 1e-8, 1 thread, noisy machine,
+    // hypre's own cycle with hybrid Gauss-Seidel): theta 0.25 -> 11
     // iterations, ~100 ms; 0.5 -> 9, ~80 ms; 0.8 -> 8, ~55 ms; without
     // aggressive coarsening 6-8 iterations but 90-165 ms; PMIS coarsening 14
-    // iterations; P max 2 entries 17 iterations.
-    HYPRE_BoomerAMGCreate(&amg_);
-    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
-    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);
-    HYPRE_BoomerAMGSetInterpType(amg_, 6);
-    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.8);
-    HYPRE_BoomerAMGSetAggNumLevels(amg_, 1);
-    // l1-scaled Jacobi (18): symmetric, as PCG needs; 11 PCG iterations instead
-    // of 7.2 with l1 hybrid symmetric Gauss-Seidel (8), but each is cheaper: solve
-    // 24 instead of 29.5 ms per step at 24 444 particles (+6-10 % particle-steps/s,
-    // 3 interleaved runs each; at 847 404: 12 iterations, 2.2e5 against 1.7e5).
-    HYPRE_BoomerAMGSetRelaxType(amg_, 18);
-    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
-    HYPRE_BoomerAMGSetMaxIter(amg_, 1);
-    HYPRE_BoomerAMGSetTol(amg_, 0.0);
-    HYPRE_BoomerAMGSetup(amg_, ij.a, ij.b, ij.x);
+    // iterations; P max 2 entries 17 iterations. The smoother (l1-Jacobi)
+    // and the coarsest solve (dense Cholesky) are AmgHierarchy's.
+    HYPRE_BoomerAMGCreate(&amg);
+    HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+    HYPRE_BoomerAMGSetCoarsenType(amg, 10);
+    HYPRE_BoomerAMGSetInterpType(amg, 6);
+    HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+    HYPRE_BoomerAMGSetStrongThreshold(amg, 0.8);
+    HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
+    HYPRE_BoomerAMGSetMaxCoarseSize(amg, 9);
+    HYPRE_BoomerAMGSetRelaxType(amg, 18);  // only what setup prepares for it; the cycle is ours
+    HYPRE_BoomerAMGSetMaxIter(amg, 1);
+    HYPRE_BoomerAMGSetTol(amg, 0.0);
+    HYPRE_BoomerAMGSetup(amg, ij.a, ij.b, ij.x);
     HYPRE_ClearAllErrors();
-    amg_rows_ = rows;
+    auto* data = static_cast<hypre_ParAMGData*>(static_cast<void*>(amg));
+    const int levels = hypre_ParAMGDataNumLevels(data);
+    std::vector<AmgCsr> coarse, interpolation;
+    try {
+      for (int l = 1; l < levels; ++l) {
+        interpolation.push_back(copy_local_rows(hypre_ParAMGDataPArray(data)[l - 1], "interpolation"));
+        coarse.push_back(copy_local_rows(hypre_ParAMGDataAArray(data)[l], "coarse operator"));
+      }
+    } catch (...) {
+      HYPRE_BoomerAMGDestroy(amg);
+      throw;
+    }
+    HYPRE_BoomerAMGDestroy(amg);
+    hier_.set(std::move(coarse), std::move(interpolation), s.rows());
     since_setup_ = 0;
   }
 
-  void drop_hierarchy() {
-    if (amg_ != nullptr) HYPRE_BoomerAMGDestroy(amg_);
-    amg_ = nullptr;
-    amg_rows_ = 0;
-  }
-
-  // PCG to the tolerance with the current hierarchy (BoomerAMGSolve takes the
-  // system's matrix as its finest level); returns the iterations.
-  int pcg(IjSystem& ij) {
-    HYPRE_Solver pcg;
-    HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg);
-    HYPRE_PCGSetTol(pcg, tol_);
-    HYPRE_PCGSetAbsoluteTol(pcg, 0.0);
-    HYPRE_PCGSetMaxIter(pcg, max_it_);
-    HYPRE_PCGSetTwoNorm(pcg, 1);  // stop on |r|_2 <= tol |b|_2, the other solvers' criterion
-    HYPRE_PCGSetRelChange(pcg, 0);
-    HYPRE_PCGSetPrintLevel(pcg, 0);
-    HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                        reinterpret_cast<HYPRE_PtrToSolverFcn>(no_setup), amg_);
-    HYPRE_ParCSRPCGSetup(pcg, ij.a, ij.b, ij.x);
-    HYPRE_ParCSRPCGSolve(pcg, ij.a, ij.b, ij.x);
-    HYPRE_Int its = 0;
-    HYPRE_PCGGetNumIterations(pcg, &its);
-    HYPRE_ClearAllErrors();  // a non-converged PCG sets an error flag; judged by the caller
-    HYPRE_ParCSRPCGDestroy(pcg);
-    return static_cast<int>(its);
+  // PCG to the tolerance with the current hierarchy; returns the iterations.
+  int pcg(const PpeSystem& s, std::vector<double>& xs) {
+    hier_.set_fine(s);
+    const PpeSolveInfo r = pcg_solve(
+        s, [this, &s](const std::vector<double>& res, std::vector<double>& z) { hier_.apply(s, res, z); }, xs, tol_,
+        max_it_);
+    return r.iterations;
   }
 
   // emb_ = sys in the particle numbering (rows of sys are in increasing
@@ -317,8 +323,7 @@ class HypreAmgSolver final : public PpeSolver {
   double tol_;
   int max_it_;
   int setup_every_;
-  HYPRE_Solver amg_ = nullptr;
-  std::size_t amg_rows_ = 0;
+  AmgHierarchy hier_;
   int since_setup_ = 0;
   int fresh_iterations_ = 0;
   std::vector<HYPRE_BigInt> rows_;  // 0 .. n-1, the IJ row (and vector entry) numbers

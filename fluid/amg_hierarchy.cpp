@@ -1,0 +1,255 @@
+#include "fluid/amg_hierarchy.hpp"
+
+#include <cmath>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace mpsfsi {
+
+namespace {
+
+// Levels with fewer rows run serially: a parallel region costs a few
+// microseconds, more than a pass over a few thousand rows.
+constexpr std::ptrdiff_t kParallelRows = 4096;
+
+// res = b - A x for rows [0, n) of a CSR matrix (row starts of type I).
+template <class I>
+void residual(std::size_t rows, const I* start, const std::int32_t* col, const double* val, const double* b,
+              const double* x, double* res) {
+  const auto n = static_cast<std::ptrdiff_t>(rows);
+#pragma omp parallel for schedule(static) if (n > kParallelRows)
+  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double s = b[i];
+    for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k)
+      s -= val[k] * x[static_cast<std::size_t>(col[k])];
+    res[i] = s;
+  }
+}
+
+// y = M v (overwrite) or y += M v (add) for an AmgCsr M.
+void multiply(const AmgCsr& m, const double* v, double* y, bool add) {
+  const auto n = static_cast<std::ptrdiff_t>(m.rows);
+#pragma omp parallel for schedule(static) if (n > kParallelRows)
+  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double s = add ? y[i] : 0.0;
+    for (auto k = static_cast<std::size_t>(m.start[i]); k < static_cast<std::size_t>(m.start[i + 1]); ++k)
+      s += m.value[k] * v[static_cast<std::size_t>(m.column[k])];
+    y[i] = s;
+  }
+}
+
+template <class I>
+std::vector<double> inverse_l1(std::size_t rows, const I* start, const double* val, const std::string& what) {
+  std::vector<double> d(rows);
+  for (std::size_t i = 0; i < rows; ++i) {
+    double s = 0.0;
+    for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k) s += std::abs(val[k]);
+    if (!(s > 0.0) || !std::isfinite(s))
+      throw std::runtime_error("AmgHierarchy: row " + std::to_string(i) + " of " + what + " is zero or not finite");
+    d[i] = 1.0 / s;
+  }
+  return d;
+}
+
+AmgCsr transpose(const AmgCsr& p) {
+  AmgCsr t;
+  t.rows = p.cols;
+  t.cols = p.rows;
+  t.start.assign(t.rows + 1, 0);
+  for (std::int32_t c : p.column) ++t.start[static_cast<std::size_t>(c) + 1];
+  for (std::size_t i = 0; i < t.rows; ++i) t.start[i + 1] += t.start[i];
+  t.column.resize(p.column.size());
+  t.value.resize(p.value.size());
+  std::vector<std::int32_t> next(t.start.begin(), t.start.end() - 1);
+  for (std::size_t i = 0; i < p.rows; ++i)
+    for (auto k = static_cast<std::size_t>(p.start[i]); k < static_cast<std::size_t>(p.start[i + 1]); ++k) {
+      const auto at = static_cast<std::size_t>(next[static_cast<std::size_t>(p.column[k])]++);
+      t.column[at] = static_cast<std::int32_t>(i);
+      t.value[at] = p.value[k];
+    }
+  return t;
+}
+
+void check_csr(const AmgCsr& m, std::size_t rows, std::size_t cols, const std::string& what) {
+  if (m.rows != rows || m.cols != cols || m.start.size() != rows + 1 || m.start.front() != 0 ||
+      static_cast<std::size_t>(m.start.back()) != m.column.size() || m.column.size() != m.value.size())
+    throw std::invalid_argument("AmgHierarchy: " + what + " has the wrong size");
+  for (std::size_t i = 0; i < rows; ++i)
+    if (m.start[i + 1] < m.start[i]) throw std::invalid_argument("AmgHierarchy: " + what + " row starts decrease");
+  for (std::int32_t c : m.column)
+    if (c < 0 || static_cast<std::size_t>(c) >= cols)
+      throw std::invalid_argument("AmgHierarchy: " + what + " has a column out of range");
+}
+
+// Dense lower Cholesky factor (row-major n x n) of a sparse SPD matrix given
+// by its rows; false if a pivot is not positive.
+template <class I>
+bool dense_cholesky(std::size_t n, const I* start, const std::int32_t* col, const double* val,
+                    std::vector<double>& l) {
+  l.assign(n * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k)
+      l[i * n + static_cast<std::size_t>(col[k])] += val[k];
+  for (std::size_t j = 0; j < n; ++j) {
+    double d = l[j * n + j];
+    for (std::size_t k = 0; k < j; ++k) d -= l[j * n + k] * l[j * n + k];
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    d = std::sqrt(d);
+    l[j * n + j] = d;
+    for (std::size_t i = j + 1; i < n; ++i) {
+      double s = l[i * n + j];
+      for (std::size_t k = 0; k < j; ++k) s -= l[i * n + k] * l[j * n + k];
+      l[i * n + j] = s / d;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)  // keep the lower triangle only
+    for (std::size_t j = i + 1; j < n; ++j) l[i * n + j] = 0.0;
+  return true;
+}
+
+}  // namespace
+
+void AmgHierarchy::set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpolation, std::size_t fine_rows) {
+  if (coarse.size() != interpolation.size())
+    throw std::invalid_argument("AmgHierarchy: one interpolation per coarse level is needed");
+  std::size_t rows = fine_rows;
+  for (std::size_t k = 0; k < coarse.size(); ++k) {
+    const std::string lvl = std::to_string(k + 1);
+    check_csr(interpolation[k], rows, coarse[k].rows, "interpolation to level " + std::to_string(k));
+    check_csr(coarse[k], coarse[k].rows, coarse[k].rows, "operator of level " + lvl);
+    rows = coarse[k].rows;
+  }
+  fine_rows_ = fine_rows;
+  coarse_ = std::move(coarse);
+  interpolation_ = std::move(interpolation);
+  restriction_.clear();
+  for (const AmgCsr& p : interpolation_) restriction_.push_back(transpose(p));
+  const std::size_t nl = levels();
+  inv_l1_.assign(nl, {});
+  for (std::size_t l = 1; l + 1 < nl; ++l) {
+    const AmgCsr& a = coarse_[l - 1];
+    inv_l1_[l] = inverse_l1(a.rows, a.start.data(), a.value.data(), "the operator of level " + std::to_string(l));
+  }
+  b_.assign(nl, {});
+  x_.assign(nl, {});
+  res_.assign(nl, {});
+  for (std::size_t l = 0; l < nl; ++l) {
+    const std::size_t n = l == 0 ? fine_rows_ : coarse_[l - 1].rows;
+    b_[l].assign(n, 0.0);
+    x_[l].assign(n, 0.0);
+    if (l + 1 < nl) res_[l].assign(n, 0.0);
+  }
+  dense_.clear();
+  dense_n_ = 0;
+  if (nl > 1) {
+    const AmgCsr& c = coarse_.back();
+    if (!dense_cholesky(c.rows, c.start.data(), c.column.data(), c.value.data(), dense_))
+      throw std::runtime_error("AmgHierarchy: the coarsest operator (" + std::to_string(c.rows) +
+                               " rows) is not positive definite");
+    dense_n_ = c.rows;
+  }
+}
+
+void AmgHierarchy::set_fine(const PpeSystem& a0) {
+  if (a0.rows() != fine_rows_) throw std::invalid_argument("AmgHierarchy: the fine matrix has the wrong size");
+  if (levels() == 1) {
+    if (!dense_cholesky(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), dense_))
+      throw std::runtime_error("AmgHierarchy: the matrix is not positive definite");
+    dense_n_ = a0.rows();
+    return;
+  }
+  inv_l1_[0] = inverse_l1(a0.rows(), a0.row_start.data(), a0.value.data(), "the fine matrix");
+}
+
+// Level l's operator applied as res = b - A x (level 0: the system's matrix).
+void AmgHierarchy::residual_of(std::size_t l, const PpeSystem& a0, const double* b, const double* x, double* res) const {
+  if (l == 0) {
+    residual(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), b, x, res);
+  } else {
+    const AmgCsr& a = coarse_[l - 1];
+    residual(a.rows, a.start.data(), a.column.data(), a.value.data(), b, x, res);
+  }
+}
+
+// Down: x_l = D_l^{-1} b_l, res_l = b_l - A_l x_l, b_{l+1} = P_l^T res_l.
+void AmgHierarchy::smooth_down(std::size_t l, const PpeSystem& a0, const double* b) const {
+  const double* d = inv_l1_[l].data();
+  double* x = x_[l].data();
+  const auto n = static_cast<std::ptrdiff_t>(x_[l].size());
+#pragma omp parallel for schedule(static) if (n > kParallelRows)
+  for (std::ptrdiff_t i = 0; i < n; ++i) x[i] = d[i] * b[i];
+  residual_of(l, a0, b, x, res_[l].data());
+  multiply(restriction_[l], res_[l].data(), b_[l + 1].data(), false);
+}
+
+// Up: x_l += P_l x_{l+1}, then out = x_l + D_l^{-1} (b_l - A_l x_l).
+void AmgHierarchy::smooth_up(std::size_t l, const PpeSystem& a0, const double* b, double* out) const {
+  multiply(interpolation_[l], x_[l + 1].data(), x_[l].data(), true);
+  const double* x = x_[l].data();
+  double* res = res_[l].data();
+  residual_of(l, a0, b, x, res);
+  const double* d = inv_l1_[l].data();
+  const auto n = static_cast<std::ptrdiff_t>(x_[l].size());
+#pragma omp parallel for schedule(static) if (n > kParallelRows)
+  for (std::ptrdiff_t i = 0; i < n; ++i) out[i] = x[i] + d[i] * res[i];
+}
+
+void AmgHierarchy::solve_coarsest() const {
+  const std::size_t n = dense_n_;
+  std::vector<double>& x = x_.back();
+  const std::vector<double>& b = b_.back();
+  for (std::size_t i = 0; i < n; ++i) {  // L y = b
+    double s = b[i];
+    for (std::size_t k = 0; k < i; ++k) s -= dense_[i * n + k] * x[k];
+    x[i] = s / dense_[i * n + i];
+  }
+  for (std::size_t i = n; i-- > 0;) {  // L^T x = y
+    double s = x[i];
+    for (std::size_t k = i + 1; k < n; ++k) s -= dense_[k * n + i] * x[k];
+    x[i] = s / dense_[i * n + i];
+  }
+}
+
+void AmgHierarchy::apply(const PpeSystem& a0, const std::vector<double>& r, std::vector<double>& z) const {
+  if (r.size() != fine_rows_ || a0.rows() != fine_rows_)
+    throw std::invalid_argument("AmgHierarchy: the vector or the fine matrix has the wrong size");
+  z.resize(fine_rows_);
+  const std::size_t nl = levels();
+  if (nl == 1) {
+    b_[0] = r;
+    solve_coarsest();
+    z = x_[0];
+    return;
+  }
+  // Level 0 reads r and writes z directly; level l > 0 works in b_[l], x_[l].
+  for (std::size_t l = 0; l + 1 < nl; ++l) smooth_down(l, a0, l == 0 ? r.data() : b_[l].data());
+  solve_coarsest();
+  for (std::size_t l = nl - 1; l-- > 0;) {
+    if (l == 0) {
+      smooth_up(0, a0, r.data(), z.data());
+    } else {
+      smooth_up(l, a0, b_[l].data(), res_[l].data());  // out in res_[l] (free after the residual pass)
+      std::swap(x_[l], res_[l]);
+    }
+  }
+}
+
+std::size_t AmgHierarchy::bytes() const {
+  auto csr = [](const AmgCsr& m) {
+    return (m.start.capacity() + m.column.capacity()) * sizeof(std::int32_t) + m.value.capacity() * sizeof(double);
+  };
+  std::size_t s = dense_.capacity() * sizeof(double);
+  for (const auto& m : coarse_) s += csr(m);
+  for (const auto& m : interpolation_) s += csr(m);
+  for (const auto& m : restriction_) s += csr(m);
+  using Vecs = std::vector<std::vector<double>>;
+  for (const Vecs* vv : std::initializer_list<const Vecs*>{&inv_l1_, &b_, &x_, &res_})
+    for (const auto& v : *vv) s += v.capacity() * sizeof(double);
+  return s;
+}
+
+}  // namespace mpsfsi

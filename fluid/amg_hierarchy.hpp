@@ -1,0 +1,80 @@
+// AmgHierarchy: an algebraic multigrid hierarchy (coarse operators and
+// interpolations, built elsewhere: BoomerAMG's setup in fluid/ppe_hypre.cpp)
+// and our own V-cycle on it, with every level's loops in parallel (OpenMP).
+// Debian's hypre is built without OpenMP, so its own V-cycle runs on one
+// thread; the cycle here runs the same hierarchy on all of them (issue 4,
+// speed). Used as the preconditioner of pcg_solve (fluid/pcg.hpp).
+//
+// Levels 0 .. L-1. Level 0 is the system's own matrix, passed to each call (a
+// kept hierarchy then preconditions a changed fine matrix, as BoomerAMG's
+// solve does with the matrix it is given). For l < L-1, P_l interpolates from
+// level l+1 to level l (rows: level l) and A_{l+1} ~ P_l^T A_l P_l. One cycle,
+// z = M^{-1} r with zero initial guess:
+//   down, l = 0 .. L-2:  x_l = D_l^{-1} b_l                (one l1-Jacobi sweep)
+//                        b_{l+1} = P_l^T (b_l - A_l x_l)
+//   coarsest:            x_{L-1} = A_{L-1}^{-1} b_{L-1}   (dense Cholesky)
+//   up, l = L-2 .. 0:    x_l += P_l x_{l+1}
+//                        x_l += D_l^{-1} (b_l - A_l x_l)  (one l1-Jacobi sweep)
+// with b_0 = r and D_l = diag(sum_j |a_ij|) (l1-Jacobi, Kolev & Vassilevski:
+// convergent without a weight because D_l - A_l/2 is positive definite for
+// SPD A_l). Pre- and post-smoother are the same symmetric operator, so M is
+// symmetric positive definite, as CG needs.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "fluid/ppe_solver.hpp"
+
+namespace mpsfsi {
+
+// A rectangular sparse matrix in compressed rows (columns in any order).
+struct AmgCsr {
+  std::size_t rows = 0, cols = 0;
+  std::vector<std::int32_t> start{0};  // rows + 1
+  std::vector<std::int32_t> column;
+  std::vector<double> value;
+};
+
+class AmgHierarchy {
+ public:
+  // coarse[k] = A_{k+1}, interpolation[k] = P_k (k = 0 .. L-2); both empty
+  // for a single-level hierarchy (then the fine matrix is solved densely,
+  // meant for tiny systems only). Checks the sizes (std::invalid_argument),
+  // forms P^T and the l1 norms, and factorises the coarsest operator
+  // (std::runtime_error if it is not positive definite).
+  void set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpolation, std::size_t fine_rows);
+  std::size_t levels() const { return interpolation_.size() + 1; }
+  std::size_t fine_rows() const { return fine_rows_; }
+  bool empty() const { return fine_rows_ == 0; }
+
+  // Prepares the cycle for this fine matrix (rows = fine_rows()): its l1
+  // norms, and for a single-level hierarchy its dense factor.
+  void set_fine(const PpeSystem& a0);
+  // z = M^{-1} r, one V-cycle (set_fine first; r, z of size fine_rows()).
+  void apply(const PpeSystem& a0, const std::vector<double>& r, std::vector<double>& z) const;
+
+  // Bytes held (coarse operators, interpolations and their transposes,
+  // work vectors, the dense coarsest factor).
+  std::size_t bytes() const;
+
+ private:
+  void residual_of(std::size_t level, const PpeSystem& a0, const double* b, const double* x, double* res) const;
+  void smooth_down(std::size_t level, const PpeSystem& a0, const double* b) const;
+  void smooth_up(std::size_t level, const PpeSystem& a0, const double* b, double* out) const;
+  void solve_coarsest() const;
+
+  std::size_t fine_rows_ = 0;
+  std::vector<AmgCsr> coarse_;         // A_1 .. A_{L-1}
+  std::vector<AmgCsr> interpolation_;  // P_0 .. P_{L-2}
+  std::vector<AmgCsr> restriction_;    // P_0^T .. P_{L-2}^T
+  std::vector<std::vector<double>> inv_l1_;  // 1 / sum_j |a_ij| per level
+  std::vector<double> dense_;          // Cholesky factor of the coarsest operator (row-major lower)
+  std::size_t dense_n_ = 0;
+  // Work vectors per level: right-hand side, iterate, residual (level 0's
+  // right-hand side and result are apply()'s r and z).
+  mutable std::vector<std::vector<double>> b_, x_, res_;
+};
+
+}  // namespace mpsfsi

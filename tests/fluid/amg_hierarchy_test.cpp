@@ -1,0 +1,190 @@
+// AmgHierarchy's V-cycle (fluid/amg_hierarchy.hpp) and the shared PCG
+// (fluid/pcg.hpp) on systems with known answers: a two-level geometric
+// hierarchy for the 1D Dirichlet Laplacian (linear interpolation, Galerkin
+// coarse operator), a single-level hierarchy (exact dense solve), and the
+// errors a wrong hierarchy gives.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "fluid/amg_hierarchy.hpp"
+#include "fluid/pcg.hpp"
+
+namespace mpsfsi {
+namespace {
+
+// 1D Laplacian tridiag(-1, 2, -1) on n points (Dirichlet at both ends).
+PpeSystem laplacian_1d(std::size_t n) {
+  PpeSystem s;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto add = [&](std::size_t c, double v) {
+      s.column.push_back(static_cast<std::int32_t>(c));
+      s.value.push_back(v);
+    };
+    if (i > 0) add(i - 1, -1.0);
+    add(i, 2.0);
+    if (i + 1 < n) add(i + 1, -1.0);
+    s.row_start.push_back(static_cast<std::int64_t>(s.column.size()));
+  }
+  s.rhs.assign(n, 0.0);
+  return s;
+}
+
+// Dense n x m helpers for building the Galerkin product in the test.
+using Dense = std::vector<std::vector<double>>;
+
+Dense dense_of(const PpeSystem& a) {
+  Dense d(a.rows(), std::vector<double>(a.rows(), 0.0));
+  for (std::size_t i = 0; i < a.rows(); ++i)
+    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+      d[i][static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)])] = a.value[static_cast<std::size_t>(k)];
+  return d;
+}
+
+AmgCsr csr_of(const Dense& d, std::size_t cols) {
+  AmgCsr c;
+  c.rows = d.size();
+  c.cols = cols;
+  for (const auto& row : d) {
+    for (std::size_t j = 0; j < cols; ++j)
+      if (row[j] != 0.0) {
+        c.column.push_back(static_cast<std::int32_t>(j));
+        c.value.push_back(row[j]);
+      }
+    c.start.push_back(static_cast<std::int32_t>(c.column.size()));
+  }
+  return c;
+}
+
+// Linear interpolation from the m = (n-1)/2 odd points to n points, and the
+// Galerkin coarse operator P^T A P.
+void two_level(const PpeSystem& a, AmgCsr& p_out, AmgCsr& ac_out) {
+  const std::size_t n = a.rows(), m = (n - 1) / 2;
+  Dense p(n, std::vector<double>(m, 0.0));
+  for (std::size_t c = 0; c < m; ++c) {
+    const std::size_t f = 2 * c + 1;
+    p[f][c] = 1.0;
+    p[f - 1][c] += 0.5;
+    p[f + 1][c] += 0.5;
+  }
+  const Dense ad = dense_of(a);
+  Dense ac(m, std::vector<double>(m, 0.0));
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = 0; j < m; ++j) {
+      double s = 0.0;
+      for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t l = 0; l < n; ++l) s += p[k][i] * ad[k][l] * p[l][j];
+      ac[i][j] = std::abs(s) < 1e-14 ? 0.0 : s;
+    }
+  p_out = csr_of(p, m);
+  ac_out = csr_of(ac, m);
+}
+
+double dot(const std::vector<double>& u, const std::vector<double>& v) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < u.size(); ++i) s += u[i] * v[i];
+  return s;
+}
+
+TEST(AmgHierarchy, TwoLevelCycleIsSymmetricPositiveAndPreconditionsCg) {
+  const std::size_t n = 63;
+  PpeSystem a = laplacian_1d(n);
+  AmgCsr p, ac;
+  two_level(a, p, ac);
+  AmgHierarchy h;
+  h.set({ac}, {p}, n);
+  ASSERT_EQ(h.levels(), 2u);
+  h.set_fine(a);
+  // M symmetric and positive: <M u, v> = <u, M v>, <M u, u> > 0 (rounding: 1e-12 relative).
+  std::vector<double> u(n), v(n), mu, mv;
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = std::sin(0.3 * static_cast<double>(i)) + 0.2;
+    v[i] = std::cos(0.17 * static_cast<double>(i * i));
+  }
+  h.apply(a, u, mu);
+  h.apply(a, v, mv);
+  EXPECT_NEAR(dot(mu, v), dot(u, mv), 1e-12 * std::abs(dot(mu, v)));
+  EXPECT_GT(dot(mu, u), 0.0);
+  // PCG with the cycle: exact solution x* = i (n - 1 - i), b = A x*.
+  std::vector<double> exact(n);
+  for (std::size_t i = 0; i < n; ++i) exact[i] = static_cast<double>(i * (n - 1 - i));
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+      s += a.value[static_cast<std::size_t>(k)] * exact[static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)])];
+    a.rhs[i] = s;
+  }
+  std::vector<double> x(n, 0.0);
+  const PpeSolveInfo info =
+      pcg_solve(a, [&](const std::vector<double>& r, std::vector<double>& z) { h.apply(a, r, z); }, x, 1e-12, 200);
+  EXPECT_TRUE(info.converged);
+  EXPECT_LE(info.residual, 1e-12 * 1.0001);
+  // A two-grid cycle with one l1-Jacobi sweep each way (here Jacobi damped
+  // by 1/2) on the 1D Laplacian: a contraction of about 0.1 per iteration,
+  // independent of n (measured: 11 iterations to 1e-12). CG without a
+  // preconditioner needs n / 2 = 31 (exact arithmetic) and more in rounding,
+  // so 14 shows the cycle works, with 3 iterations of margin.
+  EXPECT_LE(info.iterations, 14);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(x[i], exact[i], 1e-8 * 961.0) << i;  // max x* = 961
+}
+
+TEST(AmgHierarchy, SingleLevelSolvesExactly) {
+  const std::size_t n = 9;
+  const PpeSystem a = laplacian_1d(n);
+  AmgHierarchy h;
+  h.set({}, {}, n);
+  h.set_fine(a);
+  std::vector<double> r(n, 1.0), z;
+  h.apply(a, r, z);
+  // A z = 1 on the 1D Laplacian: z_i = (i + 1)(n - i) / 2.
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_NEAR(z[i], 0.5 * static_cast<double>((i + 1) * (n - i)), 1e-12 * 25.0) << i;
+}
+
+TEST(AmgHierarchy, RejectsInconsistentLevels) {
+  const std::size_t n = 15;
+  const PpeSystem a = laplacian_1d(n);
+  AmgCsr p, ac;
+  two_level(a, p, ac);
+  AmgHierarchy h;
+  EXPECT_THROW(h.set({ac}, {}, n), std::invalid_argument);       // a level without interpolation
+  EXPECT_THROW(h.set({ac}, {p}, n + 1), std::invalid_argument);  // P has n rows, not n + 1
+  AmgCsr bad = p;
+  bad.column[0] = 99;
+  EXPECT_THROW(h.set({ac}, {bad}, n), std::invalid_argument);    // column out of range
+  AmgCsr indefinite = ac;
+  for (double& v : indefinite.value) v = -v;
+  EXPECT_THROW(h.set({indefinite}, {p}, n), std::runtime_error);  // coarsest not positive definite
+  h.set({ac}, {p}, n);
+  EXPECT_THROW(h.set_fine(laplacian_1d(n + 2)), std::invalid_argument);
+}
+
+// The blocked reductions make pcg_solve's iterates independent of the
+// thread count: the same bytes on 1 and 2 threads (a system of several
+// reduction blocks).
+TEST(Pcg, SameBytesOnOneAndTwoThreads) {
+  const std::size_t n = 10000;
+  PpeSystem a = laplacian_1d(n);
+  for (std::size_t i = 0; i < n; ++i) a.rhs[i] = std::sin(0.01 * static_cast<double>(i));
+  auto jacobi = [](const std::vector<double>& r, std::vector<double>& z) {
+    for (std::size_t i = 0; i < r.size(); ++i) z[i] = 0.5 * r[i];
+  };
+  const int saved = omp_get_max_threads();
+  std::vector<std::vector<double>> xs;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    std::vector<double> x(n, 0.0);
+    const PpeSolveInfo info = pcg_solve(a, jacobi, x, 1e-6, 300);
+    EXPECT_EQ(info.iterations, 300);  // not converged in 300 (cond ~ 4e7): many reductions compared
+    xs.push_back(x);
+  }
+  omp_set_num_threads(saved);
+  EXPECT_EQ(0, std::memcmp(xs[0].data(), xs[1].data(), n * sizeof(double)));
+}
+
+}  // namespace
+}  // namespace mpsfsi
