@@ -12,16 +12,6 @@ namespace {
 constexpr double kMaxCells = 2.0e8;  // 800 MB of cell starts: a runaway particle
 }
 
-int CellGrid::cell_x(double x) const {
-  const int c = static_cast<int>(std::floor((x - origin_.x) / h_));
-  return std::clamp(c, 0, nx_ - 1);
-}
-
-int CellGrid::cell_y(double y) const {
-  const int c = static_cast<int>(std::floor((y - origin_.y) / h_));
-  return std::clamp(c, 0, ny_ - 1);
-}
-
 void CellGrid::build(std::span<const Vec2> pos, double cell_size) {
   if (!(cell_size > 0.0) || !std::isfinite(cell_size))
     throw std::invalid_argument("CellGrid: cell size must be positive and finite");

@@ -1,6 +1,7 @@
 // CellGrid: a cell-linked list built by counting sort of particles by cell.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -12,9 +13,10 @@ namespace mpsfsi {
 
 class CellGrid {
  public:
-  // Bins positions into square cells of side cell_size (>= the largest
-  // interaction radius, so every pair with r < cell_size lies in the 3x3
-  // block of cells around a particle). Counting sort, stable: within a cell
+  // Bins positions into square cells of side cell_size (any size: the
+  // neighbour search uses half its largest radius and scans the cells that
+  // the circle covers; a cell of the full radius puts every pair within the
+  // 3x3 block of cells around a particle). Counting sort, stable: within a cell
   // particles keep increasing index order, so the result is deterministic.
   // Throws std::runtime_error naming the particle if a position is not finite
   // or the particles spread over more cells than memory allows.
@@ -27,8 +29,8 @@ class CellGrid {
   Vec2 origin() const { return origin_; }
 
   // Cell coordinates of a point (clamped to the grid).
-  int cell_x(double x) const;
-  int cell_y(double y) const;
+  int cell_x(double x) const { return clamp_cell(std::floor((x - origin_.x) / h_), nx_); }
+  int cell_y(double y) const { return clamp_cell(std::floor((y - origin_.y) / h_), ny_); }
   std::size_t cell_of(const Vec2& p) const {
     return static_cast<std::size_t>(cell_y(p.y)) * nx_ + cell_x(p.x);
   }
@@ -44,6 +46,7 @@ class CellGrid {
   std::vector<std::uint32_t> cell_order() const { return sorted_; }
 
  private:
+  static int clamp_cell(double c, int n) { return c < 0.0 ? 0 : (c >= n - 1 ? n - 1 : static_cast<int>(c)); }
   double h_ = 1.0;
   Vec2 origin_{};
   int nx_ = 0, ny_ = 0;

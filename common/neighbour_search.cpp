@@ -21,7 +21,10 @@ void NeighbourSearch::rebuild(std::span<const Vec2> pos) {
   std::size_t big = 0;
   for (std::size_t k = 1; k < lists_.size(); ++k)
     if (lists_[k].re > lists_[big].re) big = k;
-  grid_.build(pos, lists_[big].re);
+  // Cells of half the largest radius: the pruned scan of build_neighbour_list
+  // then looks at ~1.6x fewer candidates than cells of the full radius
+  // (bench/neighbour_search).
+  grid_.build(pos, 0.5 * lists_[big].re);
   build_neighbour_list(grid_, pos, lists_[big].re, lists_[big]);
   for (std::size_t k = 0; k < lists_.size(); ++k)
     if (k != big) restrict_neighbour_list(lists_[big], lists_[k].re, lists_[k]);

@@ -19,8 +19,8 @@ class NeighbourSearch {
   int add_radius(double re);
   std::size_t radii() const { return lists_.size(); }
 
-  // Rebuilds every list for the given positions: the grid's cell size is the
-  // largest radius, that list is searched, the smaller ones filtered from it.
+  // Rebuilds every list for the given positions: the grid's cell size is half
+  // the largest radius, that list is searched, the smaller ones filtered from it.
   void rebuild(std::span<const Vec2> pos);
 
   const NeighbourList& list(int handle) const { return lists_.at(static_cast<std::size_t>(handle)); }

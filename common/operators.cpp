@@ -15,7 +15,7 @@ constexpr double kD = static_cast<double>(kDim);
 void number_density(const NeighbourList& nl, std::span<double> n) {
   for_particles(nl.particles(), [&](std::size_t i) {
     double s = 0.0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += nl.weight[k];
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += nl.w(k);
     n[i] = s;
   });
 }
@@ -26,7 +26,7 @@ void laplacian(const NeighbourList& nl, std::span<const double> f, Normalisation
     double s = 0.0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
       const double r = nl.distance[k];
-      s += (f[nl.index[k]] - f[i]) / (r * r) * nl.weight[k];
+      s += (f[nl.index[k]] - f[i]) / (r * r) * nl.w(k);
     }
     out[i] = 2.0 * kD * s / n.at(i);
   });
@@ -37,7 +37,7 @@ void laplacian_lambda(const NeighbourList& nl, std::span<const double> f, double
   const double c = 2.0 * kD / (lambda0 * n0);
   for_particles(nl.particles(), [&](std::size_t i) {
     double s = 0.0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += (f[nl.index[k]] - f[i]) * nl.weight[k];
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += (f[nl.index[k]] - f[i]) * nl.w(k);
     out[i] = c * s;
   });
 }
@@ -47,7 +47,7 @@ void laplacian_lambda(const NeighbourList& nl, std::span<const Vec2> f, double n
   const double c = 2.0 * kD / (lambda0 * n0);
   for_particles(nl.particles(), [&](std::size_t i) {
     Vec2 s{};
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += (f[nl.index[k]] - f[i]) * nl.weight[k];
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += (f[nl.index[k]] - f[i]) * nl.w(k);
     out[i] = c * s;
   });
 }
@@ -62,7 +62,7 @@ inline T pair_sum(const NeighbourList& nl, std::span<const Vec2> pos, std::size_
   for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
     const std::size_t j = nl.index[k];
     const double r = nl.distance[k];
-    s += term(j, r, (pos[j] - pos[i]) / r, nl.weight[k]);
+    s += term(j, r, (pos[j] - pos[i]) / r, nl.w(k));
   }
   return s;
 }

@@ -60,7 +60,7 @@ Vec2 wall_force(const NeighbourList& nd, std::span<const Role> role, std::span<c
       const std::size_t j = nd.index[k];
       if (!in_region[j] || role[j] != Role::wall) continue;
       const double r = nd.distance[k];
-      f += c * (p[j] - pmin) / (r * r) * nd.weight[k] * (pos[j] - pos[i]);
+      f += c * (p[j] - pmin) / (r * r) * nd.w(k) * (pos[j] - pos[i]);
     }
   }
   return f;

@@ -30,7 +30,7 @@ void explicit_velocity(const NeighbourList& lap, std::span<const Role> role, std
     for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
       const std::size_t j = lap.index[k];
       if (role[j] == Role::dummy) continue;
-      s += (u[j] - u[i]) * lap.weight[k];
+      s += (u[j] - u[i]) * lap.w(k);
     }
     out[i] = u[i] + dt * (nu * c * s + g);
   });
@@ -43,7 +43,7 @@ void hyperviscosity(const NeighbourList& lap, std::span<const Role> role, std::s
     Vec2 s{};
     for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
       const std::size_t j = lap.index[k];
-      if (role[j] == Role::fluid) s += (f[j] - f[i]) * lap.weight[k];
+      if (role[j] == Role::fluid) s += (f[j] - f[i]) * lap.w(k);
     }
     return c * s;
   };
@@ -87,7 +87,7 @@ void mixed_source(const NeighbourList& nd, std::span<const Role> role, std::span
       const std::size_t j = nd.index[k];
       if (!in_pressure_set(role[j])) continue;
       const double r = nd.distance[k];
-      s += dot(u[j] - u[i], pos[j] - pos[i]) / (r * r) * nd.weight[k];
+      s += dot(u[j] - u[i], pos[j] - pos[i]) / (r * r) * nd.w(k);
     }
     const double div = kD * s / n0;  // Eq. (9), (f_j - f_i).t_ij / r_ij = (f_j - f_i).(x_j - x_i)/r^2
     source[i] = -cd * div + cn * (n[i] - n0) / n0;
@@ -154,7 +154,7 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
     for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
       const std::size_t j = lap.index[k];
       if (!in_pressure_set(role[j])) continue;
-      const double w = lap.weight[k];
+      const double w = lap.w(k);
       diag += w;
       if (unknown[j] >= 0) {
         sys.column[m] = unknown[j];
@@ -199,7 +199,7 @@ void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std:
       const std::size_t j = nd.index[k];
       if (!in_pressure_set(role[j])) continue;
       const double r = nd.distance[k];
-      s += (p[j] - pmin) / (r * r) * nd.weight[k] * (pos[j] - pos[i]);
+      s += (p[j] - pmin) / (r * r) * nd.w(k) * (pos[j] - pos[i]);
     }
     out[i] = c * s;
   });
@@ -223,7 +223,7 @@ void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> 
       if (!in_pressure_set(role[j])) continue;
       const double r = nd.distance[k];
       const Vec2 x = pos[j] - pos[i];
-      const double f = nd.weight[k] / (r * r);
+      const double f = nd.w(k) / (r * r);
       s += (p[j] - q) * f * x;
       axx += f * x.x * x.x;
       axy += f * x.x * x.y;

@@ -234,21 +234,27 @@ class HypreAmgSolver final : public PpeSolver {
     HYPRE_Solver amg = nullptr;
     // BoomerAMG's coarsening and interpolation: HMIS coarsening with
     // extended+i interpolation truncated to 4 entries, one level of
-    // aggressive coarsening. Strength threshold 0.8: the PPE couples ~46
-    // neighbours per row with a smooth weight, so the default 0.25 keeps
-    // nearly all as strong and makes dense coarse levels. Measured on
-    // bench_fluid_ppe (24 444 particles, tol 1e-8, 1 thread, noisy machine,
-    // hypre's own cycle with hybrid Gauss-Seidel): theta 0.25 -> 11
-    // iterations, ~100 ms; 0.5 -> 9, ~80 ms; 0.8 -> 8, ~55 ms; without
-    // aggressive coarsening 6-8 iterations but 90-165 ms; PMIS coarsening 14
-    // iterations; P max 2 entries 17 iterations. The smoother (l1-Jacobi)
+    // aggressive coarsening. The PPE couples ~46 neighbours per row with a
+    // smooth weight, so the default strength threshold 0.25 keeps nearly all
+    // as strong and makes dense coarse levels (session 3, hypre's own cycle:
+    // theta 0.25 -> 11 iterations, ~100 ms; 0.5 -> 9, ~80 ms; 0.8 -> 8,
+    // ~55 ms; without aggressive coarsening 6-8 iterations but 90-165 ms;
+    // PMIS 14 iterations; P max 2 entries 17 iterations). Theta 0.6, not
+    // 0.8 (session 5, this cycle, bench_fluid_dam_break, 2 threads): 0.8
+    // makes only the 4 nearest neighbours strong, which coarsens well on a
+    // lattice whose size has many factors of 2 (847 404 particles: 12
+    // iterations) but badly on others (1 008 733: 20 iterations, coarse
+    // operators with negative row sums); 0.6 gives 14 there (2.6e5 -> 3.1e5
+    // particle-steps/s) and 13.7 instead of 11 at 24 444 (as fast: its setup
+    // is cheaper). Aggressive interpolation 5 instead of multipass: 14.3
+    // iterations at 1 008 733 but slower (2.4e5). The smoother (l1-Jacobi)
     // and the coarsest solve (dense Cholesky) are AmgHierarchy's.
     HYPRE_BoomerAMGCreate(&amg);
     HYPRE_BoomerAMGSetPrintLevel(amg, 0);
     HYPRE_BoomerAMGSetCoarsenType(amg, 10);
     HYPRE_BoomerAMGSetInterpType(amg, 6);
     HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg, 0.8);
+    HYPRE_BoomerAMGSetStrongThreshold(amg, 0.6);
     HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
     HYPRE_BoomerAMGSetMaxCoarseSize(amg, 9);
     HYPRE_BoomerAMGSetRelaxType(amg, 18);  // only what setup prepares for it; the cycle is ours

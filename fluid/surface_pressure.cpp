@@ -14,7 +14,7 @@ void extrapolated_surface_pressure(const NeighbourList& nd, std::span<const Role
     q[i] = 0.0;
     if (role[i] != Role::fluid || !surface[i]) return;
     Vec2 s{};
-    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) s += nd.weight[k] * (pos[nd.index[k]] - pos[i]);
+    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) s += nd.w(k) * (pos[nd.index[k]] - pos[i]);
     const double m = std::sqrt(s.x * s.x + s.y * s.y);
     if (!(m >= min_moment)) return;
     const Vec2 n{-s.x / m, -s.y / m};  // outward: away from the neighbours

@@ -49,7 +49,7 @@ Bonds build_bonds(std::span<const Vec2> pos, std::span<const std::uint32_t> memb
       if (list.distance[e] <= 0.0)
         throw std::invalid_argument("solid particles " + std::to_string(b.particle[k]) + " and " +
                                     std::to_string(b.particle[list.index[e]]) + " coincide");
-      if (list.weight[e] <= 0.0) continue;
+      if (list.w(e) <= 0.0) continue;
       row.emplace_back(list.index[e], list.distance[e]);
     }
     std::sort(row.begin(), row.end());

@@ -47,7 +47,7 @@ std::vector<std::vector<std::tuple<std::uint32_t, double, double>>> as_sets(cons
   std::vector<std::vector<std::tuple<std::uint32_t, double, double>>> s(l.particles());
   for (std::size_t i = 0; i < l.particles(); ++i) {
     for (std::size_t k = l.begin(i); k < l.end(i); ++k)
-      s[i].emplace_back(l.index[k], l.distance[k], l.weight[k]);
+      s[i].emplace_back(l.index[k], l.distance[k], l.w(k));
     std::sort(s[i].begin(), s[i].end());
   }
   return s;
@@ -88,6 +88,26 @@ TEST(NeighbourSearch, LatticeMatchesBruteForceWithPairsAtExactlyRe) {
   EXPECT_EQ(ns.list(h).count(interior), 24u);
   for (std::size_t k = ns.list(h).begin(interior); k < ns.list(h).end(interior); ++k)
     EXPECT_LT(ns.list(h).distance[k], 0.75);
+}
+
+// build_neighbour_list scans only the cells the circle covers: with cells of
+// re / 3, re / 2 (NeighbourSearch's choice), re and 2 re the lists are the
+// same as brute force, on random particles and on a lattice whose pairs at
+// exactly r = re sit on cell edges.
+TEST(NeighbourSearch, AnyCellSizeMatchesBruteForce) {
+  for (const auto& [pos, re] : {std::pair{random_set(2500, 6.0, 9), 0.3},
+                                std::pair{lattice(40, 30, 0.25, {-3.0, 1.0}), 1.0}}) {
+    NeighbourList ref;
+    brute_force_neighbour_list(pos, re, ref);
+    for (double cell : {re / 3.0, re / 2.0, re, 2.0 * re}) {
+      CellGrid g;
+      g.build(pos, cell);
+      NeighbourList l;
+      build_neighbour_list(g, pos, re, l);
+      ASSERT_EQ(l.pairs(), ref.pairs()) << "cell " << cell;
+      EXPECT_EQ(as_sets(l), as_sets(ref)) << "cell " << cell;
+    }
+  }
 }
 
 TEST(NeighbourSearch, SmallerRadiiAreFilteredFromTheLargest) {

@@ -44,10 +44,7 @@ TEST(HsSource, RateOfAUniformExpansionMatchesTheNumberDensityDerivative) {
     // distances are >= 0.1 l0 from re = 2.1 l0).
     NeighbourList l = nl;
     for (std::size_t i = 0; i < q.size(); ++i)
-      for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
-        l.distance[k] = norm(q[l.index[k]] - q[i]);
-        l.weight[k] = re / l.distance[k] - 1.0;
-      }
+      for (std::size_t k = l.begin(i); k < l.end(i); ++k) l.distance[k] = norm(q[l.index[k]] - q[i]);
     number_density(l, m);
     return m;
   };
@@ -148,7 +145,7 @@ TEST(Hyperviscosity, ZeroForALinearFieldAndDampsTheTwoSpacingMode) {
   double odd = 0.0;
   for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
     const long dy = std::lround((pos[nl.index[k]].y - pos[i].y) / l0);
-    if (dy % 2 != 0) odd += nl.weight[k];
+    if (dy % 2 != 0) odd += nl.w(k);
   }
   const double L = 2.0 * 2.0 / (c.lambda0 * c.n0) * 2.0 * odd;
   for (std::size_t j = 0; j < pos.size(); ++j) u[j] = {((j / nx) % 2 == 0) ? 1.0 : -1.0, 0.0};
