@@ -61,18 +61,6 @@ const Big* column_indices(const std::vector<std::int32_t>& column, std::vector<B
   }
 }
 
-double true_relative_residual(const PpeSystem& a, const std::vector<double>& x) {
-  double rr = 0.0, bb = 0.0;
-  for (std::size_t i = 0; i < a.rows(); ++i) {
-    double s = a.rhs[i];
-    for (auto k = static_cast<std::size_t>(a.row_start[i]); k < static_cast<std::size_t>(a.row_start[i + 1]); ++k)
-      s -= a.value[k] * x[static_cast<std::size_t>(a.column[k])];
-    rr += s * s;
-    bb += a.rhs[i] * a.rhs[i];
-  }
-  return bb > 0.0 ? std::sqrt(rr / bb) : std::sqrt(rr);
-}
-
 // The local rows of a ParCSR matrix as an AmgCsr. One process owns every row,
 // so the off-diagonal block must be empty.
 AmgCsr copy_local_rows(hypre_ParCSRMatrix* m, const char* what) {
@@ -199,7 +187,7 @@ class HypreAmgSolver final : public PpeSolver {
     if (fresh) build_hierarchy(s, xs);
     int its = pcg(s, xs);
     if (embed) unembed(sys, x);
-    info.residual = true_relative_residual(sys, x);
+    info.residual = ppe_relative_residual(sys, x);
     bool ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
     bool rebuilt = false;
     if (fresh) {
@@ -213,7 +201,7 @@ class HypreAmgSolver final : public PpeSolver {
       fresh_iterations_ = again;
       its += again;
       unembed(sys, x);
-      info.residual = true_relative_residual(sys, x);
+      info.residual = ppe_relative_residual(sys, x);
       ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
     } else if (its > 2 * fresh_iterations_ + 5) {
       since_setup_ = setup_every_;  // worn out: rebuild at the next solve
@@ -292,33 +280,55 @@ class HypreAmgSolver final : public PpeSolver {
   // particle order, so the mapped columns stay sorted), emb_x_ = x likewise.
   void embed_system(const PpeSystem& sys, const std::vector<double>& x) {
     const std::size_t n = sys.rows(), np = sys.particles;
-    double dsum = 0.0;
-    for (std::size_t r = 0; r < n; ++r)
+    // Mean diagonal: each row's diagonal found in parallel, summed in row order.
+    diag_.resize(n);
+    const auto ns = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t rr = 0; rr < ns; ++rr) {
+      const auto r = static_cast<std::size_t>(rr);
+      double d = 0.0;
       for (auto k = static_cast<std::size_t>(sys.row_start[r]); k < static_cast<std::size_t>(sys.row_start[r + 1]); ++k)
-        if (sys.column[k] == static_cast<std::int32_t>(r)) dsum += sys.value[k];
+        if (sys.column[k] == static_cast<std::int32_t>(r)) d = sys.value[k];
+      diag_[r] = d;
+    }
+    double dsum = 0.0;
+    for (double d : diag_) dsum += d;
     const double d_id = 2.0 * dsum / static_cast<double>(n);
-    emb_.row_start.assign(np + 1, 0);
-    emb_.column.clear();
-    emb_.value.clear();
-    emb_.column.reserve(sys.column.size() + (np - n));
-    emb_.value.reserve(sys.value.size() + (np - n));
-    emb_.rhs.assign(np, 0.0);
-    emb_x_.assign(np, 0.0);
-    std::size_t r = 0;
+    // Row of each particle (-1: none), the embedded row starts, then the rows
+    // filled in parallel.
+    row_of_.assign(np, -1);
+    for (std::size_t r = 0; r < n; ++r) row_of_[static_cast<std::size_t>(sys.row_particle[r])] = static_cast<std::int32_t>(r);
+    emb_.row_start.resize(np + 1);
+    emb_.row_start[0] = 0;
     for (std::size_t p = 0; p < np; ++p) {
-      if (r < n && static_cast<std::size_t>(sys.row_particle[r]) == p) {
-        for (auto k = static_cast<std::size_t>(sys.row_start[r]); k < static_cast<std::size_t>(sys.row_start[r + 1]); ++k) {
-          emb_.column.push_back(sys.row_particle[static_cast<std::size_t>(sys.column[k])]);
-          emb_.value.push_back(sys.value[k]);
-        }
-        emb_.rhs[p] = sys.rhs[r];
-        emb_x_[p] = x[r];
-        ++r;
-      } else {
-        emb_.column.push_back(static_cast<std::int32_t>(p));
-        emb_.value.push_back(d_id);
+      const std::int32_t r = row_of_[p];
+      const std::int64_t len = r < 0 ? 1 : sys.row_start[static_cast<std::size_t>(r) + 1] - sys.row_start[static_cast<std::size_t>(r)];
+      emb_.row_start[p + 1] = emb_.row_start[p] + len;
+    }
+    emb_.column.resize(static_cast<std::size_t>(emb_.row_start[np]));
+    emb_.value.resize(emb_.column.size());
+    emb_.rhs.resize(np);
+    emb_x_.resize(np);
+    const auto nps = static_cast<std::ptrdiff_t>(np);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t pp = 0; pp < nps; ++pp) {
+      const auto p = static_cast<std::size_t>(pp);
+      auto o = static_cast<std::size_t>(emb_.row_start[p]);
+      const std::int32_t r = row_of_[p];
+      if (r < 0) {
+        emb_.column[o] = static_cast<std::int32_t>(p);
+        emb_.value[o] = d_id;
+        emb_.rhs[p] = 0.0;
+        emb_x_[p] = 0.0;
+        continue;
       }
-      emb_.row_start[p + 1] = static_cast<std::int64_t>(emb_.column.size());
+      const auto ru = static_cast<std::size_t>(r);
+      for (auto k = static_cast<std::size_t>(sys.row_start[ru]); k < static_cast<std::size_t>(sys.row_start[ru + 1]); ++k, ++o) {
+        emb_.column[o] = sys.row_particle[static_cast<std::size_t>(sys.column[k])];
+        emb_.value[o] = sys.value[k];
+      }
+      emb_.rhs[p] = sys.rhs[ru];
+      emb_x_[p] = x[ru];
     }
   }
 
@@ -334,6 +344,8 @@ class HypreAmgSolver final : public PpeSolver {
   int fresh_iterations_ = 0;
   std::vector<HYPRE_BigInt> rows_;  // 0 .. n-1, the IJ row (and vector entry) numbers
   PpeSystem emb_;                   // the embedded system (setup_every > 1)
+  std::vector<std::int32_t> row_of_;  // row of sys for each particle (-1: none)
+  std::vector<double> diag_;           // diagonal of each row of sys
   std::vector<double> emb_x_, guess_;
 };
 
