@@ -154,8 +154,20 @@ void AmgHierarchy::set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpola
   }
 }
 
-void AmgHierarchy::set_fine(const PpeSystem& a0) {
-  if (a0.rows() != fine_rows_) throw std::invalid_argument("AmgHierarchy: the fine matrix has the wrong size");
+void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> map) {
+  if (map.empty()) {
+    if (a0.rows() != fine_rows_) throw std::invalid_argument("AmgHierarchy: the fine matrix has the wrong size");
+    map_.clear();
+  } else {
+    if (map.size() != a0.rows()) throw std::invalid_argument("AmgHierarchy: the map needs one entry per row");
+    for (std::size_t i = 0; i < map.size(); ++i)
+      if (map[i] < 0 || static_cast<std::size_t>(map[i]) >= fine_rows_ || (i > 0 && map[i] <= map[i - 1]))
+        throw std::invalid_argument("AmgHierarchy: the map must increase within the hierarchy's rows");
+    map_.assign(map.begin(), map.end());
+    if (res_mapped_.size() != fine_rows_) res_mapped_.assign(fine_rows_, 0.0);
+  }
+  x_[0].resize(a0.rows());
+  if (levels() > 1) res_[0].resize(a0.rows());
   if (levels() == 1) {
     if (!dense_cholesky(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), dense_))
       throw std::runtime_error("AmgHierarchy: the matrix is not positive definite");
@@ -183,12 +195,43 @@ void AmgHierarchy::smooth_down(std::size_t l, const PpeSystem& a0, const double*
 #pragma omp parallel for schedule(static) if (n > kParallelRows)
   for (std::ptrdiff_t i = 0; i < n; ++i) x[i] = d[i] * b[i];
   residual_of(l, a0, b, x, res_[l].data());
+  if (l == 0 && !map_.empty()) {
+    // Scatter into the hierarchy's numbering, restrict, and clear again (the
+    // rows without an entry stay zero).
+    const auto m = static_cast<std::ptrdiff_t>(map_.size());
+    const double* res = res_[0].data();
+    double* rm = res_mapped_.data();
+    const std::int32_t* map = map_.data();
+#pragma omp parallel for schedule(static) if (m > kParallelRows)
+    for (std::ptrdiff_t i = 0; i < m; ++i) rm[map[i]] = res[i];
+    multiply(restriction_[0], rm, b_[1].data(), false);
+#pragma omp parallel for schedule(static) if (m > kParallelRows)
+    for (std::ptrdiff_t i = 0; i < m; ++i) rm[map[i]] = 0.0;
+    return;
+  }
   multiply(restriction_[l], res_[l].data(), b_[l + 1].data(), false);
 }
 
 // Up: x_l += P_l x_{l+1}, then out = x_l + D_l^{-1} (b_l - A_l x_l).
 void AmgHierarchy::smooth_up(std::size_t l, const PpeSystem& a0, const double* b, double* out) const {
-  multiply(interpolation_[l], x_[l + 1].data(), x_[l].data(), true);
+  if (l == 0 && !map_.empty()) {
+    // x_0 += P_0 x_1 on the mapped rows of P_0.
+    const AmgCsr& p = interpolation_[0];
+    const double* xc = x_[1].data();
+    double* x0 = x_[0].data();
+    const std::int32_t* map = map_.data();
+    const auto m = static_cast<std::ptrdiff_t>(map_.size());
+#pragma omp parallel for schedule(static) if (m > kParallelRows)
+    for (std::ptrdiff_t i = 0; i < m; ++i) {
+      const auto row = static_cast<std::size_t>(map[i]);
+      double s = x0[i];
+      for (auto k = static_cast<std::size_t>(p.start[row]); k < static_cast<std::size_t>(p.start[row + 1]); ++k)
+        s += p.value[k] * xc[static_cast<std::size_t>(p.column[k])];
+      x0[i] = s;
+    }
+  } else {
+    multiply(interpolation_[l], x_[l + 1].data(), x_[l].data(), true);
+  }
   const double* x = x_[l].data();
   double* res = res_[l].data();
   residual_of(l, a0, b, x, res);
@@ -215,9 +258,10 @@ void AmgHierarchy::solve_coarsest() const {
 }
 
 void AmgHierarchy::apply(const PpeSystem& a0, const std::vector<double>& r, std::vector<double>& z) const {
-  if (r.size() != fine_rows_ || a0.rows() != fine_rows_)
-    throw std::invalid_argument("AmgHierarchy: the vector or the fine matrix has the wrong size");
-  z.resize(fine_rows_);
+  const std::size_t n = map_.empty() ? fine_rows_ : map_.size();
+  if (r.size() != n || a0.rows() != n)
+    throw std::invalid_argument("AmgHierarchy: the vector or the fine matrix does not match set_fine");
+  z.resize(n);
   const std::size_t nl = levels();
   if (nl == 1) {
     b_[0] = r;
@@ -242,7 +286,7 @@ std::size_t AmgHierarchy::bytes() const {
   auto csr = [](const AmgCsr& m) {
     return (m.start.capacity() + m.column.capacity()) * sizeof(std::int32_t) + m.value.capacity() * sizeof(double);
   };
-  std::size_t s = dense_.capacity() * sizeof(double);
+  std::size_t s = (dense_.capacity() + res_mapped_.capacity()) * sizeof(double) + map_.capacity() * sizeof(std::int32_t);
   for (const auto& m : coarse_) s += csr(m);
   for (const auto& m : interpolation_) s += csr(m);
   for (const auto& m : restriction_) s += csr(m);

@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "fluid/ppe_solver.hpp"
@@ -49,10 +50,17 @@ class AmgHierarchy {
   std::size_t fine_rows() const { return fine_rows_; }
   bool empty() const { return fine_rows_ == 0; }
 
-  // Prepares the cycle for this fine matrix (rows = fine_rows()): its l1
-  // norms, and for a single-level hierarchy its dense factor.
-  void set_fine(const PpeSystem& a0);
-  // z = M^{-1} r, one V-cycle (set_fine first; r, z of size fine_rows()).
+  // Prepares the cycle for this fine matrix: its l1 norms, and for a
+  // single-level hierarchy its dense factor. Without a map, a0 has
+  // fine_rows() rows. With a map, row i of a0 is row map[i] of the level the
+  // hierarchy was built for (map increasing, entries < fine_rows()): the
+  // hierarchy kept from an earlier system in a larger numbering (a PPE in
+  // the particle numbering, whose rows come and go with the free surface)
+  // serves a system of a subset of those rows; the missing rows are left
+  // out of the cycle (their residual counts as zero when restricted).
+  void set_fine(const PpeSystem& a0, std::span<const std::int32_t> map = {});
+  // z = M^{-1} r, one V-cycle (set_fine first, with the same a0; r of
+  // a0.rows() entries, z resized to it).
   void apply(const PpeSystem& a0, const std::vector<double>& r, std::vector<double>& z) const;
 
   // Bytes held (coarse operators, interpolations and their transposes,
@@ -66,6 +74,7 @@ class AmgHierarchy {
   void solve_coarsest() const;
 
   std::size_t fine_rows_ = 0;
+  std::vector<std::int32_t> map_;      // set_fine's map (empty: identity)
   std::vector<AmgCsr> coarse_;         // A_1 .. A_{L-1}
   std::vector<AmgCsr> interpolation_;  // P_0 .. P_{L-2}
   std::vector<AmgCsr> restriction_;    // P_0^T .. P_{L-2}^T
@@ -75,6 +84,7 @@ class AmgHierarchy {
   // Work vectors per level: right-hand side, iterate, residual (level 0's
   // right-hand side and result are apply()'s r and z).
   mutable std::vector<std::vector<double>> b_, x_, res_;
+  mutable std::vector<double> res_mapped_;  // level 0's residual in the hierarchy's numbering (map only; zero elsewhere)
 };
 
 }  // namespace mpsfsi

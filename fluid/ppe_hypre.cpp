@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
+#include <span>
 #include <vector>
 
 #include "fluid/amg_hierarchy.hpp"
@@ -49,18 +49,6 @@ void ensure_mpi() {
   std::atexit(finalize_mpi_at_exit);
 }
 
-// The CSR column indices as HYPRE_BigInt: the array itself when the types
-// agree, else a copy in buffer.
-template <class Big>
-const Big* column_indices(const std::vector<std::int32_t>& column, std::vector<Big>& buffer) {
-  if constexpr (std::is_same_v<Big, std::int32_t>) {
-    return column.data();
-  } else {
-    buffer.assign(column.begin(), column.end());
-    return buffer.data();
-  }
-}
-
 // The local rows of a ParCSR matrix as an AmgCsr. One process owns every row,
 // so the off-diagonal block must be empty.
 AmgCsr copy_local_rows(hypre_ParCSRMatrix* m, const char* what) {
@@ -83,22 +71,25 @@ AmgCsr copy_local_rows(hypre_ParCSRMatrix* m, const char* what) {
   return c;
 }
 
-// A CSR system as hypre objects: the IJ matrix and the right-hand side and
-// solution vectors on rows [0, n) of this process.
+// A PPE as hypre objects for BoomerAMG's setup: the IJ matrix, and
+// right-hand side and solution vectors of zeros (BoomerAMGSetup ignores
+// their values). With embed, the matrix is the system in the particle
+// numbering (rows 0 .. sys.particles - 1): particle p with row r of sys gets
+// that row, its columns mapped by sys.row_particle; a particle without a row
+// gets an identity row of value d_id. It is built in chunks of rows, so no
+// copy of the system is made.
 class IjSystem {
  public:
-  IjSystem(const PpeSystem& sys, const double* x0, std::vector<HYPRE_BigInt>& rows) {
-    const std::size_t n = sys.rows();
+  IjSystem(const PpeSystem& sys, bool embed, double d_id, const std::vector<std::int32_t>& row_of) {
+    const std::size_t n = embed ? sys.particles : sys.rows();
     const auto last = static_cast<HYPRE_BigInt>(n) - 1;
     MPI_Comm comm = MPI_COMM_WORLD;
-    // The column indices go in as they are when HYPRE_BigInt is 32-bit
-    // (Debian's build); otherwise through a copy that is freed before the
-    // AMG setup (peak memory, issue 4).
+    auto row_of_index = [&](std::size_t i) { return embed ? row_of[i] : static_cast<std::int32_t>(i); };
     std::vector<HYPRE_Int> ncols(n);
-    rows.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      ncols[i] = static_cast<HYPRE_Int>(sys.row_start[i + 1] - sys.row_start[i]);
-      rows[i] = static_cast<HYPRE_BigInt>(i);
+      const std::int32_t r = row_of_index(i);
+      const auto ru = static_cast<std::size_t>(r);
+      ncols[i] = r < 0 ? 1 : static_cast<HYPRE_Int>(sys.row_start[ru + 1] - sys.row_start[ru]);
     }
     HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &ij_a_);
     HYPRE_IJMatrixSetObjectType(ij_a_, HYPRE_PARCSR);
@@ -112,19 +103,40 @@ class IjSystem {
       HYPRE_IJMatrixSetMaxOffProcElmts(ij_a_, 0);
     }
     HYPRE_IJMatrixInitialize(ij_a_);
-    {
-      std::vector<HYPRE_BigInt> buffer;
-      HYPRE_IJMatrixSetValues(ij_a_, static_cast<HYPRE_Int>(n), ncols.data(), rows.data(),
-                              column_indices(sys.column, buffer), sys.value.data());
+    // Rows in chunks: their numbers, mapped columns and values (a few MB at most).
+    constexpr std::size_t kChunk = 8192;
+    std::vector<HYPRE_BigInt> rows, cols;
+    std::vector<double> vals;
+    for (std::size_t lo = 0; lo < n; lo += kChunk) {
+      const std::size_t hi = std::min(n, lo + kChunk);
+      rows.clear();
+      cols.clear();
+      vals.clear();
+      for (std::size_t i = lo; i < hi; ++i) {
+        rows.push_back(static_cast<HYPRE_BigInt>(i));
+        const std::int32_t r = row_of_index(i);
+        if (r < 0) {
+          cols.push_back(static_cast<HYPRE_BigInt>(i));
+          vals.push_back(d_id);
+          continue;
+        }
+        const auto ru = static_cast<std::size_t>(r);
+        for (auto k = static_cast<std::size_t>(sys.row_start[ru]); k < static_cast<std::size_t>(sys.row_start[ru + 1]); ++k) {
+          const auto c = static_cast<std::size_t>(sys.column[k]);
+          cols.push_back(static_cast<HYPRE_BigInt>(embed ? sys.row_particle[c] : sys.column[k]));
+          vals.push_back(sys.value[k]);
+        }
+      }
+      HYPRE_IJMatrixSetValues(ij_a_, static_cast<HYPRE_Int>(hi - lo), ncols.data() + lo, rows.data(), cols.data(),
+                              vals.data());
     }
     std::vector<HYPRE_Int>().swap(ncols);
     HYPRE_IJMatrixAssemble(ij_a_);
     HYPRE_IJMatrixGetObject(ij_a_, reinterpret_cast<void**>(&a));
-    for (auto [v, data] : {std::pair{&ij_b_, sys.rhs.data()}, std::pair{&ij_x_, x0}}) {
+    for (HYPRE_IJVector* v : {&ij_b_, &ij_x_}) {
       HYPRE_IJVectorCreate(comm, 0, last, v);
       HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR);
-      HYPRE_IJVectorInitialize(*v);
-      HYPRE_IJVectorSetValues(*v, static_cast<HYPRE_Int>(n), rows.data(), data);
+      HYPRE_IJVectorInitialize(*v);  // zeros
       HYPRE_IJVectorAssemble(*v);
     }
     HYPRE_IJVectorGetObject(ij_b_, reinterpret_cast<void**>(&b));
@@ -153,13 +165,14 @@ class IjSystem {
 // no OpenMP: its PCG and V-cycle ran on one thread, 80 % of the step).
 // With setup_every = 1 the hierarchy is built for every system. With
 // setup_every = K > 1 it is built every K solves and kept in between (the
-// PPE changes little from one step to the next; issue 4, speed): the system
-// is then embedded in the particle numbering (PpeSystem::row_particle), so
-// that its size and order stay the same while particles join and leave the
-// free surface. A particle without a row (surface, dummy) gets an identity
-// row of diagonal twice the mean diagonal (about the l1 norm of an interior
-// row), right-hand side 0 and guess 0. The finest level of the cycle is
-// always the current system's matrix (its l1 norms recomputed each solve).
+// PPE changes little from one step to the next; issue 4, speed). It is then
+// built in the particle numbering (PpeSystem::row_particle), so that its
+// size and order stay the same while particles join and leave the free
+// surface: a particle without a row (surface, dummy) gets an identity row of
+// twice the mean diagonal (about the l1 norm of an interior row). Each solve
+// runs on the system as it is; the cycle's finest level is the current
+// matrix (its l1 norms recomputed), and its rows reach the kept
+// interpolation through their particles (AmgHierarchy::set_fine's map).
 // A kept hierarchy whose PCG misses the tolerance is rebuilt and the solve
 // repeated from the same guess; one that needs more than twice the iterations
 // of the solve after its setup (+ 5) is rebuilt at the next solve.
@@ -178,15 +191,12 @@ class HypreAmgSolver final : public PpeSolver {
     PpeSolveInfo info;
     const std::size_t n = sys.rows();
     if (n == 0) { info.converged = true; return info; }
-    const bool embed = setup_every_ > 1 && sys.row_particle.size() == n && sys.particles >= n;
-    if (embed) embed_system(sys, x);
-    const PpeSystem& s = embed ? emb_ : sys;
-    std::vector<double>& xs = embed ? emb_x_ : x;
-    if (embed) guess_ = xs;  // for a repeat after a kept hierarchy fails (embedded only)
-    const bool fresh = !embed || hier_.empty() || hier_.fine_rows() != s.rows() || since_setup_ >= setup_every_;
-    if (fresh) build_hierarchy(s, xs);
-    int its = pcg(s, xs);
-    if (embed) unembed(sys, x);
+    const bool keep = setup_every_ > 1 && sys.row_particle.size() == n && sys.particles >= n;
+    if (keep) guess_ = x;  // for a repeat after a kept hierarchy fails
+    const std::size_t fine = keep ? sys.particles : n;
+    const bool fresh = !keep || hier_.empty() || hier_.fine_rows() != fine || since_setup_ >= setup_every_;
+    if (fresh) build_hierarchy(sys, keep);
+    int its = pcg(sys, x, keep);
     info.residual = ppe_relative_residual(sys, x);
     bool ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
     bool rebuilt = false;
@@ -195,19 +205,18 @@ class HypreAmgSolver final : public PpeSolver {
     } else if (!ok) {
       // The kept hierarchy no longer preconditions this system: rebuild, redo.
       rebuilt = true;
-      xs = guess_;
-      build_hierarchy(s, xs);
-      const int again = pcg(s, xs);
+      x = guess_;
+      build_hierarchy(sys, keep);
+      const int again = pcg(sys, x, keep);
       fresh_iterations_ = again;
       its += again;
-      unembed(sys, x);
       info.residual = ppe_relative_residual(sys, x);
       ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
     } else if (its > 2 * fresh_iterations_ + 5) {
       since_setup_ = setup_every_;  // worn out: rebuild at the next solve
     }
     ++since_setup_;
-    if (!embed) hier_ = AmgHierarchy();
+    if (!keep) hier_ = AmgHierarchy();
     info.iterations = its;
     info.converged = ok;
     info.reused_preconditioner = !fresh && !rebuilt;
@@ -215,72 +224,72 @@ class HypreAmgSolver final : public PpeSolver {
   }
 
  private:
-  // BoomerAMG's setup on s, copied into hier_; hypre's objects are freed.
-  void build_hierarchy(const PpeSystem& s, const std::vector<double>& x0) {
+  // BoomerAMG's setup on sys (embed: in the particle numbering), copied into
+  // hier_; hypre's objects are freed.
+  void build_hierarchy(const PpeSystem& sys, bool embed) {
     hier_ = AmgHierarchy();
-    IjSystem ij(s, x0.data(), rows_);
-    HYPRE_Solver amg = nullptr;
-    // BoomerAMG's coarsening and interpolation: HMIS coarsening with
-    // extended+i interpolation truncated to 4 entries, one level of
-    // aggressive coarsening. The PPE couples ~46 neighbours per row with a
-    // smooth weight, so the default strength threshold 0.25 keeps nearly all
-    // as strong and makes dense coarse levels (session 3, hypre's own cycle:
-    // theta 0.25 -> 11 iterations, ~100 ms; 0.5 -> 9, ~80 ms; 0.8 -> 8,
-    // ~55 ms; without aggressive coarsening 6-8 iterations but 90-165 ms;
-    // PMIS 14 iterations; P max 2 entries 17 iterations). Theta 0.6, not
-    // 0.8 (session 5, this cycle, bench_fluid_dam_break, 2 threads): 0.8
-    // makes only the 4 nearest neighbours strong, which coarsens well on a
-    // lattice whose size has many factors of 2 (847 404 particles: 12
-    // iterations) but badly on others (1 008 733: 20 iterations, coarse
-    // operators with negative row sums); 0.6 gives 14 there (2.6e5 -> 3.1e5
-    // particle-steps/s) and 13.7 instead of 11 at 24 444 (as fast: its setup
-    // is cheaper). Aggressive interpolation 5 instead of multipass: 14.3
-    // iterations at 1 008 733 but slower (2.4e5). The smoother (l1-Jacobi)
-    // and the coarsest solve (dense Cholesky) are AmgHierarchy's.
-    HYPRE_BoomerAMGCreate(&amg);
-    HYPRE_BoomerAMGSetPrintLevel(amg, 0);
-    HYPRE_BoomerAMGSetCoarsenType(amg, 10);
-    HYPRE_BoomerAMGSetInterpType(amg, 6);
-    HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg, 0.6);
-    HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
-    HYPRE_BoomerAMGSetMaxCoarseSize(amg, 9);
-    HYPRE_BoomerAMGSetRelaxType(amg, 18);  // only what setup prepares for it; the cycle is ours
-    HYPRE_BoomerAMGSetMaxIter(amg, 1);
-    HYPRE_BoomerAMGSetTol(amg, 0.0);
-    HYPRE_BoomerAMGSetup(amg, ij.a, ij.b, ij.x);
-    HYPRE_ClearAllErrors();
-    auto* data = static_cast<hypre_ParAMGData*>(static_cast<void*>(amg));
-    const int levels = hypre_ParAMGDataNumLevels(data);
-    std::vector<AmgCsr> coarse, interpolation;
-    try {
-      for (int l = 1; l < levels; ++l) {
-        interpolation.push_back(copy_local_rows(hypre_ParAMGDataPArray(data)[l - 1], "interpolation"));
-        coarse.push_back(copy_local_rows(hypre_ParAMGDataAArray(data)[l], "coarse operator"));
-      }
-    } catch (...) {
-      HYPRE_BoomerAMGDestroy(amg);
-      throw;
+    double d_id = 0.0;
+    if (embed) {
+      row_of_.assign(sys.particles, -1);
+      for (std::size_t r = 0; r < sys.rows(); ++r)
+        row_of_[static_cast<std::size_t>(sys.row_particle[r])] = static_cast<std::int32_t>(r);
+      d_id = 2.0 * mean_diagonal(sys);
     }
-    HYPRE_BoomerAMGDestroy(amg);
-    hier_.set(std::move(coarse), std::move(interpolation), s.rows());
+    HYPRE_Solver amg = nullptr;
+    std::vector<AmgCsr> coarse, interpolation;
+    {
+      IjSystem ij(sys, embed, d_id, row_of_);
+      // BoomerAMG's coarsening and interpolation: HMIS coarsening with
+      // extended+i interpolation truncated to 4 entries, one level of
+      // aggressive coarsening. The PPE couples ~46 neighbours per row with a
+      // smooth weight, so the default strength threshold 0.25 keeps nearly all
+      // as strong and makes dense coarse levels (session 3, hypre's own cycle:
+      // theta 0.25 -> 11 iterations, ~100 ms; 0.5 -> 9, ~80 ms; 0.8 -> 8,
+      // ~55 ms; without aggressive coarsening 6-8 iterations but 90-165 ms;
+      // PMIS 14 iterations; P max 2 entries 17 iterations). Theta 0.6, not
+      // 0.8 (session 5, this cycle, bench_fluid_dam_break, 2 threads): 0.8
+      // makes only the 4 nearest neighbours strong, which coarsens well on a
+      // lattice whose size has many factors of 2 (847 404 particles: 12
+      // iterations) but badly on others (1 008 733: 20 iterations, coarse
+      // operators with negative row sums); 0.6 gives 14 there (2.6e5 -> 3.1e5
+      // particle-steps/s) and 13.7 instead of 11 at 24 444 (as fast: its setup
+      // is cheaper). Aggressive interpolation 5 instead of multipass: 14.3
+      // iterations at 1 008 733 but slower (2.4e5). The smoother (l1-Jacobi)
+      // and the coarsest solve (dense Cholesky) are AmgHierarchy's.
+      HYPRE_BoomerAMGCreate(&amg);
+      HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+      HYPRE_BoomerAMGSetCoarsenType(amg, 10);
+      HYPRE_BoomerAMGSetInterpType(amg, 6);
+      HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+      HYPRE_BoomerAMGSetStrongThreshold(amg, 0.6);
+      HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
+      HYPRE_BoomerAMGSetMaxCoarseSize(amg, 9);
+      HYPRE_BoomerAMGSetRelaxType(amg, 18);  // only what setup prepares for it; the cycle is ours
+      HYPRE_BoomerAMGSetMaxIter(amg, 1);
+      HYPRE_BoomerAMGSetTol(amg, 0.0);
+      HYPRE_BoomerAMGSetup(amg, ij.a, ij.b, ij.x);
+      HYPRE_ClearAllErrors();
+      auto* data = static_cast<hypre_ParAMGData*>(static_cast<void*>(amg));
+      const int levels = hypre_ParAMGDataNumLevels(data);
+      try {
+        for (int l = 1; l < levels; ++l) {
+          interpolation.push_back(copy_local_rows(hypre_ParAMGDataPArray(data)[l - 1], "interpolation"));
+          coarse.push_back(copy_local_rows(hypre_ParAMGDataAArray(data)[l], "coarse operator"));
+        }
+      } catch (...) {
+        HYPRE_BoomerAMGDestroy(amg);
+        throw;
+      }
+      HYPRE_BoomerAMGDestroy(amg);
+    }  // the IJ matrix (BoomerAMG's finest level) is freed after the hierarchy
+    hier_.set(std::move(coarse), std::move(interpolation), embed ? sys.particles : sys.rows());
     since_setup_ = 0;
   }
 
-  // PCG to the tolerance with the current hierarchy; returns the iterations.
-  int pcg(const PpeSystem& s, std::vector<double>& xs) {
-    hier_.set_fine(s);
-    const PpeSolveInfo r = pcg_solve(
-        s, [this, &s](const std::vector<double>& res, std::vector<double>& z) { hier_.apply(s, res, z); }, xs, tol_,
-        max_it_);
-    return r.iterations;
-  }
-
-  // emb_ = sys in the particle numbering (rows of sys are in increasing
-  // particle order, so the mapped columns stay sorted), emb_x_ = x likewise.
-  void embed_system(const PpeSystem& sys, const std::vector<double>& x) {
-    const std::size_t n = sys.rows(), np = sys.particles;
-    // Mean diagonal: each row's diagonal found in parallel, summed in row order.
+  // Mean of the diagonal of sys: each row's diagonal found in parallel,
+  // summed in row order.
+  double mean_diagonal(const PpeSystem& sys) {
+    const std::size_t n = sys.rows();
     diag_.resize(n);
     const auto ns = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
@@ -291,49 +300,20 @@ class HypreAmgSolver final : public PpeSolver {
         if (sys.column[k] == static_cast<std::int32_t>(r)) d = sys.value[k];
       diag_[r] = d;
     }
-    double dsum = 0.0;
-    for (double d : diag_) dsum += d;
-    const double d_id = 2.0 * dsum / static_cast<double>(n);
-    // Row of each particle (-1: none), the embedded row starts, then the rows
-    // filled in parallel.
-    row_of_.assign(np, -1);
-    for (std::size_t r = 0; r < n; ++r) row_of_[static_cast<std::size_t>(sys.row_particle[r])] = static_cast<std::int32_t>(r);
-    emb_.row_start.resize(np + 1);
-    emb_.row_start[0] = 0;
-    for (std::size_t p = 0; p < np; ++p) {
-      const std::int32_t r = row_of_[p];
-      const std::int64_t len = r < 0 ? 1 : sys.row_start[static_cast<std::size_t>(r) + 1] - sys.row_start[static_cast<std::size_t>(r)];
-      emb_.row_start[p + 1] = emb_.row_start[p] + len;
-    }
-    emb_.column.resize(static_cast<std::size_t>(emb_.row_start[np]));
-    emb_.value.resize(emb_.column.size());
-    emb_.rhs.resize(np);
-    emb_x_.resize(np);
-    const auto nps = static_cast<std::ptrdiff_t>(np);
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t pp = 0; pp < nps; ++pp) {
-      const auto p = static_cast<std::size_t>(pp);
-      auto o = static_cast<std::size_t>(emb_.row_start[p]);
-      const std::int32_t r = row_of_[p];
-      if (r < 0) {
-        emb_.column[o] = static_cast<std::int32_t>(p);
-        emb_.value[o] = d_id;
-        emb_.rhs[p] = 0.0;
-        emb_x_[p] = 0.0;
-        continue;
-      }
-      const auto ru = static_cast<std::size_t>(r);
-      for (auto k = static_cast<std::size_t>(sys.row_start[ru]); k < static_cast<std::size_t>(sys.row_start[ru + 1]); ++k, ++o) {
-        emb_.column[o] = sys.row_particle[static_cast<std::size_t>(sys.column[k])];
-        emb_.value[o] = sys.value[k];
-      }
-      emb_.rhs[p] = sys.rhs[ru];
-      emb_x_[p] = x[ru];
-    }
+    double sum = 0.0;
+    for (double d : diag_) sum += d;
+    return n > 0 ? sum / static_cast<double>(n) : 0.0;
   }
 
-  void unembed(const PpeSystem& sys, std::vector<double>& x) const {
-    for (std::size_t r = 0; r < sys.rows(); ++r) x[r] = emb_x_[static_cast<std::size_t>(sys.row_particle[r])];
+  // PCG to the tolerance with the current hierarchy (mapped: the system's
+  // rows reach a hierarchy in the particle numbering through row_particle);
+  // returns the iterations.
+  int pcg(const PpeSystem& sys, std::vector<double>& x, bool mapped) {
+    hier_.set_fine(sys, mapped ? std::span<const std::int32_t>(sys.row_particle) : std::span<const std::int32_t>());
+    const PpeSolveInfo r = pcg_solve(
+        sys, [this, &sys](const std::vector<double>& res, std::vector<double>& z) { hier_.apply(sys, res, z); }, x,
+        tol_, max_it_);
+    return r.iterations;
   }
 
   double tol_;
@@ -342,11 +322,9 @@ class HypreAmgSolver final : public PpeSolver {
   AmgHierarchy hier_;
   int since_setup_ = 0;
   int fresh_iterations_ = 0;
-  std::vector<HYPRE_BigInt> rows_;  // 0 .. n-1, the IJ row (and vector entry) numbers
-  PpeSystem emb_;                   // the embedded system (setup_every > 1)
-  std::vector<std::int32_t> row_of_;  // row of sys for each particle (-1: none)
-  std::vector<double> diag_;           // diagonal of each row of sys
-  std::vector<double> emb_x_, guess_;
+  std::vector<std::int32_t> row_of_;  // row of sys for each particle (-1: none), for the embedded setup
+  std::vector<double> diag_;          // diagonal of each row of sys (scratch)
+  std::vector<double> guess_;         // the initial guess, for a repeat (setup_every > 1)
 };
 
 }  // namespace

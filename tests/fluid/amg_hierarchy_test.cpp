@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "fluid/amg_hierarchy.hpp"
@@ -130,6 +131,73 @@ TEST(AmgHierarchy, TwoLevelCycleIsSymmetricPositiveAndPreconditionsCg) {
   // so 14 shows the cycle works, with 3 iterations of margin.
   EXPECT_LE(info.iterations, 14);
   for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(x[i], exact[i], 1e-8 * 961.0) << i;  // max x* = 961
+}
+
+// A hierarchy kept from a system in a larger numbering serves a system of a
+// subset of its rows (set_fine's map): the identity map is the unmapped
+// cycle to the bit, and a principal submatrix (every 7th row dropped, as
+// particles leave the PPE at a free surface) is solved by PCG with it.
+TEST(AmgHierarchy, MappedFineLevelServesASubsetOfRows) {
+  const std::size_t n = 63;
+  const PpeSystem a = laplacian_1d(n);
+  AmgCsr p, ac;
+  two_level(a, p, ac);
+  AmgHierarchy h;
+  h.set({ac}, {p}, n);
+  std::vector<double> r(n), z_plain, z_mapped;
+  for (std::size_t i = 0; i < n; ++i) r[i] = std::sin(0.2 * static_cast<double>(i)) + 0.1;
+  h.set_fine(a);
+  h.apply(a, r, z_plain);
+  std::vector<std::int32_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = static_cast<std::int32_t>(i);
+  h.set_fine(a, all);
+  h.apply(a, r, z_mapped);
+  EXPECT_EQ(0, std::memcmp(z_plain.data(), z_mapped.data(), n * sizeof(double)));
+
+  // The principal submatrix on the kept rows, b = A_sub x* with x*_i = 1 + i / n.
+  std::vector<std::int32_t> keep;
+  for (std::size_t i = 0; i < n; ++i)
+    if (i % 7 != 3) keep.push_back(static_cast<std::int32_t>(i));
+  std::vector<std::int32_t> row_of(n, -1);
+  for (std::size_t k = 0; k < keep.size(); ++k) row_of[static_cast<std::size_t>(keep[k])] = static_cast<std::int32_t>(k);
+  PpeSystem sub;
+  std::vector<double> exact(keep.size());
+  for (std::size_t k = 0; k < keep.size(); ++k) exact[k] = 1.0 + static_cast<double>(keep[k]) / static_cast<double>(n);
+  for (std::size_t k = 0; k < keep.size(); ++k) {
+    const auto i = static_cast<std::size_t>(keep[k]);
+    double b = 0.0;
+    for (auto e = a.row_start[i]; e < a.row_start[i + 1]; ++e) {
+      const std::int32_t c = row_of[static_cast<std::size_t>(a.column[static_cast<std::size_t>(e)])];
+      if (c < 0) continue;
+      sub.column.push_back(c);
+      sub.value.push_back(a.value[static_cast<std::size_t>(e)]);
+      b += a.value[static_cast<std::size_t>(e)] * exact[static_cast<std::size_t>(c)];
+    }
+    sub.row_start.push_back(static_cast<std::int64_t>(sub.column.size()));
+    sub.rhs.push_back(b);
+  }
+  h.set_fine(sub, keep);
+  std::vector<double> x(keep.size(), 0.0);
+  const PpeSolveInfo info =
+      pcg_solve(sub, [&](const std::vector<double>& res, std::vector<double>& zz) { h.apply(sub, res, zz); }, x, 1e-10,
+                200);
+  EXPECT_TRUE(info.converged);
+  // The dropped rows decouple the chain into blocks of 6: an easier system
+  // than the full one, which the full hierarchy still preconditions (more
+  // than ~20 iterations would mean the mapping is wrong; CG alone needs ~6
+  // per block here, so the bound is on correctness, not on speed).
+  EXPECT_LE(info.iterations, 20);
+  for (std::size_t k = 0; k < x.size(); ++k) EXPECT_NEAR(x[k], exact[k], 1e-8) << k;
+  // A map that does not increase, points outside, or has the wrong size.
+  std::vector<std::int32_t> bad = keep;
+  std::swap(bad[0], bad[1]);
+  EXPECT_THROW(h.set_fine(sub, bad), std::invalid_argument);
+  bad = keep;
+  bad.back() = static_cast<std::int32_t>(n);
+  EXPECT_THROW(h.set_fine(sub, bad), std::invalid_argument);
+  bad = keep;
+  bad.pop_back();
+  EXPECT_THROW(h.set_fine(sub, bad), std::invalid_argument);
 }
 
 TEST(AmgHierarchy, SingleLevelSolvesExactly) {
