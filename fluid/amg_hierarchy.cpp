@@ -1,5 +1,6 @@
 #include "fluid/amg_hierarchy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <stdexcept>
@@ -13,6 +14,9 @@ namespace {
 // Levels with fewer rows run serially: a parallel region costs a few
 // microseconds, more than a pass over a few thousand rows.
 constexpr std::ptrdiff_t kParallelRows = 4096;
+// The coarsest level is solved densely (n^2 doubles): meant for BoomerAMG's
+// coarsest level of at most 9 rows; a larger one means the coarsening stalled.
+constexpr std::size_t kMaxDenseRows = 3000;
 
 // res = b - A x for rows [0, n) of a CSR matrix (row starts of type I).
 template <class I>
@@ -42,17 +46,22 @@ void multiply(const AmgCsr& m, const double* v, double* y, bool add) {
   }
 }
 
+// 1 / sum_j |a_ij| per row, rows in parallel; throws naming the first bad row.
 template <class I>
-std::vector<double> inverse_l1(std::size_t rows, const I* start, const double* val, const std::string& what) {
-  std::vector<double> d(rows);
-  for (std::size_t i = 0; i < rows; ++i) {
+void inverse_l1(std::size_t rows, const I* start, const double* val, const std::string& what, std::vector<double>& d) {
+  d.resize(rows);
+  const auto n = static_cast<std::ptrdiff_t>(rows);
+  std::ptrdiff_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > kParallelRows)
+  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
     double s = 0.0;
     for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k) s += std::abs(val[k]);
-    if (!(s > 0.0) || !std::isfinite(s))
-      throw std::runtime_error("AmgHierarchy: row " + std::to_string(i) + " of " + what + " is zero or not finite");
+    if (!(s > 0.0) || !std::isfinite(s)) bad = std::min(bad, ii);
     d[i] = 1.0 / s;
   }
-  return d;
+  if (bad < n)
+    throw std::runtime_error("AmgHierarchy: row " + std::to_string(bad) + " of " + what + " is zero or not finite");
 }
 
 AmgCsr transpose(const AmgCsr& p) {
@@ -132,7 +141,7 @@ void AmgHierarchy::set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpola
   inv_l1_.assign(nl, {});
   for (std::size_t l = 1; l + 1 < nl; ++l) {
     const AmgCsr& a = coarse_[l - 1];
-    inv_l1_[l] = inverse_l1(a.rows, a.start.data(), a.value.data(), "the operator of level " + std::to_string(l));
+    inverse_l1(a.rows, a.start.data(), a.value.data(), "the operator of level " + std::to_string(l), inv_l1_[l]);
   }
   b_.assign(nl, {});
   x_.assign(nl, {});
@@ -147,6 +156,9 @@ void AmgHierarchy::set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpola
   dense_n_ = 0;
   if (nl > 1) {
     const AmgCsr& c = coarse_.back();
+    if (c.rows > kMaxDenseRows)
+      throw std::runtime_error("AmgHierarchy: the coarsest level has " + std::to_string(c.rows) +
+                               " rows, too many for its dense solve (the coarsening stalled)");
     if (!dense_cholesky(c.rows, c.start.data(), c.column.data(), c.value.data(), dense_))
       throw std::runtime_error("AmgHierarchy: the coarsest operator (" + std::to_string(c.rows) +
                                " rows) is not positive definite");
@@ -155,6 +167,7 @@ void AmgHierarchy::set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpola
 }
 
 void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> map) {
+  if (x_.empty()) throw std::logic_error("AmgHierarchy: set_fine before set");
   if (map.empty()) {
     if (a0.rows() != fine_rows_) throw std::invalid_argument("AmgHierarchy: the fine matrix has the wrong size");
     map_.clear();
@@ -169,12 +182,15 @@ void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> m
   x_[0].resize(a0.rows());
   if (levels() > 1) res_[0].resize(a0.rows());
   if (levels() == 1) {
+    if (a0.rows() > kMaxDenseRows)
+      throw std::runtime_error("AmgHierarchy: a single-level hierarchy for " + std::to_string(a0.rows()) +
+                               " rows (the dense solve is for small systems)");
     if (!dense_cholesky(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), dense_))
       throw std::runtime_error("AmgHierarchy: the matrix is not positive definite");
     dense_n_ = a0.rows();
     return;
   }
-  inv_l1_[0] = inverse_l1(a0.rows(), a0.row_start.data(), a0.value.data(), "the fine matrix");
+  inverse_l1(a0.rows(), a0.row_start.data(), a0.value.data(), "the fine matrix", inv_l1_[0]);
 }
 
 // Level l's operator applied as res = b - A x (level 0: the system's matrix).

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -219,6 +220,7 @@ TEST(AmgHierarchy, RejectsInconsistentLevels) {
   AmgCsr p, ac;
   two_level(a, p, ac);
   AmgHierarchy h;
+  EXPECT_THROW(h.set_fine(a), std::logic_error);                 // nothing set yet
   EXPECT_THROW(h.set({ac}, {}, n), std::invalid_argument);       // a level without interpolation
   EXPECT_THROW(h.set({ac}, {p}, n + 1), std::invalid_argument);  // P has n rows, not n + 1
   AmgCsr bad = p;
@@ -229,6 +231,15 @@ TEST(AmgHierarchy, RejectsInconsistentLevels) {
   EXPECT_THROW(h.set({indefinite}, {p}, n), std::runtime_error);  // coarsest not positive definite
   h.set({ac}, {p}, n);
   EXPECT_THROW(h.set_fine(laplacian_1d(n + 2)), std::invalid_argument);
+  // A fine matrix with an empty row (l1 norm 0): the error names the row.
+  PpeSystem zero_row = a;
+  for (auto k = zero_row.row_start[5]; k < zero_row.row_start[6]; ++k) zero_row.value[static_cast<std::size_t>(k)] = 0.0;
+  try {
+    h.set_fine(zero_row);
+    ADD_FAILURE() << "a zero row was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("row 5 "), std::string::npos) << e.what();
+  }
 }
 
 // The blocked reductions make pcg_solve's iterates independent of the
