@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -33,14 +32,16 @@ void residual(std::size_t rows, const I* start, const std::int32_t* col, const d
   }
 }
 
-// y = M v (overwrite) or y += M v (add) for an AmgCsr M.
-void multiply(const AmgCsr& m, const double* v, double* y, bool add) {
-  const auto n = static_cast<std::ptrdiff_t>(m.rows);
+// y = M v (overwrite) or y += M v (add) for an AmgCsr M. With a row map,
+// y has map.size() entries and y_i takes row map[i] of M.
+void multiply(const AmgCsr& m, const double* v, double* y, bool add, std::span<const std::int32_t> map = {}) {
+  const auto n = static_cast<std::ptrdiff_t>(map.empty() ? m.rows : map.size());
 #pragma omp parallel for schedule(static) if (n > kParallelRows)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
+    const std::size_t row = map.empty() ? i : static_cast<std::size_t>(map[i]);
     double s = add ? y[i] : 0.0;
-    for (auto k = static_cast<std::size_t>(m.start[i]); k < static_cast<std::size_t>(m.start[i + 1]); ++k)
+    for (auto k = static_cast<std::size_t>(m.start[row]); k < static_cast<std::size_t>(m.start[row + 1]); ++k)
       s += m.value[k] * v[static_cast<std::size_t>(m.column[k])];
     y[i] = s;
   }
@@ -127,9 +128,8 @@ void AmgHierarchy::set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpola
     throw std::invalid_argument("AmgHierarchy: one interpolation per coarse level is needed");
   std::size_t rows = fine_rows;
   for (std::size_t k = 0; k < coarse.size(); ++k) {
-    const std::string lvl = std::to_string(k + 1);
     check_csr(interpolation[k], rows, coarse[k].rows, "interpolation to level " + std::to_string(k));
-    check_csr(coarse[k], coarse[k].rows, coarse[k].rows, "operator of level " + lvl);
+    check_csr(coarse[k], coarse[k].rows, coarse[k].rows, "operator of level " + std::to_string(k + 1));
     rows = coarse[k].rows;
   }
   fine_rows_ = fine_rows;
@@ -230,24 +230,9 @@ void AmgHierarchy::smooth_down(std::size_t l, const PpeSystem& a0, const double*
 
 // Up: x_l += P_l x_{l+1}, then out = x_l + D_l^{-1} (b_l - A_l x_l).
 void AmgHierarchy::smooth_up(std::size_t l, const PpeSystem& a0, const double* b, double* out) const {
-  if (l == 0 && !map_.empty()) {
-    // x_0 += P_0 x_1 on the mapped rows of P_0.
-    const AmgCsr& p = interpolation_[0];
-    const double* xc = x_[1].data();
-    double* x0 = x_[0].data();
-    const std::int32_t* map = map_.data();
-    const auto m = static_cast<std::ptrdiff_t>(map_.size());
-#pragma omp parallel for schedule(static) if (m > kParallelRows)
-    for (std::ptrdiff_t i = 0; i < m; ++i) {
-      const auto row = static_cast<std::size_t>(map[i]);
-      double s = x0[i];
-      for (auto k = static_cast<std::size_t>(p.start[row]); k < static_cast<std::size_t>(p.start[row + 1]); ++k)
-        s += p.value[k] * xc[static_cast<std::size_t>(p.column[k])];
-      x0[i] = s;
-    }
-  } else {
-    multiply(interpolation_[l], x_[l + 1].data(), x_[l].data(), true);
-  }
+  // x_l += P_l x_{l+1} (level 0 with a map: on the mapped rows of P_0).
+  multiply(interpolation_[l], x_[l + 1].data(), x_[l].data(), true,
+           l == 0 ? std::span<const std::int32_t>(map_) : std::span<const std::int32_t>());
   const double* x = x_[l].data();
   double* res = res_[l].data();
   residual_of(l, a0, b, x, res);
@@ -296,20 +281,6 @@ void AmgHierarchy::apply(const PpeSystem& a0, const std::vector<double>& r, std:
       std::swap(x_[l], res_[l]);
     }
   }
-}
-
-std::size_t AmgHierarchy::bytes() const {
-  auto csr = [](const AmgCsr& m) {
-    return (m.start.capacity() + m.column.capacity()) * sizeof(std::int32_t) + m.value.capacity() * sizeof(double);
-  };
-  std::size_t s = (dense_.capacity() + res_mapped_.capacity()) * sizeof(double) + map_.capacity() * sizeof(std::int32_t);
-  for (const auto& m : coarse_) s += csr(m);
-  for (const auto& m : interpolation_) s += csr(m);
-  for (const auto& m : restriction_) s += csr(m);
-  using Vecs = std::vector<std::vector<double>>;
-  for (const Vecs* vv : std::initializer_list<const Vecs*>{&inv_l1_, &b_, &x_, &res_})
-    for (const auto& v : *vv) s += v.capacity() * sizeof(double);
-  return s;
 }
 
 }  // namespace mpsfsi

@@ -63,10 +63,6 @@ class AmgHierarchy {
   // a0.rows() entries, z resized to it).
   void apply(const PpeSystem& a0, const std::vector<double>& r, std::vector<double>& z) const;
 
-  // Bytes held (coarse operators, interpolations and their transposes,
-  // work vectors, the dense coarsest factor).
-  std::size_t bytes() const;
-
  private:
   void residual_of(std::size_t level, const PpeSystem& a0, const double* b, const double* x, double* res) const;
   void smooth_down(std::size_t level, const PpeSystem& a0, const double* b) const;

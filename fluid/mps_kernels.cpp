@@ -121,19 +121,15 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
   std::int32_t rows = 0;
   for (std::size_t i = 0; i < np; ++i)
     if (role[i] != Role::dummy && !surface[i]) unknown[i] = rows++;
-  std::vector<std::size_t> row_particle(static_cast<std::size_t>(rows));
   sys.row_particle.resize(static_cast<std::size_t>(rows));
   sys.particles = np;
   for (std::size_t i = 0; i < np; ++i)
-    if (unknown[i] >= 0) {
-      row_particle[static_cast<std::size_t>(unknown[i])] = i;
-      sys.row_particle[static_cast<std::size_t>(unknown[i])] = static_cast<std::int32_t>(i);
-    }
+    if (unknown[i] >= 0) sys.row_particle[static_cast<std::size_t>(unknown[i])] = static_cast<std::int32_t>(i);
 
   // Counting pass: the diagonal plus every unknown neighbour.
   sys.row_start.assign(static_cast<std::size_t>(rows) + 1, 0);
   for_particles(static_cast<std::size_t>(rows), [&](std::size_t r) {
-    const std::size_t i = row_particle[r];
+    const auto i = static_cast<std::size_t>(sys.row_particle[r]);
     std::int64_t c = 1;
     for (std::size_t k = lap.begin(i); k < lap.end(i); ++k)
       if (unknown[lap.index[k]] >= 0) ++c;
@@ -147,7 +143,7 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
   const double scale = lambda0 * n0 / (2.0 * kD);
 
   for_particles(static_cast<std::size_t>(rows), [&](std::size_t r) {
-    const std::size_t i = row_particle[r];
+    const auto i = static_cast<std::size_t>(sys.row_particle[r]);
     const auto base = static_cast<std::size_t>(sys.row_start[r]);
     std::size_t m = base;
     double diag = 0.0, known = 0.0;

@@ -71,6 +71,25 @@ AmgCsr copy_local_rows(hypre_ParCSRMatrix* m, const char* what) {
   return c;
 }
 
+// Mean of the diagonal of sys: each row's diagonal found in parallel, summed
+// in row order (the same bits on any number of threads).
+double mean_diagonal(const PpeSystem& sys) {
+  const std::size_t n = sys.rows();
+  std::vector<double> diag(n);
+  const auto ns = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t rr = 0; rr < ns; ++rr) {
+    const auto r = static_cast<std::size_t>(rr);
+    double d = 0.0;
+    for (auto k = static_cast<std::size_t>(sys.row_start[r]); k < static_cast<std::size_t>(sys.row_start[r + 1]); ++k)
+      if (sys.column[k] == static_cast<std::int32_t>(r)) d = sys.value[k];
+    diag[r] = d;
+  }
+  double sum = 0.0;
+  for (double d : diag) sum += d;
+  return n > 0 ? sum / static_cast<double>(n) : 0.0;
+}
+
 // A PPE as hypre objects for BoomerAMG's setup: the IJ matrix, and
 // right-hand side and solution vectors of zeros (BoomerAMGSetup ignores
 // their values). With embed, the matrix is the system in the particle
@@ -197,8 +216,9 @@ class HypreAmgSolver final : public PpeSolver {
     const bool fresh = !keep || hier_.empty() || hier_.fine_rows() != fine || since_setup_ >= setup_every_;
     if (fresh) build_hierarchy(sys, keep);
     int its = pcg(sys, x, keep);
+    auto met = [this](double residual) { return std::isfinite(residual) && residual <= tol_ * 1.0001; };
     info.residual = ppe_relative_residual(sys, x);
-    bool ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
+    bool ok = met(info.residual);
     bool rebuilt = false;
     if (fresh) {
       fresh_iterations_ = its;
@@ -211,7 +231,7 @@ class HypreAmgSolver final : public PpeSolver {
       fresh_iterations_ = again;
       its += again;
       info.residual = ppe_relative_residual(sys, x);
-      ok = std::isfinite(info.residual) && info.residual <= tol_ * 1.0001;
+      ok = met(info.residual);
     } else if (its > 2 * fresh_iterations_ + 5) {
       since_setup_ = setup_every_;  // worn out: rebuild at the next solve
     }
@@ -229,16 +249,17 @@ class HypreAmgSolver final : public PpeSolver {
   void build_hierarchy(const PpeSystem& sys, bool embed) {
     hier_ = AmgHierarchy();
     double d_id = 0.0;
+    std::vector<std::int32_t> row_of;  // row of sys for each particle (-1: none)
     if (embed) {
-      row_of_.assign(sys.particles, -1);
+      row_of.assign(sys.particles, -1);
       for (std::size_t r = 0; r < sys.rows(); ++r)
-        row_of_[static_cast<std::size_t>(sys.row_particle[r])] = static_cast<std::int32_t>(r);
+        row_of[static_cast<std::size_t>(sys.row_particle[r])] = static_cast<std::int32_t>(r);
       d_id = 2.0 * mean_diagonal(sys);
     }
     HYPRE_Solver amg = nullptr;
     std::vector<AmgCsr> coarse, interpolation;
     {
-      IjSystem ij(sys, embed, d_id, row_of_);
+      IjSystem ij(sys, embed, d_id, row_of);
       // BoomerAMG's coarsening and interpolation: HMIS coarsening with
       // extended+i interpolation truncated to 4 entries, one level of
       // aggressive coarsening. The PPE couples ~46 neighbours per row with a
@@ -286,25 +307,6 @@ class HypreAmgSolver final : public PpeSolver {
     since_setup_ = 0;
   }
 
-  // Mean of the diagonal of sys: each row's diagonal found in parallel,
-  // summed in row order.
-  double mean_diagonal(const PpeSystem& sys) {
-    const std::size_t n = sys.rows();
-    diag_.resize(n);
-    const auto ns = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t rr = 0; rr < ns; ++rr) {
-      const auto r = static_cast<std::size_t>(rr);
-      double d = 0.0;
-      for (auto k = static_cast<std::size_t>(sys.row_start[r]); k < static_cast<std::size_t>(sys.row_start[r + 1]); ++k)
-        if (sys.column[k] == static_cast<std::int32_t>(r)) d = sys.value[k];
-      diag_[r] = d;
-    }
-    double sum = 0.0;
-    for (double d : diag_) sum += d;
-    return n > 0 ? sum / static_cast<double>(n) : 0.0;
-  }
-
   // PCG to the tolerance with the current hierarchy (mapped: the system's
   // rows reach a hierarchy in the particle numbering through row_particle);
   // returns the iterations.
@@ -322,8 +324,6 @@ class HypreAmgSolver final : public PpeSolver {
   AmgHierarchy hier_;
   int since_setup_ = 0;
   int fresh_iterations_ = 0;
-  std::vector<std::int32_t> row_of_;  // row of sys for each particle (-1: none), for the embedded setup
-  std::vector<double> diag_;          // diagonal of each row of sys (scratch)
   std::vector<double> guess_;         // the initial guess, for a repeat (setup_every > 1)
 };
 
