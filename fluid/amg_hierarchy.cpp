@@ -47,9 +47,10 @@ void multiply(const AmgCsr& m, const double* v, double* y, bool add, std::span<c
   }
 }
 
-// 1 / sum_j |a_ij| per row, rows in parallel; throws naming the first bad row.
+// omega / sum_j |a_ij| per row, rows in parallel; throws naming the first bad row.
 template <class I>
-void inverse_l1(std::size_t rows, const I* start, const double* val, const std::string& what, std::vector<double>& d) {
+void inverse_l1(std::size_t rows, const I* start, const double* val, double omega, const std::string& what,
+                std::vector<double>& d) {
   d.resize(rows);
   const auto n = static_cast<std::ptrdiff_t>(rows);
   std::ptrdiff_t bad = n;
@@ -59,7 +60,7 @@ void inverse_l1(std::size_t rows, const I* start, const double* val, const std::
     double s = 0.0;
     for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k) s += std::abs(val[k]);
     if (!(s > 0.0) || !std::isfinite(s)) bad = std::min(bad, ii);
-    d[i] = 1.0 / s;
+    d[i] = omega / s;
   }
   if (bad < n)
     throw std::runtime_error("AmgHierarchy: row " + std::to_string(bad) + " of " + what + " is zero or not finite");
@@ -123,6 +124,12 @@ bool dense_cholesky(std::size_t n, const I* start, const std::int32_t* col, cons
 
 }  // namespace
 
+AmgHierarchy::AmgHierarchy(double relax_weight) : omega_(relax_weight) {
+  if (!(relax_weight > 0.0 && relax_weight < 2.0))
+    throw std::invalid_argument("AmgHierarchy: the relaxation weight " + std::to_string(relax_weight) +
+                                " is outside (0, 2), where the l1-Jacobi sweep converges");
+}
+
 void AmgHierarchy::set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpolation, std::size_t fine_rows) {
   if (coarse.size() != interpolation.size())
     throw std::invalid_argument("AmgHierarchy: one interpolation per coarse level is needed");
@@ -141,7 +148,8 @@ void AmgHierarchy::set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpola
   inv_l1_.assign(nl, {});
   for (std::size_t l = 1; l + 1 < nl; ++l) {
     const AmgCsr& a = coarse_[l - 1];
-    inverse_l1(a.rows, a.start.data(), a.value.data(), "the operator of level " + std::to_string(l), inv_l1_[l]);
+    inverse_l1(a.rows, a.start.data(), a.value.data(), omega_, "the operator of level " + std::to_string(l),
+               inv_l1_[l]);
   }
   b_.assign(nl, {});
   x_.assign(nl, {});
@@ -190,7 +198,7 @@ void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> m
     dense_n_ = a0.rows();
     return;
   }
-  inverse_l1(a0.rows(), a0.row_start.data(), a0.value.data(), "the fine matrix", inv_l1_[0]);
+  inverse_l1(a0.rows(), a0.row_start.data(), a0.value.data(), omega_, "the fine matrix", inv_l1_[0]);
 }
 
 // Level l's operator applied as res = b - A x (level 0: the system's matrix).

@@ -15,10 +15,13 @@
 //   coarsest:            x_{L-1} = A_{L-1}^{-1} b_{L-1}   (dense Cholesky)
 //   up, l = L-2 .. 0:    x_l += P_l x_{l+1}
 //                        x_l += D_l^{-1} (b_l - A_l x_l)  (one l1-Jacobi sweep)
-// with b_0 = r and D_l = diag(sum_j |a_ij|) (l1-Jacobi, Kolev & Vassilevski:
-// convergent without a weight because D_l - A_l/2 is positive definite for
-// SPD A_l). Pre- and post-smoother are the same symmetric operator, so M is
-// symmetric positive definite, as CG needs.
+// with b_0 = r and D_l = diag(sum_j |a_ij|) / omega: l1-Jacobi (Kolev &
+// Vassilevski) with a relaxation weight omega. By Gershgorin every
+// eigenvalue of diag(sum_j |a_ij|)^{-1} A_l lies in (0, 1] for SPD A_l, so the
+// sweep is convergent in the A_l-norm for any 0 < omega < 2 (omega = 1 is
+// the unweighted l1-Jacobi, for a Laplacian row Jacobi damped by 1/2). Pre-
+// and post-smoother are the same symmetric operator, so M is symmetric
+// positive definite, as CG needs.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +33,15 @@
 
 namespace mpsfsi {
 
+// The l1-Jacobi weight of amg_hypre's cycle (fluid/ppe_hypre.cpp). For the
+// MPS Laplacian a row's l1 norm is twice its diagonal, so 1.6 is Jacobi
+// damped by 0.8, the classic weight for a 2D Laplacian. Measured (session 6,
+// bench_fluid_dam_break 100 40 amg_hypre 1e-8 warm 10, 24 444 particles):
+// PCG iterations per step 14.0 at 1.0, 11.4 at 1.5, 10.6 at 1.6 to 1.9; the
+// same weight on the fine and the coarse levels is best (fine only: 11.9,
+// coarse only: 13.8).
+inline constexpr double kAmgRelaxWeight = 1.6;
+
 // A rectangular sparse matrix in compressed rows (columns in any order).
 struct AmgCsr {
   std::size_t rows = 0, cols = 0;
@@ -40,6 +52,10 @@ struct AmgCsr {
 
 class AmgHierarchy {
  public:
+  // relax_weight: omega of the l1-Jacobi sweeps, in (0, 2) (else
+  // std::invalid_argument). amg_hypre uses kAmgRelaxWeight.
+  explicit AmgHierarchy(double relax_weight = 1.0);
+  double relax_weight() const { return omega_; }
   // coarse[k] = A_{k+1}, interpolation[k] = P_k (k = 0 .. L-2); both empty
   // for a single-level hierarchy (then the fine matrix is solved densely,
   // meant for tiny systems only). Checks the sizes (std::invalid_argument),
@@ -69,12 +85,13 @@ class AmgHierarchy {
   void smooth_up(std::size_t level, const PpeSystem& a0, const double* b, double* out) const;
   void solve_coarsest() const;
 
+  double omega_ = 1.0;
   std::size_t fine_rows_ = 0;
   std::vector<std::int32_t> map_;      // set_fine's map (empty: identity)
   std::vector<AmgCsr> coarse_;         // A_1 .. A_{L-1}
   std::vector<AmgCsr> interpolation_;  // P_0 .. P_{L-2}
   std::vector<AmgCsr> restriction_;    // P_0^T .. P_{L-2}^T
-  std::vector<std::vector<double>> inv_l1_;  // 1 / sum_j |a_ij| per level
+  std::vector<std::vector<double>> inv_l1_;  // omega / sum_j |a_ij| per level
   std::vector<double> dense_;          // Cholesky factor of the coarsest operator (row-major lower)
   std::size_t dense_n_ = 0;
   // Work vectors per level: right-hand side, iterate, residual (level 0's

@@ -236,7 +236,7 @@ class HypreAmgSolver final : public PpeSolver {
       since_setup_ = setup_every_;  // worn out: rebuild at the next solve
     }
     ++since_setup_;
-    if (!keep) hier_ = AmgHierarchy();
+    if (!keep) hier_ = AmgHierarchy(kAmgRelaxWeight);
     info.iterations = its;
     info.converged = ok;
     info.reused_preconditioner = !fresh && !rebuilt;
@@ -247,7 +247,7 @@ class HypreAmgSolver final : public PpeSolver {
   // BoomerAMG's setup on sys (embed: in the particle numbering), copied into
   // hier_; hypre's objects are freed.
   void build_hierarchy(const PpeSystem& sys, bool embed) {
-    hier_ = AmgHierarchy();
+    hier_ = AmgHierarchy(kAmgRelaxWeight);
     double d_id = 0.0;
     std::vector<std::int32_t> row_of;  // row of sys for each particle (-1: none)
     if (embed) {
@@ -275,8 +275,9 @@ class HypreAmgSolver final : public PpeSolver {
       // operators with negative row sums); 0.6 gives 14 there (2.6e5 -> 3.1e5
       // particle-steps/s) and 13.7 instead of 11 at 24 444 (as fast: its setup
       // is cheaper). Aggressive interpolation 5 instead of multipass: 14.3
-      // iterations at 1 008 733 but slower (2.4e5). The smoother (l1-Jacobi)
-      // and the coarsest solve (dense Cholesky) are AmgHierarchy's.
+      // iterations at 1 008 733 but slower (2.4e5). The smoother (l1-Jacobi
+      // with weight kAmgRelaxWeight) and the coarsest solve (dense Cholesky)
+      // are AmgHierarchy's.
       HYPRE_BoomerAMGCreate(&amg);
       HYPRE_BoomerAMGSetPrintLevel(amg, 0);
       HYPRE_BoomerAMGSetCoarsenType(amg, 10);
@@ -321,7 +322,7 @@ class HypreAmgSolver final : public PpeSolver {
   double tol_;
   int max_it_;
   int setup_every_;
-  AmgHierarchy hier_;
+  AmgHierarchy hier_{kAmgRelaxWeight};
   int since_setup_ = 0;
   int fresh_iterations_ = 0;
   std::vector<double> guess_;         // the initial guess, for a repeat (setup_every > 1)

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -265,5 +267,114 @@ TEST(Pcg, SameBytesOnOneAndTwoThreads) {
   EXPECT_EQ(0, std::memcmp(xs[0].data(), xs[1].data(), n * sizeof(double)));
 }
 
+// The MPS Laplacian of the PPE on an N x N lattice (spacing 1, re = 4, w =
+// re / r - 1, Eq. 6), Dirichlet p = 0 on every lattice point outside: row i
+// holds sum_j w_ij on the diagonal and -w_ij for its lattice neighbours.
+PpeSystem mps_laplacian_2d(int side, double re) {
+  PpeSystem s;
+  const int reach = static_cast<int>(std::ceil(re));
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x) {
+      double diag = 0.0;
+      std::vector<std::pair<std::int32_t, double>> row;
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+          const double r = std::hypot(dx, dy);
+          if ((dx == 0 && dy == 0) || r >= re) continue;
+          const double w = re / r - 1.0;
+          diag += w;
+          const int xj = x + dx, yj = y + dy;
+          if (xj >= 0 && xj < side && yj >= 0 && yj < side) row.emplace_back(yj * side + xj, -w);
+        }
+      row.emplace_back(y * side + x, diag);
+      std::sort(row.begin(), row.end());
+      for (const auto& [c, v] : row) {
+        s.column.push_back(c);
+        s.value.push_back(v);
+      }
+      s.row_start.push_back(static_cast<std::int64_t>(s.column.size()));
+    }
+  s.rhs.assign(static_cast<std::size_t>(side * side), 0.0);
+  return s;
+}
+
+// Two levels by 2 x 2 aggregation: P of ones (one coarse point per
+// aggregate), A_c = P^T A P (sums of a_ij over pairs of aggregates).
+void aggregated_two_level(const PpeSystem& a, int side, AmgCsr& p, AmgCsr& ac) {
+  const int cside = side / 2;
+  const auto m = static_cast<std::size_t>(cside * cside);
+  auto agg = [&](std::size_t i) {
+    const int x = static_cast<int>(i) % side, y = static_cast<int>(i) / side;
+    return static_cast<std::size_t>((y / 2) * cside + x / 2);
+  };
+  Dense acd(m, std::vector<double>(m, 0.0));
+  Dense pd(a.rows(), std::vector<double>(m, 0.0));
+  for (std::size_t i = 0; i < a.rows(); ++i) {
+    pd[i][agg(i)] = 1.0;
+    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+      acd[agg(i)][agg(static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)]))] +=
+          a.value[static_cast<std::size_t>(k)];
+  }
+  p = csr_of(pd, m);
+  ac = csr_of(acd, m);
+}
+
+// The l1-Jacobi weight omega (kAmgRelaxWeight for amg_hypre): any omega in
+// (0, 2) keeps the cycle symmetric positive definite (the sweep converges in
+// the A-norm), and on the MPS Laplacian omega = 1.6 preconditions better than
+// the unweighted l1-Jacobi. The reason: a row's l1 norm is twice its
+// diagonal, and the wide stencil's largest eigenvalue of D^{-1} A is about
+// 1.3 (checkerboard mode: 2 x 22.6 / 35.5 of the weight), so unweighted
+// l1-Jacobi (Jacobi damped by 1/2) damps even the most oscillatory modes by
+// only a factor 0.35, while 1.6 (Jacobi damped by 0.8) damps them almost
+// completely. (On the 1D Laplacian above, whose largest eigenvalue is 2, the
+// weight does not help: 11 iterations at 1.0, 14 at 1.6.) Outside (0, 2) the
+// hierarchy refuses the weight.
+TEST(AmgHierarchy, WeightedSmootherStaysSymmetricPositiveAndConvergesFasterOnTheMpsLaplacian) {
+  const int side = 32;
+  PpeSystem a = mps_laplacian_2d(side, 4.0);
+  const std::size_t n = a.rows();
+  AmgCsr p, ac;
+  aggregated_two_level(a, side, p, ac);
+  std::vector<double> exact(n);
+  for (std::size_t i = 0; i < n; ++i)
+    exact[i] = std::sin(0.1 * static_cast<double>(i % 32)) * std::cos(0.07 * static_cast<double>(i / 32)) + 1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+      s += a.value[static_cast<std::size_t>(k)] * exact[static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)])];
+    a.rhs[i] = s;
+  }
+  std::vector<int> iterations;
+  for (double omega : {1.0, kAmgRelaxWeight, 1.99}) {
+    AmgHierarchy h(omega);
+    EXPECT_EQ(h.relax_weight(), omega);
+    h.set({ac}, {p}, n);
+    h.set_fine(a);
+    std::vector<double> u(n), v(n), mu, mv;
+    for (std::size_t i = 0; i < n; ++i) {
+      u[i] = std::sin(0.3 * static_cast<double>(i)) + 0.2;
+      v[i] = std::cos(0.17 * static_cast<double>(i * i));
+    }
+    h.apply(a, u, mu);
+    h.apply(a, v, mv);
+    EXPECT_NEAR(dot(mu, v), dot(u, mv), 1e-12 * std::abs(dot(mu, v))) << omega;
+    EXPECT_GT(dot(mu, u), 0.0) << omega;
+    std::vector<double> x(n, 0.0);
+    const PpeSolveInfo info =
+        pcg_solve(a, [&](const std::vector<double>& r, std::vector<double>& z) { h.apply(a, r, z); }, x, 1e-10, 500);
+    EXPECT_TRUE(info.converged) << omega;
+    for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(x[i], exact[i], 1e-7) << omega << " " << i;
+    iterations.push_back(info.iterations);
+  }
+  // Measured: 11 / 9 / 9 iterations (omega 1.0 / 1.6 / 1.99). With this
+  // weak coarse space (piecewise constants) the coarse correction limits the
+  // rate, so the smoother's gain shows as 2 iterations; an unweighted sweep
+  // (the weight ignored) takes 11 again and fails this.
+  EXPECT_LT(iterations[1], iterations[0]);
+  EXPECT_THROW(AmgHierarchy(0.0), std::invalid_argument);
+  EXPECT_THROW(AmgHierarchy(2.0), std::invalid_argument);
+  EXPECT_THROW(AmgHierarchy(std::nan("")), std::invalid_argument);
+}
 }  // namespace
 }  // namespace mpsfsi
