@@ -1,5 +1,8 @@
 #include "common/neighbour_list.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,8 +10,9 @@
 namespace mpsfsi {
 
 std::size_t NeighbourList::bytes() const {
-  return offset.capacity() * sizeof(std::size_t) + index.capacity() * sizeof(std::uint32_t) +
-         distance.capacity() * sizeof(double);
+  return offset.capacity() * sizeof(std::size_t) + length.capacity() * sizeof(std::uint32_t) +
+         index.capacity() * sizeof(std::uint32_t) + distance.capacity() * sizeof(double) +
+         block_start.capacity() * sizeof(std::size_t);
 }
 
 namespace {
@@ -41,9 +45,70 @@ inline void for_candidate_ranges(const CellGrid& g, const Vec2& xi, double re, d
   }
 }
 
-void resize_pairs(NeighbourList& out, std::size_t pairs) {
-  out.index.resize(pairs);
-  out.distance.resize(pairs);
+// Particles of block b of `blocks`: [n b / blocks, n (b + 1) / blocks).
+std::size_t block_first(std::size_t n, std::size_t blocks, std::size_t b) { return n * b / blocks; }
+
+// One pass over the blocks (block b on thread b mod threads): row(i, sj, sr)
+// puts particle i's neighbours (index, distance, in list order) into the
+// scratch vectors, growing them as needed, and returns how many; they are
+// copied to the block's room out.block_start[b] .. [b + 1]. needed[b] gets
+// the block's pairs. Returns false if a block did not fit (its rows are then
+// incomplete; needed is right either way).
+template <class Row>
+bool fill_blocks(NeighbourList& out, std::size_t n, std::vector<std::size_t>& needed, Row&& row) {
+  const std::size_t blocks = needed.size();
+  bool fits = true;
+#pragma omp parallel reduction(&& : fits)
+  {
+    std::vector<std::uint32_t> sj;
+    std::vector<double> sr;
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    for (auto b = static_cast<std::size_t>(omp_get_thread_num()); b < blocks; b += threads) {
+      std::size_t at = out.block_start[b];
+      const std::size_t limit = out.block_start[b + 1];
+      for (std::size_t i = block_first(n, blocks, b); i < block_first(n, blocks, b + 1); ++i) {
+        const std::size_t m = row(i, sj, sr);
+        out.offset[i] = at;
+        out.length[i] = static_cast<std::uint32_t>(m);
+        if (at + m <= limit) {
+          std::copy_n(sj.data(), m, out.index.data() + at);
+          std::copy_n(sr.data(), m, out.distance.data() + at);
+        } else {
+          fits = false;
+        }
+        at += m;
+      }
+      needed[b] = at - out.block_start[b];
+    }
+  }
+  return fits;
+}
+
+// Fills `out` for n particles: in one pass if its blocks (one per thread)
+// have room from an earlier build, else (first build, other sizes, or a
+// block that outgrew its room) after sizing each block's room to its pairs
+// plus 1/64 plus 256 slots. The rows are the same either way.
+template <class Row>
+void fill_rows(NeighbourList& out, std::size_t n, Row&& row) {
+  const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+  const std::size_t blocks = std::max<std::size_t>(1, std::min(threads, n));
+  const bool laid_out = out.block_start.size() == blocks + 1 && out.offset.size() == n + 1 && out.length.size() == n;
+  if (!laid_out) {
+    out.offset.assign(n + 1, 0);
+    out.length.assign(n, 0);
+    out.block_start.assign(blocks + 1, 0);  // no room: the first pass only counts
+  }
+  std::vector<std::size_t> needed(blocks, 0);
+  if (!fill_blocks(out, n, needed, row)) {
+    for (std::size_t b = 0; b < blocks; ++b)
+      out.block_start[b + 1] = out.block_start[b] + needed[b] + needed[b] / 64 + 256;
+    out.index.resize(out.block_start[blocks]);
+    out.distance.resize(out.block_start[blocks]);
+    fill_blocks(out, n, needed, row);  // fits now: the rows are the same
+  }
+  out.offset[n] = out.block_start[blocks];
+  out.pair_count = 0;
+  for (std::size_t v : needed) out.pair_count += v;
 }
 
 }  // namespace
@@ -52,96 +117,62 @@ void build_neighbour_list(const CellGrid& grid, std::span<const Vec2> pos, doubl
                           NeighbourList& out) {
   if (!(re > 0.0) || !std::isfinite(re)) throw std::invalid_argument("build_neighbour_list: radius must be positive");
   const double re2 = re * re;
-  const auto n = static_cast<std::ptrdiff_t>(pos.size());
   out.re = re;
-  out.offset.resize(pos.size() + 1);
-  out.offset[0] = 0;
   const auto sorted = grid.sorted();
   const auto spos = grid.sorted_positions();
-  // Both passes test candidates without a branch (about half the candidates
-  // are neighbours, so a branch would be mispredicted often).
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+  // Candidates are compacted into the scratch without a branch (written
+  // whether they pass or not; about half the candidates are neighbours, so a
+  // branch would be mispredicted often), then the distances taken.
+  fill_rows(out, pos.size(), [&](std::size_t i, std::vector<std::uint32_t>& sj, std::vector<double>& sr) {
     const Vec2 xi = pos[i];
     const auto self = static_cast<std::uint32_t>(i);
-    std::size_t c = 0;
+    std::size_t m = 0;
     for_candidate_ranges(grid, xi, re, re2, [&](std::uint32_t a, std::uint32_t b) {
+      if (sj.size() < m + (b - a)) {
+        sj.resize(2 * (m + (b - a)));
+        sr.resize(sj.size());
+      }
       for (std::uint32_t k = a; k < b; ++k) {
         const Vec2 d = spos[k] - xi;
-        c += static_cast<std::size_t>((d.x * d.x + d.y * d.y < re2) & (sorted[k] != self));
+        const double r2 = d.x * d.x + d.y * d.y;
+        sj[m] = sorted[k];
+        sr[m] = r2;
+        m += static_cast<std::size_t>((r2 < re2) & (sorted[k] != self));
       }
     });
-    out.offset[i + 1] = c;
-  }
-  for (std::ptrdiff_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  resize_pairs(out, out.offset[pos.size()]);
-#pragma omp parallel
-  {
-    // Candidates are compacted into a per-thread scratch (written whether
-    // they pass or not), then the particle's neighbours are copied out.
-    std::vector<std::uint32_t> sj;
-    std::vector<double> sr2;
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const Vec2 xi = pos[i];
-      const auto self = static_cast<std::uint32_t>(i);
-      std::size_t m = 0;
-      for_candidate_ranges(grid, xi, re, re2, [&](std::uint32_t a, std::uint32_t b) {
-        if (sj.size() < m + (b - a)) {
-          sj.resize(2 * (m + (b - a)));
-          sr2.resize(sj.size());
-        }
-        for (std::uint32_t k = a; k < b; ++k) {
-          const Vec2 d = spos[k] - xi;
-          const double r2 = d.x * d.x + d.y * d.y;
-          sj[m] = sorted[k];
-          sr2[m] = r2;
-          m += static_cast<std::size_t>((r2 < re2) & (sorted[k] != self));
-        }
-      });
-      const std::size_t o = out.offset[i];
-      for (std::size_t q = 0; q < m; ++q) {
-        out.index[o + q] = sj[q];
-        out.distance[o + q] = std::sqrt(sr2[q]);
-      }
-    }
-  }
+    for (std::size_t q = 0; q < m; ++q) sr[q] = std::sqrt(sr[q]);
+    return m;
+  });
 }
 
 void restrict_neighbour_list(const NeighbourList& big, double re, NeighbourList& out) {
   if (re > big.re) throw std::invalid_argument("restrict_neighbour_list: radius grows");
-  const auto n = static_cast<std::ptrdiff_t>(big.particles());
   out.re = re;
-  out.offset.resize(big.offset.size());
-  out.offset[0] = 0;
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    std::size_t c = 0;
-    for (std::size_t k = big.begin(i); k < big.end(i); ++k) c += big.distance[k] < re;
-    out.offset[i + 1] = c;
-  }
-  for (std::ptrdiff_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  resize_pairs(out, out.offset[big.particles()]);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    std::size_t o = out.offset[i];
+  fill_rows(out, big.particles(), [&](std::size_t i, std::vector<std::uint32_t>& sj, std::vector<double>& sr) {
+    const std::size_t len = big.count(i);
+    if (sj.size() < len) {
+      sj.resize(2 * len);
+      sr.resize(sj.size());
+    }
+    std::size_t m = 0;
     for (std::size_t k = big.begin(i); k < big.end(i); ++k) {
       const double r = big.distance[k];
-      if (r < re) {
-        out.index[o] = big.index[k];
-        out.distance[o] = r;
-        ++o;
-      }
+      sj[m] = big.index[k];
+      sr[m] = r;
+      m += static_cast<std::size_t>(r < re);
     }
-  }
+    return m;
+  });
 }
 
 void brute_force_neighbour_list(std::span<const Vec2> pos, double re, NeighbourList& out) {
   const double re2 = re * re;
   out.re = re;
   out.offset.assign(1, 0);
+  out.length.clear();
   out.index.clear();
   out.distance.clear();
+  out.block_start.clear();
   for (std::size_t i = 0; i < pos.size(); ++i) {
     for (std::size_t j = 0; j < pos.size(); ++j) {
       if (i == j) continue;
@@ -153,8 +184,10 @@ void brute_force_neighbour_list(std::span<const Vec2> pos, double re, NeighbourL
         out.distance.push_back(r);
       }
     }
+    out.length.push_back(static_cast<std::uint32_t>(out.index.size() - out.offset.back()));
     out.offset.push_back(out.index.size());
   }
+  out.pair_count = out.index.size();
 }
 
 }  // namespace mpsfsi

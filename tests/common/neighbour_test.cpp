@@ -124,6 +124,47 @@ TEST(NeighbourSearch, SmallerRadiiAreFilteredFromTheLargest) {
   EXPECT_EQ(as_sets(ns.list(big)), as_sets(ref));
 }
 
+// Rebuilds refill the list in one pass into the room each block of rows kept
+// from the last build; a block that outgrows its room is laid out again.
+// Every rebuild must equal the O(N^2) search: after a small motion (one
+// pass), after a compression that adds about half the pairs to every row
+// (more than the room), after an expansion (rows shrink, room left over), and
+// with another thread count (another block layout). Both lists (the radius
+// searched and the one filtered from it) are checked.
+TEST(NeighbourSearch, RefilledListsMatchBruteForceAsParticlesMove) {
+  auto pos = random_set(3000, 6.0, 11);
+  NeighbourSearch ns;
+  const int big = ns.add_radius(0.4);
+  const int small = ns.add_radius(0.21);
+  auto check = [&](const char* what) {
+    ns.rebuild(pos);
+    NeighbourList ref;
+    brute_force_neighbour_list(pos, 0.4, ref);
+    EXPECT_EQ(as_sets(ns.list(big)), as_sets(ref)) << what;
+    EXPECT_EQ(ns.list(big).pairs(), ref.pairs()) << what;
+    brute_force_neighbour_list(pos, 0.21, ref);
+    EXPECT_EQ(as_sets(ns.list(small)), as_sets(ref)) << what;
+    EXPECT_EQ(ns.list(small).pairs(), ref.pairs()) << what;
+  };
+  check("first build");
+  const std::size_t room = ns.list(big).offset.back();
+  std::mt19937_64 g(12);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  for (auto& p : pos) p += Vec2{u(g), u(g)};
+  check("small motion");
+  EXPECT_EQ(ns.list(big).offset.back(), room);  // refilled in place
+  for (auto& p : pos) p = 0.8 * p;  // 1.56x the pairs: no block fits
+  check("compression");
+  EXPECT_GT(ns.list(big).offset.back(), room);  // laid out again
+  for (auto& p : pos) p = 1.5 * p;
+  check("expansion");
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(saved == 1 ? 2 : 1);
+  check("other thread count");
+  omp_set_num_threads(saved);
+  check("thread count back");
+}
+
 TEST(NeighbourSearch, DeterministicWithOneOrTwoThreads) {
   const auto pos = clustered_set(20000, 5);
   auto build = [&](int threads) {
@@ -139,10 +180,17 @@ TEST(NeighbourSearch, DeterministicWithOneOrTwoThreads) {
   const auto [l1, n1] = build(1);
   const auto [l2, n2] = build(2);
   omp_set_num_threads(saved);
-  // Bitwise identical lists and sums, not merely close.
-  EXPECT_EQ(l1.offset, l2.offset);
-  EXPECT_EQ(l1.index, l2.index);
-  EXPECT_EQ(0, std::memcmp(l1.distance.data(), l2.distance.data(), l1.distance.size() * sizeof(double)));
+  // Bitwise identical rows and sums, not merely close (the layout differs:
+  // one block of rows per thread, each with its own room).
+  ASSERT_EQ(l1.particles(), l2.particles());
+  EXPECT_EQ(l1.pairs(), l2.pairs());
+  for (std::size_t i = 0; i < l1.particles(); ++i) {
+    ASSERT_EQ(l1.count(i), l2.count(i)) << i;
+    EXPECT_TRUE(std::equal(l1.neighbours(i).begin(), l1.neighbours(i).end(), l2.neighbours(i).begin())) << i;
+    EXPECT_EQ(0, std::memcmp(l1.distance.data() + l1.begin(i), l2.distance.data() + l2.begin(i),
+                             l1.count(i) * sizeof(double)))
+        << i;
+  }
   EXPECT_EQ(0, std::memcmp(n1.data(), n2.data(), n1.size() * sizeof(double)));
 }
 
