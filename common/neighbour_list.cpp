@@ -102,8 +102,19 @@ void fill_rows(NeighbourList& out, std::size_t n, Row&& row) {
   if (!fill_blocks(out, n, needed, row)) {
     for (std::size_t b = 0; b < blocks; ++b)
       out.block_start[b + 1] = out.block_start[b] + needed[b] + needed[b] / 64 + 256;
-    out.index.resize(out.block_start[blocks]);
-    out.distance.resize(out.block_start[blocks]);
+    const std::size_t slots = out.block_start[blocks];
+    if (slots > out.index.capacity()) {
+      // Grown (or the first layout): the old rows are refilled anyway, so they
+      // are dropped rather than copied, and 1/16 more is reserved, so that
+      // later layouts (rows that gained neighbours) stay in place. Reserved
+      // but untouched capacity costs no resident memory.
+      out.index.clear();
+      out.distance.clear();
+      out.index.reserve(slots + slots / 16);
+      out.distance.reserve(slots + slots / 16);
+    }
+    out.index.resize(slots);
+    out.distance.resize(slots);
     fill_blocks(out, n, needed, row);  // fits now: the rows are the same
   }
   out.offset[n] = out.block_start[blocks];
