@@ -12,6 +12,7 @@ endif()
 option(MPSFSI_BUILD_TESTS "Build the unit and regression tests" ON)
 option(MPSFSI_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(MPSFSI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MPSFSI_NATIVE "Compile for this machine's CPU (-march=native); OFF for binaries that run on any x86-64" ON)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -28,6 +29,20 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # GCC 12 reports -Wrestrict falsely inside std::string concatenation at -O3
   # (GCC bug 105329); the warning points into libstdc++, not at our code.
   target_compile_options(mpsfsi_warnings INTERFACE -Wno-restrict)
+endif()
+if(MPSFSI_NATIVE)
+  # The setup builds on the machine that runs the code (CI included), so the
+  # compiler may use all its instructions (AVX2/AVX-512, FMA): the 24 444-
+  # particle dam break runs about 5 % faster (docs/fluid.md, "Session 6").
+  # Results differ from a generic build in the last bits (fused multiply-add)
+  # but stay the same on any number of threads.
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native MPSFSI_HAVE_MARCH_NATIVE)
+  if(MPSFSI_HAVE_MARCH_NATIVE)
+    add_compile_options(-march=native)  # every target: libraries, app, tests, benchmarks
+  else()
+    message(STATUS "mpsfsi: the compiler does not take -march=native; building for the generic CPU")
+  endif()
 endif()
 if(MPSFSI_SANITIZE)
   target_compile_options(mpsfsi_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
