@@ -45,24 +45,6 @@ void ppe_spmv(const PpeSystem& a, const std::vector<double>& x, std::vector<doub
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) y[static_cast<std::size_t>(ii)] = row_product(a, x, static_cast<std::size_t>(ii));
 }
 
-double ppe_relative_residual(const PpeSystem& a, const std::vector<double>& x) {
-  const std::vector<double>& b = a.rhs;
-  const double rr = blocked_sum(a.rows(), [&](std::size_t lo, std::size_t hi) {
-    double s = 0.0;
-    for (std::size_t i = lo; i < hi; ++i) {
-      const double r = b[i] - row_product(a, x, i);
-      s += r * r;
-    }
-    return s;
-  });
-  const double bb = blocked_sum(a.rows(), [&](std::size_t lo, std::size_t hi) {
-    double s = 0.0;
-    for (std::size_t i = lo; i < hi; ++i) s += b[i] * b[i];
-    return s;
-  });
-  return bb > 0.0 ? std::sqrt(rr / bb) : std::sqrt(rr);
-}
-
 PpeSolveInfo pcg_solve(const PpeSystem& a, const PpePreconditioner& m, std::vector<double>& x, double tol, int max_it) {
   PpeSolveInfo info;
   const std::size_t n = a.rows();

@@ -17,10 +17,6 @@ using PpePreconditioner = std::function<void(const std::vector<double>& r, std::
 // y = A x, rows in parallel (OpenMP).
 void ppe_spmv(const PpeSystem& a, const std::vector<double>& x, std::vector<double>& y);
 
-// |b - A x|_2 / |b|_2 (|b - A x|_2 if b = 0), rows in parallel; the same
-// bits on any number of threads.
-double ppe_relative_residual(const PpeSystem& a, const std::vector<double>& x);
-
 // PCG on A x = b (x: initial guess in, solution out), stopping at
 // |b - A x|_2 <= tol |b|_2 or after max_it iterations. The recursive residual
 // drifts from the true one, so CG is restarted from the current x (at most 4

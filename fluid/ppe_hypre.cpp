@@ -215,9 +215,10 @@ class HypreAmgSolver final : public PpeSolver {
     const std::size_t fine = keep ? sys.particles : n;
     const bool fresh = !keep || hier_.empty() || hier_.fine_rows() != fine || since_setup_ >= setup_every_;
     if (fresh) build_hierarchy(sys, keep);
-    int its = pcg(sys, x, keep);
+    PpeSolveInfo run = pcg(sys, x, keep);
+    int its = run.iterations;
     auto met = [this](double residual) { return std::isfinite(residual) && residual <= tol_ * 1.0001; };
-    info.residual = ppe_relative_residual(sys, x);
+    info.residual = run.residual;  // pcg_solve's true relative residual at exit
     bool ok = met(info.residual);
     bool rebuilt = false;
     if (fresh) {
@@ -227,10 +228,11 @@ class HypreAmgSolver final : public PpeSolver {
       rebuilt = true;
       x = guess_;
       build_hierarchy(sys, keep);
-      const int again = pcg(sys, x, keep);
+      run = pcg(sys, x, keep);
+      const int again = run.iterations;
       fresh_iterations_ = again;
       its += again;
-      info.residual = ppe_relative_residual(sys, x);
+      info.residual = run.residual;
       ok = met(info.residual);
     } else if (its > 2 * fresh_iterations_ + 5) {
       since_setup_ = setup_every_;  // worn out: rebuild at the next solve
@@ -310,13 +312,13 @@ class HypreAmgSolver final : public PpeSolver {
 
   // PCG to the tolerance with the current hierarchy (mapped: the system's
   // rows reach a hierarchy in the particle numbering through row_particle);
-  // returns the iterations.
-  int pcg(const PpeSystem& sys, std::vector<double>& x, bool mapped) {
+  // returns pcg_solve's iterations and true relative residual.
+  PpeSolveInfo pcg(const PpeSystem& sys, std::vector<double>& x, bool mapped) {
     hier_.set_fine(sys, mapped ? std::span<const std::int32_t>(sys.row_particle) : std::span<const std::int32_t>());
     const PpeSolveInfo r = pcg_solve(
         sys, [this, &sys](const std::vector<double>& res, std::vector<double>& z) { hier_.apply(sys, res, z); }, x,
         tol_, max_it_);
-    return r.iterations;
+    return r;
   }
 
   double tol_;
