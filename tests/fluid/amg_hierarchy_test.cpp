@@ -1,14 +1,14 @@
 // AmgHierarchy's V-cycle (fluid/amg_hierarchy.hpp) and the shared PCG
 // (fluid/pcg.hpp) on systems with known answers: a two-level geometric
 // hierarchy for the 1D Dirichlet Laplacian (linear interpolation, Galerkin
-// coarse operator), a single-level hierarchy (exact dense solve), and the
-// errors a wrong hierarchy gives.
+// coarse operator), a two-level hierarchy by aggregation for the 2D MPS
+// Laplacian (the smoother's weight), a single-level hierarchy (exact dense
+// solve), and the errors a wrong hierarchy gives.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -94,6 +94,21 @@ double dot(const std::vector<double>& u, const std::vector<double>& v) {
   return s;
 }
 
+// The cycle M (set_fine(a) done) is symmetric and positive: <M u, v> =
+// <u, M v> and <M u, u> > 0 for two fixed vectors (rounding: 1e-12 relative).
+void expect_symmetric_positive(const AmgHierarchy& h, const PpeSystem& a, const std::string& what) {
+  const std::size_t n = a.rows();
+  std::vector<double> u(n), v(n), mu, mv;
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = std::sin(0.3 * static_cast<double>(i)) + 0.2;
+    v[i] = std::cos(0.17 * static_cast<double>(i * i));
+  }
+  h.apply(a, u, mu);
+  h.apply(a, v, mv);
+  EXPECT_NEAR(dot(mu, v), dot(u, mv), 1e-12 * std::abs(dot(mu, v))) << what;
+  EXPECT_GT(dot(mu, u), 0.0) << what;
+}
+
 TEST(AmgHierarchy, TwoLevelCycleIsSymmetricPositiveAndPreconditionsCg) {
   const std::size_t n = 63;
   PpeSystem a = laplacian_1d(n);
@@ -103,16 +118,7 @@ TEST(AmgHierarchy, TwoLevelCycleIsSymmetricPositiveAndPreconditionsCg) {
   h.set({ac}, {p}, n);
   ASSERT_EQ(h.levels(), 2u);
   h.set_fine(a);
-  // M symmetric and positive: <M u, v> = <u, M v>, <M u, u> > 0 (rounding: 1e-12 relative).
-  std::vector<double> u(n), v(n), mu, mv;
-  for (std::size_t i = 0; i < n; ++i) {
-    u[i] = std::sin(0.3 * static_cast<double>(i)) + 0.2;
-    v[i] = std::cos(0.17 * static_cast<double>(i * i));
-  }
-  h.apply(a, u, mu);
-  h.apply(a, v, mv);
-  EXPECT_NEAR(dot(mu, v), dot(u, mv), 1e-12 * std::abs(dot(mu, v)));
-  EXPECT_GT(dot(mu, u), 0.0);
+  expect_symmetric_positive(h, a, "two-level 1D");
   // PCG with the cycle: exact solution x* = i (n - 1 - i), b = A x*.
   std::vector<double> exact(n);
   for (std::size_t i = 0; i < n; ++i) exact[i] = static_cast<double>(i * (n - 1 - i));
@@ -351,15 +357,7 @@ TEST(AmgHierarchy, WeightedSmootherStaysSymmetricPositiveAndConvergesFasterOnThe
     EXPECT_EQ(h.relax_weight(), omega);
     h.set({ac}, {p}, n);
     h.set_fine(a);
-    std::vector<double> u(n), v(n), mu, mv;
-    for (std::size_t i = 0; i < n; ++i) {
-      u[i] = std::sin(0.3 * static_cast<double>(i)) + 0.2;
-      v[i] = std::cos(0.17 * static_cast<double>(i * i));
-    }
-    h.apply(a, u, mu);
-    h.apply(a, v, mv);
-    EXPECT_NEAR(dot(mu, v), dot(u, mv), 1e-12 * std::abs(dot(mu, v))) << omega;
-    EXPECT_GT(dot(mu, u), 0.0) << omega;
+    expect_symmetric_positive(h, a, "omega " + std::to_string(omega));
     std::vector<double> x(n, 0.0);
     const PpeSolveInfo info =
         pcg_solve(a, [&](const std::vector<double>& r, std::vector<double>& z) { h.apply(a, r, z); }, x, 1e-10, 500);
