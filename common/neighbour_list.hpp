@@ -56,9 +56,10 @@ struct NeighbourList {
 // the circle of radius re covers are scanned). OpenMP over contiguous blocks
 // of particles, one per thread. A list built before for as many particles and
 // threads is refilled in one pass into the room it has per block (its rows
-// change little from step to step); a block that no longer fits (or a first
-// build) costs a counting pass first, which sizes each block's room to its
-// pairs plus 1/64 (plus 256 slots).
+// change little from step to step). A first build, or a block that no
+// longer fits, costs a second pass: the first one counts each block's pairs,
+// the blocks' room is sized to them plus 1/64 (plus 256 slots), and the
+// second one fills.
 void build_neighbour_list(const CellGrid& grid, std::span<const Vec2> pos, double re,
                           NeighbourList& out);
 

@@ -315,10 +315,9 @@ class HypreAmgSolver final : public PpeSolver {
   // returns pcg_solve's iterations and true relative residual.
   PpeSolveInfo pcg(const PpeSystem& sys, std::vector<double>& x, bool mapped) {
     hier_.set_fine(sys, mapped ? std::span<const std::int32_t>(sys.row_particle) : std::span<const std::int32_t>());
-    const PpeSolveInfo r = pcg_solve(
+    return pcg_solve(
         sys, [this, &sys](const std::vector<double>& res, std::vector<double>& z) { hier_.apply(sys, res, z); }, x,
         tol_, max_it_);
-    return r;
   }
 
   double tol_;
