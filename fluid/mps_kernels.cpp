@@ -115,7 +115,8 @@ void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<con
 
 void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
                   std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
-                  std::vector<std::int32_t>& unknown, double compress, std::span<const double> surface_value) {
+                  std::vector<std::int32_t>& unknown, double compress, std::span<const double> surface_value,
+                  bool sort_columns) {
   const std::size_t np = lap.particles();
   unknown.assign(np, -1);
   std::int32_t rows = 0;
@@ -140,6 +141,7 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
   sys.column.resize(nnz);
   sys.value.resize(nnz);
   sys.rhs.resize(static_cast<std::size_t>(rows));
+  sys.columns_sorted = sort_columns;
   const double scale = lambda0 * n0 / (2.0 * kD);
 
   for_particles(static_cast<std::size_t>(rows), [&](std::size_t r) {
@@ -163,8 +165,9 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
     sys.column[m] = static_cast<std::int32_t>(r);
     sys.value[m] = diag + scale * compress;
     ++m;
-    // Sort the row by column (insertion sort: rows are short, ~45 entries).
-    for (std::size_t a = base + 1; a < m; ++a) {
+    // Sort the row by column (insertion sort: rows are short, ~45 entries,
+    // but in cell order, far from sorted: half of the assembly's time).
+    for (std::size_t a = base + 1; sort_columns && a < m; ++a) {
       const std::int32_t c = sys.column[a];
       const double v = sys.value[a];
       std::size_t b = a;

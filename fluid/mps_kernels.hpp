@@ -103,10 +103,13 @@ void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<con
 // compress (1/m^2) is the artificial compressibility term rho*kappa/dt^2 of
 // the equation  -<lap p>_i + compress p_i = s_i  (kappa in 1/Pa; public MPS
 // code of Koshizuka's group): A_ii gets lambda0 n0/(2d) compress in addition.
+// sort_columns: sort each row by column (sys.columns_sorted = true); false
+// leaves the neighbour list's order with the diagonal last, for a solver
+// that takes any order (PpeSolver::needs_sorted_columns).
 void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
                   std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
                   std::vector<std::int32_t>& unknown, double compress = 0.0,
-                  std::span<const double> surface_value = {});
+                  std::span<const double> surface_value = {}, bool sort_columns = true);
 
 // Eq. (11) with the neighbourhood minimum pressure (Koshizuka & Oka 1996):
 //   <grad p>_i = d/n0 sum_j (p_j - p^_i)/r_ij^2 (x_j - x_i) w_ij,

@@ -205,6 +205,8 @@ class HypreAmgSolver final : public PpeSolver {
     ensure_mpi();
   }
   std::string name() const override { return "amg_hypre"; }
+  // The IJ matrix, the cycle and the PCG take a row's entries in any order.
+  bool needs_sorted_columns() const override { return false; }
 
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
     PpeSolveInfo info;

@@ -18,6 +18,13 @@ namespace {
 
 using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
+// The Eigen, CHOLMOD and IC(0) solvers read rows in column order.
+void require_sorted_columns(const PpeSystem& s, const std::string& solver) {
+  if (!s.columns_sorted)
+    throw std::invalid_argument(solver + ": the PPE rows are not sorted by column; assemble the system with "
+                                "sort_columns = true (the solver's needs_sorted_columns())");
+}
+
 // Copies the CSR into an Eigen matrix (Eigen needs int offsets; the copy is
 // cheap next to the solve and keeps PpeSystem independent of Eigen).
 SpMat to_eigen(const PpeSystem& s) {
@@ -65,6 +72,7 @@ class CgSolver final : public PpeSolver {
     PpeSolveInfo info;
     const auto n = static_cast<Eigen::Index>(sys.rows());
     if (n == 0) { info.converged = true; return info; }
+    require_sorted_columns(sys, name_);
     SpMat a = to_eigen(sys);
     Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), n);
     Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
@@ -94,6 +102,7 @@ class CgIcSolver final : public PpeSolver {
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
     PpeSolveInfo info;
     if (sys.rows() == 0) { info.converged = true; return info; }
+    require_sorted_columns(sys, name());
     if (!factor_.compute(sys)) return info;  // not SPD even with a shift: not converged
     return ic0_cg_solve(sys, factor_, x, tol_, max_it_);
   }
@@ -114,6 +123,7 @@ class CgIcEigenSolver final : public PpeSolver {
     PpeSolveInfo info;
     const auto n = static_cast<Eigen::Index>(sys.rows());
     if (n == 0) { info.converged = true; return info; }
+    require_sorted_columns(sys, name());
     SpMat ar = to_eigen(sys);
     Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), n);
     Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
@@ -144,6 +154,7 @@ class CholmodSolver final : public PpeSolver {
     PpeSolveInfo info;
     const auto n = static_cast<Eigen::Index>(sys.rows());
     if (n == 0) { info.converged = true; return info; }
+    require_sorted_columns(sys, name());
     SpMat ar = to_eigen(sys);
     ColMat a = ar;  // CHOLMOD takes the lower triangle of a column-major matrix
     Eigen::CholmodSupernodalLLT<ColMat, Eigen::Lower> llt;
@@ -166,6 +177,7 @@ class ThrowOnFailure final : public PpeSolver {
   ThrowOnFailure(std::unique_ptr<PpeSolver> inner, double tol, int max_it)
       : inner_(std::move(inner)), tol_(tol), max_it_(max_it) {}
   std::string name() const override { return inner_->name(); }
+  bool needs_sorted_columns() const override { return inner_->needs_sorted_columns(); }
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
     const PpeSolveInfo info = inner_->solve(sys, x);
     if (info.converged) return info;

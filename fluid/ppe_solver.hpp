@@ -16,8 +16,12 @@ namespace mpsfsi {
 // off-diagonal entry (the matrix is symmetric, so CSR = CSC).
 struct PpeSystem {
   std::vector<std::int64_t> row_start{0};  // rows() + 1
-  std::vector<std::int32_t> column;        // sorted within each row
+  std::vector<std::int32_t> column;        // sorted within each row if columns_sorted
   std::vector<double> value;
+  // False when assemble_ppe left each row in neighbour-list order, for a
+  // solver whose needs_sorted_columns() is false (sorting was half of the
+  // assembly; issue 4, speed). Solvers that need sorted rows refuse it.
+  bool columns_sorted = true;
   std::vector<double> rhs;
   // Optional (assemble_ppe fills them): the particle of each row, in
   // increasing order, and the number of particles. A solver may use them to
@@ -41,6 +45,10 @@ class PpeSolver {
   // x holds the initial guess on entry (size rows(); warm start) and the
   // solution on exit.
   virtual PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) = 0;
+  // Whether solve() needs the columns of each row in increasing order
+  // (PpeSystem::columns_sorted). True for the Eigen, CHOLMOD and IC(0)
+  // solvers; amg_hypre takes any order.
+  virtual bool needs_sorted_columns() const { return true; }
 };
 
 // What a solver does when a solve ends above its tolerance (after

@@ -5,6 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/kernel.hpp"
 #include "common/operators.hpp"
@@ -172,6 +176,60 @@ TEST(PpeAssembly, CompressibilityAddsToTheDiagonalOnly) {
       const bool diag = a.column[kk] == static_cast<std::int32_t>(r);
       // Same arithmetic plus one addition: rounding of the diagonal only.
       EXPECT_NEAR(b.value[kk] - a.value[kk], diag ? shift : 0.0, 1e-12 * std::abs(a.value[kk]));
+    }
+  }
+}
+
+// sort_columns = false (for amg_hypre, issue 4 speed) keeps each row's
+// entries in neighbour-list order: the same entries, bit for bit, as the
+// sorted assembly, and refused by the solvers that read rows in order.
+TEST(PpeAssembly, UnsortedRowsHoldTheSameEntriesAndSortedSolversRefuseThem) {
+  const int nx = 14;
+  auto pos = lattice(nx, nx, l0);
+  auto nl = list_for(pos, 4.0 * l0);
+  const auto c = square_lattice_constants(l0, 4.0 * l0);
+  std::vector<Role> role(pos.size(), Role::fluid);
+  std::fill(role.begin(), role.begin() + nx, Role::wall);
+  std::vector<std::uint8_t> surface(pos.size(), 0);
+  std::fill(surface.end() - nx, surface.end(), std::uint8_t{1});
+  std::vector<double> s(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) s[i] = 1000.0 * std::sin(0.7 * static_cast<double>(i));
+  PpeSystem a, b;
+  std::vector<std::int32_t> ua, ub;
+  assemble_ppe(nl, role, surface, s, c.n0, c.lambda0, a, ua);
+  assemble_ppe(nl, role, surface, s, c.n0, c.lambda0, b, ub, 0.0, {}, false);
+  EXPECT_TRUE(a.columns_sorted);
+  EXPECT_FALSE(b.columns_sorted);
+  ASSERT_EQ(a.row_start, b.row_start);
+  EXPECT_EQ(ua, ub);
+  EXPECT_EQ(a.rhs, b.rhs);
+  std::size_t unsorted_rows = 0;
+  for (std::size_t r = 0; r < a.rows(); ++r) {
+    const auto lo = static_cast<std::size_t>(a.row_start[r]), hi = static_cast<std::size_t>(a.row_start[r + 1]);
+    std::vector<std::pair<std::int32_t, double>> ea, eb;
+    for (std::size_t k = lo; k < hi; ++k) {
+      ea.emplace_back(a.column[k], a.value[k]);
+      eb.emplace_back(b.column[k], b.value[k]);
+    }
+    EXPECT_TRUE(std::is_sorted(ea.begin(), ea.end()));
+    unsorted_rows += std::is_sorted(eb.begin(), eb.end()) ? 0 : 1;
+    std::sort(eb.begin(), eb.end());
+    // The same arithmetic in the same order (the row's entries are computed
+    // before the sort): equal bits.
+    EXPECT_EQ(ea, eb) << "row " << r;
+  }
+  // The neighbour list is in cell order, so rows come out of order (else
+  // this test would not tell the two assemblies apart).
+  EXPECT_GT(unsorted_rows, a.rows() / 2);
+  for (const char* name : {"cg_ic", "cg_diag", "cholmod", "cg_ic_eigen"}) {
+    auto solver = make_ppe_solver(name, 1e-8, 100);
+    EXPECT_TRUE(solver->needs_sorted_columns()) << name;
+    std::vector<double> x(b.rows(), 0.0);
+    try {
+      solver->solve(b, x);
+      ADD_FAILURE() << name << " solved a system with unsorted rows";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("sort_columns"), std::string::npos) << e.what();
     }
   }
 }

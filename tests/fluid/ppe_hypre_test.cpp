@@ -106,7 +106,12 @@ TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
     auto lap = test::list_for(pos, 4.0 * l0);
     PpeSystem sys;
     std::vector<std::int32_t> unknown;
-    assemble_ppe(lap, role, surface, src, c.n0, c.lambda0, sys, unknown, 1e-3);
+    // As MpsFluid assembles for amg_hypre: rows in neighbour-list order.
+    ASSERT_FALSE(kept->needs_sorted_columns());
+    assemble_ppe(lap, role, surface, src, c.n0, c.lambda0, sys, unknown, 1e-3, {}, false);
+    PpeSystem sorted;  // for CHOLMOD
+    std::vector<std::int32_t> unknown_sorted;
+    assemble_ppe(lap, role, surface, src, c.n0, c.lambda0, sorted, unknown_sorted, 1e-3);
     ASSERT_EQ(sys.particles, np);
     ASSERT_EQ(sys.row_particle.size(), sys.rows());
     std::vector<double> x(sys.rows(), 0.0), y(sys.rows(), 0.0);
@@ -117,7 +122,7 @@ TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
     // (30 here would mean it no longer preconditions; measured: 9-11).
     EXPECT_LT(info.iterations, 30) << "step " << step;
     reused += info.reused_preconditioner ? 1 : 0;
-    ASSERT_TRUE(exact->solve(sys, y).converged);
+    ASSERT_TRUE(exact->solve(sorted, y).converged);
     double err = 0.0, ref = 0.0;
     for (std::size_t r = 0; r < x.size(); ++r) {
       err = std::max(err, std::abs(x[r] - y[r]));
