@@ -6,45 +6,57 @@
 #include <string>
 #include <utility>
 
+#include "fluid/csr_row.hpp"
+
 namespace mpsfsi {
 
 namespace {
 
-// Levels with fewer rows run serially: a parallel region costs a few
-// microseconds, more than a pass over a few thousand rows.
-constexpr std::ptrdiff_t kParallelRows = 4096;
+// A pass runs in parallel only with more than this many entries (matrix
+// entries, or rows for a vector pass); smaller ones run as a plain loop. A
+// parallel region costs 1-2 us even when its if clause keeps it on one
+// thread: with `omp parallel for if (rows > 4096)` the cycle's levels 1-7
+// (1 325 rows and fewer) took 150-190 us of a 750-850 us cycle on the
+// 24 444-particle dam break (session 7).
+constexpr std::size_t kParallelWork = 16384;
+
+// f(i) for the rows i in [0, n): in parallel (static schedule) if work > kParallelWork.
+template <class F>
+void for_rows(std::size_t n, std::size_t work, F&& f) {
+  if (work > kParallelWork) {
+    const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < m; ++i) f(static_cast<std::size_t>(i));
+  } else {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+  }
+}
 // The coarsest level is solved densely (n^2 doubles): meant for BoomerAMG's
 // coarsest level of at most 9 rows; a larger one means the coarsening stalled.
 constexpr std::size_t kMaxDenseRows = 3000;
 
 // res = b - A x for rows [0, n) of a CSR matrix (row starts of type I).
+// With out_map, row i's residual goes to res[out_map[i]] instead.
 template <class I>
 void residual(std::size_t rows, const I* start, const std::int32_t* col, const double* val, const double* b,
-              const double* x, double* res) {
-  const auto n = static_cast<std::ptrdiff_t>(rows);
-#pragma omp parallel for schedule(static) if (n > kParallelRows)
-  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    double s = b[i];
-    for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k)
-      s -= val[k] * x[static_cast<std::size_t>(col[k])];
-    res[i] = s;
-  }
+              const double* x, double* res, const std::int32_t* out_map = nullptr) {
+  for_rows(rows, static_cast<std::size_t>(start[rows] - start[0]), [&](std::size_t i) {
+    const double r = b[i] - csr_row_dot(static_cast<std::size_t>(start[i]), static_cast<std::size_t>(start[i + 1]),
+                                        col, val, x);
+    res[out_map ? static_cast<std::size_t>(out_map[i]) : i] = r;
+  });
 }
 
 // y = M v (overwrite) or y += M v (add) for an AmgCsr M. With a row map,
 // y has map.size() entries and y_i takes row map[i] of M.
 void multiply(const AmgCsr& m, const double* v, double* y, bool add, std::span<const std::int32_t> map = {}) {
-  const auto n = static_cast<std::ptrdiff_t>(map.empty() ? m.rows : map.size());
-#pragma omp parallel for schedule(static) if (n > kParallelRows)
-  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
+  const std::size_t n = map.empty() ? m.rows : map.size();
+  for_rows(n, std::max(n, m.column.size()), [&](std::size_t i) {
     const std::size_t row = map.empty() ? i : static_cast<std::size_t>(map[i]);
-    double s = add ? y[i] : 0.0;
-    for (auto k = static_cast<std::size_t>(m.start[row]); k < static_cast<std::size_t>(m.start[row + 1]); ++k)
-      s += m.value[k] * v[static_cast<std::size_t>(m.column[k])];
-    y[i] = s;
-  }
+    const double s = csr_row_dot(static_cast<std::size_t>(m.start[row]), static_cast<std::size_t>(m.start[row + 1]),
+                                 m.column.data(), m.value.data(), v);
+    y[i] = add ? y[i] + s : s;
+  });
 }
 
 // omega / sum_j |a_ij| per row, rows in parallel; throws naming the first bad row.
@@ -54,7 +66,7 @@ void inverse_l1(std::size_t rows, const I* start, const double* val, double omeg
   d.resize(rows);
   const auto n = static_cast<std::ptrdiff_t>(rows);
   std::ptrdiff_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad) if (n > kParallelRows)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (rows > kParallelWork)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     double s = 0.0;
@@ -185,7 +197,9 @@ void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> m
       if (map[i] < 0 || static_cast<std::size_t>(map[i]) >= fine_rows_ || (i > 0 && map[i] <= map[i - 1]))
         throw std::invalid_argument("AmgHierarchy: the map must increase within the hierarchy's rows");
     map_.assign(map.begin(), map.end());
-    if (res_mapped_.size() != fine_rows_) res_mapped_.assign(fine_rows_, 0.0);
+    // Zero once per map: each cycle writes the mapped rows only (all of
+    // them), so the rows without an entry stay zero.
+    res_mapped_.assign(fine_rows_, 0.0);
   }
   x_[0].resize(a0.rows());
   if (levels() > 1) res_[0].resize(a0.rows());
@@ -215,24 +229,17 @@ void AmgHierarchy::residual_of(std::size_t l, const PpeSystem& a0, const double*
 void AmgHierarchy::smooth_down(std::size_t l, const PpeSystem& a0, const double* b) const {
   const double* d = inv_l1_[l].data();
   double* x = x_[l].data();
-  const auto n = static_cast<std::ptrdiff_t>(x_[l].size());
-#pragma omp parallel for schedule(static) if (n > kParallelRows)
-  for (std::ptrdiff_t i = 0; i < n; ++i) x[i] = d[i] * b[i];
-  residual_of(l, a0, b, x, res_[l].data());
+  const std::size_t n = x_[l].size();
+  for_rows(n, n, [&](std::size_t i) { x[i] = d[i] * b[i]; });
   if (l == 0 && !map_.empty()) {
-    // Scatter into the hierarchy's numbering, restrict, and clear again (the
-    // rows without an entry stay zero).
-    const auto m = static_cast<std::ptrdiff_t>(map_.size());
-    const double* res = res_[0].data();
-    double* rm = res_mapped_.data();
-    const std::int32_t* map = map_.data();
-#pragma omp parallel for schedule(static) if (m > kParallelRows)
-    for (std::ptrdiff_t i = 0; i < m; ++i) rm[map[i]] = res[i];
-    multiply(restriction_[0], rm, b_[1].data(), false);
-#pragma omp parallel for schedule(static) if (m > kParallelRows)
-    for (std::ptrdiff_t i = 0; i < m; ++i) rm[map[i]] = 0.0;
+    // The residual straight into the hierarchy's numbering (set_fine keeps
+    // the rows without an entry at zero), then restricted from there.
+    residual(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), b, x, res_mapped_.data(),
+             map_.data());
+    multiply(restriction_[0], res_mapped_.data(), b_[1].data(), false);
     return;
   }
+  residual_of(l, a0, b, x, res_[l].data());
   multiply(restriction_[l], res_[l].data(), b_[l + 1].data(), false);
 }
 
@@ -245,9 +252,8 @@ void AmgHierarchy::smooth_up(std::size_t l, const PpeSystem& a0, const double* b
   double* res = res_[l].data();
   residual_of(l, a0, b, x, res);
   const double* d = inv_l1_[l].data();
-  const auto n = static_cast<std::ptrdiff_t>(x_[l].size());
-#pragma omp parallel for schedule(static) if (n > kParallelRows)
-  for (std::ptrdiff_t i = 0; i < n; ++i) out[i] = x[i] + d[i] * res[i];
+  const std::size_t n = x_[l].size();
+  for_rows(n, n, [&](std::size_t i) { out[i] = x[i] + d[i] * res[i]; });
 }
 
 void AmgHierarchy::solve_coarsest() const {

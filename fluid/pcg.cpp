@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "fluid/csr_row.hpp"
+
 namespace mpsfsi {
 
 namespace {
@@ -31,10 +33,8 @@ double blocked_sum(std::size_t n, F&& f) {
 }
 
 double row_product(const PpeSystem& a, const std::vector<double>& x, std::size_t i) {
-  double s = 0.0;
-  for (auto k = static_cast<std::size_t>(a.row_start[i]); k < static_cast<std::size_t>(a.row_start[i + 1]); ++k)
-    s += a.value[k] * x[static_cast<std::size_t>(a.column[k])];
-  return s;
+  return csr_row_dot(static_cast<std::size_t>(a.row_start[i]), static_cast<std::size_t>(a.row_start[i + 1]),
+                     a.column.data(), a.value.data(), x.data());
 }
 
 }  // namespace
