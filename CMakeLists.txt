@@ -30,6 +30,14 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # (GCC bug 105329); the warning points into libstdc++, not at our code.
   target_compile_options(mpsfsi_warnings INTERFACE -Wno-restrict)
 endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # std::sqrt need not set errno for a negative argument (no code reads errno
+  # after math functions; strtod's ERANGE is unaffected). With errno, GCC
+  # keeps every sqrt scalar behind a sign test: the neighbour search's sqrt
+  # pass was 39 % of its time (session 7). Results are the same to the bit
+  # (sqrt is correctly rounded either way).
+  add_compile_options(-fno-math-errno)  # every target
+endif()
 if(MPSFSI_NATIVE)
   # The setup builds on the machine that runs the code (CI included), so the
   # compiler may use all its instructions (AVX2/AVX-512, FMA): the 24 444-

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/candidate_filter.hpp"
 
 namespace mpsfsi {
 
@@ -131,9 +132,8 @@ void build_neighbour_list(const CellGrid& grid, std::span<const Vec2> pos, doubl
   out.re = re;
   const auto sorted = grid.sorted();
   const auto spos = grid.sorted_positions();
-  // Candidates are compacted into the scratch without a branch (written
-  // whether they pass or not; about half the candidates are neighbours, so a
-  // branch would be mispredicted often), then the distances taken.
+  // Candidates are compacted into the scratch (common/candidate_filter.hpp),
+  // then the distances taken.
   fill_rows(out, pos.size(), [&](std::size_t i, std::vector<std::uint32_t>& sj, std::vector<double>& sr) {
     const Vec2 xi = pos[i];
     const auto self = static_cast<std::uint32_t>(i);
@@ -143,13 +143,7 @@ void build_neighbour_list(const CellGrid& grid, std::span<const Vec2> pos, doubl
         sj.resize(2 * (m + (b - a)));
         sr.resize(sj.size());
       }
-      for (std::uint32_t k = a; k < b; ++k) {
-        const Vec2 d = spos[k] - xi;
-        const double r2 = d.x * d.x + d.y * d.y;
-        sj[m] = sorted[k];
-        sr[m] = r2;
-        m += static_cast<std::size_t>((r2 < re2) & (sorted[k] != self));
-      }
+      m = filter_candidates(spos.data(), sorted.data(), a, b, xi, re2, self, sj.data(), sr.data(), m);
     });
     for (std::size_t q = 0; q < m; ++q) sr[q] = std::sqrt(sr[q]);
     return m;
@@ -187,8 +181,7 @@ void brute_force_neighbour_list(std::span<const Vec2> pos, double re, NeighbourL
   for (std::size_t i = 0; i < pos.size(); ++i) {
     for (std::size_t j = 0; j < pos.size(); ++j) {
       if (i == j) continue;
-      const Vec2 d = pos[j] - pos[i];
-      const double r2 = d.x * d.x + d.y * d.y;
+      const double r2 = squared_distance(pos[j] - pos[i]);  // the search's arithmetic
       if (r2 < re2) {
         const double r = std::sqrt(r2);
         out.index.push_back(static_cast<std::uint32_t>(j));

@@ -4,10 +4,12 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <tuple>
 
+#include "common/candidate_filter.hpp"
 #include "common/operators.hpp"
 #include "common/particle_store.hpp"
 
@@ -192,6 +194,49 @@ TEST(NeighbourSearch, DeterministicWithOneOrTwoThreads) {
         << i;
   }
   EXPECT_EQ(0, std::memcmp(n1.data(), n2.data(), n1.size() * sizeof(double)));
+}
+
+// The vector loop of the neighbour search (AVX-512 where built with it)
+// against the scalar loop: the same candidates kept, in the same order, with
+// the same bits of r^2, for every range length 0..40 and offset (the masked
+// tails), with candidates exactly at the radius and the particle itself
+// among them.
+TEST(CandidateFilter, VectorLoopMatchesTheScalarLoopBitForBit) {
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec2> spos(64);
+  std::vector<std::uint32_t> sorted(64);
+  for (std::size_t k = 0; k < spos.size(); ++k) {
+    spos[k] = {u(g), u(g)};
+    sorted[k] = static_cast<std::uint32_t>(1000 + 7 * k);
+  }
+  const Vec2 xi{0.125, -0.25};
+  const double re = 0.75;
+  spos[5] = xi + Vec2{re, 0.0};  // exactly at re: r^2 = re^2 is not < re^2
+  spos[9] = xi;                  // the particle itself (index sorted[9])
+  const std::uint32_t self = sorted[9];
+  std::size_t kept = 0;
+  for (std::uint32_t a = 0; a < 24; ++a)
+    for (std::uint32_t len = 0; len <= 40; ++len) {
+      std::vector<std::uint32_t> j1(48, 0), j2(48, 0);
+      std::vector<double> r1(48, 0.0), r2(48, 0.0);
+      const std::size_t m1 = filter_candidates_scalar(spos.data(), sorted.data(), a, a + len, xi, re * re, self,
+                                                      j1.data(), r1.data(), 3);
+      const std::size_t m2 =
+          filter_candidates(spos.data(), sorted.data(), a, a + len, xi, re * re, self, j2.data(), r2.data(), 3);
+      ASSERT_EQ(m1, m2) << "range [" << a << ", " << a + len << ")";
+      for (std::size_t q = 3; q < m1; ++q) {
+        EXPECT_EQ(j1[q], j2[q]);
+        EXPECT_EQ(0, std::memcmp(&r1[q], &r2[q], sizeof(double))) << "r^2 of candidate " << j1[q];
+        EXPECT_NE(j1[q], self);
+        EXPECT_NE(j1[q], sorted[5]);
+      }
+      kept += m1 - 3;
+    }
+  // About pi/4 * (0.75)^2 of the candidates in [-1, 1]^2 lie within re: the
+  // loops kept some (else nothing was compared).
+  EXPECT_GT(kept, 1000u);
+  std::printf("filter_candidates: %s loop\n", filter_candidates_vectorised() ? "AVX-512" : "scalar");
 }
 
 TEST(NeighbourSearch, CellOrderSortsParticlesByCell) {
