@@ -32,6 +32,7 @@
 #include "common/phase_timer.hpp"
 #include "common/physics.hpp"
 #include "common/scene/scene_spec.hpp"
+#include "fluid/csr_row.hpp"
 #include "fluid/ic_cg.hpp"
 #include "bench/dam_break_scene.hpp"
 #include "fluid/mps_fluid.hpp"
@@ -123,24 +124,39 @@ int main(int argc, char** argv) {
   std::printf("warm guess (last step's pressure): relative residual %.3e\n", std::sqrt(rr / bb));
   {
     // The floor of any Krylov PPE solve: one CSR matrix-vector product, OpenMP
-    // over rows (best of 50). A PCG iteration costs at least one, plus its
-    // preconditioner's sweeps.
+    // over rows. A PCG iteration costs at least one, plus its preconditioner's
+    // sweeps. Two row loops, interleaved (this VM drifts): one running sum,
+    // and the four partial sums of csr_row_dot that pcg.cpp and the cycle use.
     std::vector<double> y(sys.rows()), xv(warm);
     const auto rows = static_cast<std::ptrdiff_t>(sys.rows());
-    double best = 1e300;
-    for (int r = 0; r < 50; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
+    std::vector<double> one_sum, four_sums;
+    for (int r = 0; r < 100; ++r) {
+      for (int four = 0; four < 2; ++four) {
+        const auto t0 = std::chrono::steady_clock::now();
 #pragma omp parallel for schedule(static)
-      for (std::ptrdiff_t i = 0; i < rows; ++i) {
-        double acc = 0.0;
-        for (auto k = sys.row_start[static_cast<std::size_t>(i)]; k < sys.row_start[static_cast<std::size_t>(i) + 1]; ++k)
-          acc += sys.value[static_cast<std::size_t>(k)] * xv[static_cast<std::size_t>(sys.column[static_cast<std::size_t>(k)])];
-        y[static_cast<std::size_t>(i)] = acc;
+        for (std::ptrdiff_t i = 0; i < rows; ++i) {
+          const auto lo = static_cast<std::size_t>(sys.row_start[static_cast<std::size_t>(i)]);
+          const auto hi = static_cast<std::size_t>(sys.row_start[static_cast<std::size_t>(i) + 1]);
+          double acc = 0.0;
+          if (four) {
+            acc = csr_row_dot(lo, hi, sys.column.data(), sys.value.data(), xv.data());
+          } else {
+            for (std::size_t k = lo; k < hi; ++k) acc += sys.value[k] * xv[static_cast<std::size_t>(sys.column[k])];
+          }
+          y[static_cast<std::size_t>(i)] = acc;
+        }
+        (four ? four_sums : one_sum).push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        xv[0] += 1e-300 * y[0];  // keep the product live
       }
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      xv[0] += 1e-300 * y[0];  // keep the product live
     }
-    std::printf("matrix-vector product: %.3f ms (best of 50, %d threads)\n", 1e3 * best, omp_get_max_threads());
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    std::printf("matrix-vector product (100 each, interleaved, %d threads): one running sum %.3f ms median, "
+                "%.3f best; four partial sums (csr_row_dot) %.3f median, %.3f best\n",
+                omp_get_max_threads(), 1e3 * median(one_sum), 1e3 * *std::min_element(one_sum.begin(), one_sum.end()),
+                1e3 * median(four_sums), 1e3 * *std::min_element(four_sums.begin(), four_sums.end()));
   }
   for (const auto& name : solvers) {
     std::unique_ptr<PpeSolver> s;
