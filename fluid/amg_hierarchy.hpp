@@ -1,6 +1,7 @@
 // AmgHierarchy: an algebraic multigrid hierarchy (coarse operators and
 // interpolations, built elsewhere: BoomerAMG's setup in fluid/ppe_hypre.cpp)
-// and our own V-cycle on it, with every level's loops in parallel (OpenMP).
+// and our own V-cycle on it, each pass in parallel (OpenMP) when it is large
+// enough to pay for a parallel region.
 // Debian's hypre is built without OpenMP, so its own V-cycle runs on one
 // thread; the cycle here runs the same hierarchy on all of them (issue 4,
 // speed). Used as the preconditioner of pcg_solve (fluid/pcg.hpp).

@@ -55,6 +55,9 @@ TEST(PpeHypre, SolvesAGridLaplacianToTheTolerance) {
   std::vector<double> exact;
   const PpeSystem sys = grid_system(60, exact);
   auto s = make_ppe_solver("amg_hypre", 1e-10, 200);
+  // Through make_ppe_solver's throw-on-failure wrapper, as MpsFluid asks it:
+  // amg_hypre takes rows in any order, so MpsFluid skips the sort.
+  EXPECT_FALSE(s->needs_sorted_columns());
   std::vector<double> x(sys.rows(), 0.0);
   const PpeSolveInfo info = s->solve(sys, x);
   EXPECT_TRUE(info.converged);
