@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fluid/amg_hierarchy.hpp"
+#include "fluid/amg_rebuild_policy.hpp"
 #include "fluid/pcg.hpp"
 
 namespace mpsfsi {
@@ -193,8 +194,9 @@ class IjSystem {
 // matrix (its l1 norms recomputed), and its rows reach the kept
 // interpolation through their particles (AmgHierarchy::set_fine's map).
 // A kept hierarchy whose PCG misses the tolerance is rebuilt and the solve
-// repeated from the same guess; one that needs more than twice the iterations
-// of the solve after its setup (+ 5) is rebuilt at the next solve.
+// repeated from the same guess; one whose iterations beyond those of the
+// solve after its setup add up to kAmgRebuildIterations (about one setup's
+// cost) is rebuilt at the next solve (fluid/amg_rebuild_policy.hpp).
 // The kept hierarchy is solver state outside the checkpoint: with K > 1 a
 // restarted run rebuilds it at its first solve, so it agrees with the
 // uninterrupted run to the tolerance, not bitwise.
@@ -215,7 +217,7 @@ class HypreAmgSolver final : public PpeSolver {
     const bool keep = setup_every_ > 1 && sys.row_particle.size() == n && sys.particles >= n;
     if (keep) guess_ = x;  // for a repeat after a kept hierarchy fails
     const std::size_t fine = keep ? sys.particles : n;
-    const bool fresh = !keep || hier_.empty() || hier_.fine_rows() != fine || since_setup_ >= setup_every_;
+    const bool fresh = !keep || hier_.empty() || hier_.fine_rows() != fine || policy_.rebuild_due();
     if (fresh) build_hierarchy(sys, keep);
     PpeSolveInfo run = pcg(sys, x, keep);
     int its = run.iterations;
@@ -224,7 +226,7 @@ class HypreAmgSolver final : public PpeSolver {
     bool ok = met(info.residual);
     bool rebuilt = false;
     if (fresh) {
-      fresh_iterations_ = its;
+      policy_.built(its);
     } else if (!ok) {
       // The kept hierarchy no longer preconditions this system: rebuild, redo.
       rebuilt = true;
@@ -232,14 +234,13 @@ class HypreAmgSolver final : public PpeSolver {
       build_hierarchy(sys, keep);
       run = pcg(sys, x, keep);
       const int again = run.iterations;
-      fresh_iterations_ = again;
+      policy_.built(again);
       its += again;
       info.residual = run.residual;
       ok = met(info.residual);
-    } else if (its > 2 * fresh_iterations_ + 5) {
-      since_setup_ = setup_every_;  // worn out: rebuild at the next solve
+    } else {
+      policy_.kept(its);  // worn out once its extra iterations add up to about a setup
     }
-    ++since_setup_;
     if (!keep) hier_ = AmgHierarchy(kAmgRelaxWeight);
     info.iterations = its;
     info.converged = ok;
@@ -309,7 +310,6 @@ class HypreAmgSolver final : public PpeSolver {
       HYPRE_BoomerAMGDestroy(amg);
     }  // the IJ matrix (BoomerAMG's finest level) is freed after the hierarchy
     hier_.set(std::move(coarse), std::move(interpolation), embed ? sys.particles : sys.rows());
-    since_setup_ = 0;
   }
 
   // PCG to the tolerance with the current hierarchy (mapped: the system's
@@ -326,8 +326,7 @@ class HypreAmgSolver final : public PpeSolver {
   int max_it_;
   int setup_every_;
   AmgHierarchy hier_{kAmgRelaxWeight};
-  int since_setup_ = 0;
-  int fresh_iterations_ = 0;
+  AmgRebuildPolicy policy_{setup_every_, kAmgRebuildIterations};
   std::vector<double> guess_;         // the initial guess, for a repeat (setup_every > 1)
 };
 

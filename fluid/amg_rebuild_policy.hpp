@@ -1,0 +1,61 @@
+// AmgRebuildPolicy: when amg_hypre builds its BoomerAMG hierarchy afresh
+// instead of keeping the one it has (fluid/ppe_hypre.cpp, amg_setup_every > 1).
+//
+// A hierarchy built for an earlier system preconditions the later ones a
+// little worse as the particles move, so a solve on a kept hierarchy may
+// take more PCG iterations than the solve right after its setup. It is
+// rebuilt at the next solve
+//  - after setup_every solves (the scene's amg_setup_every), or
+//  - once the iterations beyond those of its first solve add up to
+//    extra_budget, about what one setup costs in iterations. Then the
+//    iterations lost to an ageing hierarchy never exceed what a setup costs,
+//    and a hierarchy that stays good is kept for the whole setup_every.
+// (A solve on a kept hierarchy that misses the tolerance is rebuilt and
+// repeated at once by the solver; built() then starts the count again.)
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace mpsfsi {
+
+// One BoomerAMG setup of the dam break's PPE costs about 36 PCG iterations
+// at 24 444 particles (27 ms against 0.74 ms) and 40 at 1 008 733 (2.4 s
+// against 60 ms), session 7, 2 threads.
+inline constexpr int kAmgRebuildIterations = 32;
+
+class AmgRebuildPolicy {
+ public:
+  AmgRebuildPolicy(int setup_every, int extra_budget) : setup_every_(setup_every), budget_(extra_budget) {
+    if (setup_every < 1 || extra_budget < 1)
+      throw std::invalid_argument("AmgRebuildPolicy: setup_every (" + std::to_string(setup_every) +
+                                  ") and the extra-iteration budget (" + std::to_string(extra_budget) +
+                                  ") must be at least 1");
+  }
+  // Whether the next solve needs a fresh hierarchy (also before the first).
+  bool rebuild_due() const { return !built_ || solves_ >= setup_every_ || extra_ >= budget_; }
+  // The solve right after a setup took `iterations`.
+  void built(int iterations) {
+    built_ = true;
+    fresh_ = iterations;
+    solves_ = 1;
+    extra_ = 0;
+  }
+  // A solve on the kept hierarchy met the tolerance in `iterations`.
+  void kept(int iterations) {
+    ++solves_;
+    if (iterations > fresh_) extra_ += iterations - fresh_;
+  }
+  int solves_since_setup() const { return solves_; }
+  int extra_iterations() const { return extra_; }
+
+ private:
+  int setup_every_;
+  int budget_;
+  bool built_ = false;
+  int fresh_ = 0;
+  int solves_ = 0;
+  int extra_ = 0;
+};
+
+}  // namespace mpsfsi
