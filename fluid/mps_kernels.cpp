@@ -166,7 +166,7 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
     sys.value[m] = diag + scale * compress;
     ++m;
     // Sort the row by column (insertion sort: rows are short, ~45 entries,
-    // but in cell order, far from sorted: half of the assembly's time).
+    // but in cell order, far from sorted: two thirds of the assembly time).
     for (std::size_t a = base + 1; sort_columns && a < m; ++a) {
       const std::int32_t c = sys.column[a];
       const double v = sys.value[a];
