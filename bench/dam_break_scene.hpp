@@ -3,7 +3,13 @@
 #pragma once
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
+
+#include "common/driver.hpp"
+#include "common/particle_store.hpp"
+#include "common/scene/scene_spec.hpp"
 
 namespace mpsfsi::bench {
 
@@ -20,6 +26,20 @@ inline std::string dam_break_scene_text(int per_l) {
                 " layers: 2, dummy_layers: 2}\n",
                 l0, 0.1 * l0 / 1.0, L - l0, 2 * L - l0);
   return buf;
+}
+
+// The particles of a benchmark scene, in the order a run has them: sorted by
+// cell (build_sorted_particles, as run_scene does). MPSFSI_BENCH_ORDER=built
+// keeps the builder's order instead (regions one after the other: the walls'
+// rows then sit far from the fluid rows next to them), to show what the
+// order costs.
+inline void build_bench_particles(const SceneSpec& scene, ParticleStore& store) {
+  const char* order = std::getenv("MPSFSI_BENCH_ORDER");
+  if (order != nullptr && std::strcmp(order, "built") == 0) {
+    build_particles(scene, store);
+  } else {
+    build_sorted_particles(scene, store);
+  }
 }
 
 }  // namespace mpsfsi::bench

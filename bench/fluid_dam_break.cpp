@@ -5,7 +5,10 @@
 // in a tank 5L wide, runs a few warm-up steps, then `steps` timed steps with
 // warm start and the same number without, and prints particle-steps per second,
 // time per phase, PPE iterations per step, and the process's maximum resident
-// set size per particle (starts=warm skips the cold runs, for large N).
+// set size per particle (starts=warm skips the cold runs, for large N), and
+// for amg_hypre the preconditioner setups in the timed steps with their cost.
+// The particles are sorted by cell as a run sorts them (MPSFSI_BENCH_ORDER=
+// built: the builder's order, bench/dam_break_scene.hpp).
 // Threads: OMP_NUM_THREADS.
 #include <omp.h>
 #include <sys/resource.h>
@@ -30,12 +33,14 @@ namespace {
 
 struct Result {
   double seconds = 0.0, iterations = 0.0;
+  int setups = 0;              // preconditioner setups in the timed steps (amg_hypre)
+  double setup_seconds = 0.0;  // their wall time (inside ppe_solve)
   PhaseTimers timers;
 };
 
 Result run(const SceneSpec& scene, FluidConfig cfg, int warmup, int steps) {
   ParticleStore ps;
-  build_particles(scene, ps);
+  bench::build_bench_particles(scene, ps);
   NeighbourSearch ns;
   PhaseTimers warm_timers;
   MpsFluid fluid(cfg, scene);
@@ -45,9 +50,13 @@ Result run(const SceneSpec& scene, FluidConfig cfg, int warmup, int steps) {
   for (int k = 0; k < warmup; ++k) { fluid.step(ctx, dt); ctx.time += dt; ++ctx.step; }
   Result r;
   RunContext timed{scene, ps, ns, r.timers, {}, ctx.time, ctx.step};
+  const int setups0 = fluid.ppe_setups();
+  const double setup_s0 = fluid.ppe_setup_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) { fluid.step(timed, dt); timed.time += dt; ++timed.step; }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.setups = fluid.ppe_setups() - setups0;
+  r.setup_seconds = fluid.ppe_setup_seconds() - setup_s0;
   const auto& rec = fluid.records();
   for (std::size_t k = rec.size() - static_cast<std::size_t>(steps); k < rec.size(); ++k) r.iterations += rec[k].iterations;
   r.iterations /= steps;
@@ -84,6 +93,17 @@ int main(int argc, char** argv) {
                 n * steps / r.seconds, 1e3 * r.seconds / steps, r.iterations);
     for (const auto& [name, s] : r.timers.entries())
       std::printf("    %-13s %8.2f ms/step  %5.1f%%\n", name.c_str(), 1e3 * s / steps, 100.0 * s / r.seconds);
+    if (r.setups > 0 || solver == "amg_hypre") {
+      // The setups apart: how often a kept hierarchy is rebuilt depends on
+      // how far the particles move per step, so a short window may hold
+      // none; the step without them and the cost of one let a reader
+      // amortise them at the rate of a longer run.
+      const double rest = r.seconds - r.setup_seconds;
+      std::printf("    preconditioner setups in the window: %d (%.1f ms each, %.2f ms/step); the steps without "
+                  "them: %.2f ms/step = %.3e particle-steps/s\n",
+                  r.setups, r.setups > 0 ? 1e3 * r.setup_seconds / r.setups : 0.0, 1e3 * r.setup_seconds / steps,
+                  1e3 * rest / steps, n * steps / rest);
+    }
   }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);

@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   }
   const SceneSpec scene = parse_scene(bench::dam_break_scene_text(per_l), "bench_fluid_ppe");
   ParticleStore ps;
-  build_particles(scene, ps);
+  bench::build_bench_particles(scene, ps);
   FluidConfig cfg;
   cfg.solver = solvers.front() == "cg_ic_float" ? "cg_ic" : solvers.front();
   MpsFluid fluid(cfg, scene);

@@ -29,16 +29,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Builds the particles and sorts them by cell, so that neighbours are close in
-// memory (the cache locality the gather loops rely on).
-void build_sorted(const SceneSpec& scene, ParticleStore& store) {
-  build_particles(scene, store);
-  if (store.size() == 0) return;
-  CellGrid grid;
-  grid.build(store.position(), 2.1 * scene.spacing);
-  store.permute(grid.cell_order());
-}
-
 std::vector<std::unique_ptr<Physics>> make_modules(const SceneSpec& scene,
                                                    const PhysicsRegistry& registry) {
   std::vector<std::unique_ptr<Physics>> m;
@@ -210,10 +200,18 @@ void step_module(Physics& m, RunContext& ctx, double dt) {
 
 }  // namespace
 
+void build_sorted_particles(const SceneSpec& scene, ParticleStore& store) {
+  build_particles(scene, store);
+  if (store.size() == 0) return;
+  CellGrid grid;
+  grid.build(store.position(), 2.1 * scene.spacing);
+  store.permute(grid.cell_order());
+}
+
 
 SceneReport inspect_scene(const SceneSpec& scene, const PhysicsRegistry& registry) {
   ParticleStore store;
-  build_sorted(scene, store);
+  build_sorted_particles(scene, store);
   NeighbourSearch ns;
   PhaseTimers timers;
   RunContext ctx{scene, store, ns, timers, {}, 0.0, 0};
@@ -313,7 +311,7 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
 
   // Everything that can be wrong with the input is found before anything is written.
   ParticleStore store;
-  build_sorted(scene, store);
+  build_sorted_particles(scene, store);
   NeighbourSearch ns;
   PhaseTimers timers;
   RunContext ctx{scene, store, ns, timers, options.out_dir, 0.0, 0};

@@ -67,6 +67,13 @@ struct RunOutcome {
   RunSummary summary;
 };
 
+// Builds the scene's particles (build_particles) and sorts them by cell of
+// 2.1 l0, so that neighbours are close in memory (the cache locality the
+// gather loops and the PPE's matrix passes rely on). run_scene starts from
+// this order; the benchmarks in bench/ build their particles with it too, so
+// that they time what a run does.
+void build_sorted_particles(const SceneSpec& scene, ParticleStore& store);
+
 // Runs the scene. Throws SceneError / UsageError before anything is written
 // (exit 2; also for a restart without a usable checkpoint or one that does not
 // fit the scene); IoError when an output cannot be written. A blow-up during

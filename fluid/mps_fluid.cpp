@@ -257,6 +257,7 @@ void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
   {
     auto t = ctx.timers.scope("ppe_solve");
     const PpeSolveInfo info = solver_->solve(sys_, x_);
+    count_setups(info);
     rec.iterations = info.iterations;
     rec.residual = info.residual;
     rec.converged = info.converged;
@@ -293,6 +294,7 @@ void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
       {
         auto ts = ctx.timers.scope("ppe_solve");
         const PpeSolveInfo info = solver_->solve(sys_, x_);
+        count_setups(info);
         rec.iterations += info.iterations;
         rec.residual = std::max(rec.residual, info.residual);
         rec.converged = rec.converged && info.converged;

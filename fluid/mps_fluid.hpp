@@ -68,6 +68,11 @@ class MpsFluid final : public Physics {
 
   const FluidConfig& config() const { return cfg_; }
   const std::vector<FluidStepRecord>& records() const { return records_; }
+  // Preconditioner setups (PpeSolveInfo::setups) and their wall time, summed
+  // over the solves of this object's life (diagnostics for the benchmarks,
+  // not part of the checkpoint).
+  int ppe_setups() const { return ppe_setups_; }
+  double ppe_setup_seconds() const { return ppe_setup_seconds_; }
   double n0_density() const { return n0_n_; }
   double n0_laplacian() const { return n0_lap_; }
   double lambda0() const { return lambda_lap_; }
@@ -94,6 +99,10 @@ class MpsFluid final : public Physics {
   // whole step of integrator euler, one stage of rk2. Fills rec's solver,
   // surface, collision and Courant fields.
   void advance(RunContext& ctx, double dt, FluidStepRecord& rec);
+  void count_setups(const PpeSolveInfo& info) {
+    ppe_setups_ += info.setups;
+    ppe_setup_seconds_ += info.setup_seconds;
+  }
   // integrator rk2 / rk2_ssp: two advance() stages and their combination
   // (fluid/mps_fluid_rk2.cpp).
   void rk2_step(RunContext& ctx, double dt, FluidStepRecord& rec);
@@ -118,6 +127,8 @@ class MpsFluid final : public Physics {
   std::vector<std::int32_t> unknown_;
   PpeSystem sys_;
   std::vector<FluidStepRecord> records_;
+  int ppe_setups_ = 0;
+  double ppe_setup_seconds_ = 0.0;
   std::vector<std::pair<double, double>> front_, gauge_;
   double surface_sum_ = 0.0;
   int hydro_samples_ = 0;

@@ -10,6 +10,7 @@
 #include <_hypre_parcsr_ls.h>  // hypre_ParAMGData: the hierarchy, copied into AmgHierarchy
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
@@ -218,7 +219,7 @@ class HypreAmgSolver final : public PpeSolver {
     if (keep) guess_ = x;  // for a repeat after a kept hierarchy fails
     const std::size_t fine = keep ? sys.particles : n;
     const bool fresh = !keep || hier_.empty() || hier_.fine_rows() != fine || policy_.rebuild_due();
-    if (fresh) build_hierarchy(sys, keep);
+    if (fresh) build_hierarchy(sys, keep, info);
     PpeSolveInfo run = pcg(sys, x, keep);
     int its = run.iterations;
     auto met = [this](double residual) { return std::isfinite(residual) && residual <= tol_ * 1.0001; };
@@ -231,7 +232,7 @@ class HypreAmgSolver final : public PpeSolver {
       // The kept hierarchy no longer preconditions this system: rebuild, redo.
       rebuilt = true;
       x = guess_;
-      build_hierarchy(sys, keep);
+      build_hierarchy(sys, keep, info);
       run = pcg(sys, x, keep);
       const int again = run.iterations;
       policy_.built(again);
@@ -250,7 +251,13 @@ class HypreAmgSolver final : public PpeSolver {
 
  private:
   // BoomerAMG's setup on sys (embed: in the particle numbering), copied into
-  // hier_; hypre's objects are freed.
+  // hier_; hypre's objects are freed. Counted and timed in info.
+  void build_hierarchy(const PpeSystem& sys, bool embed, PpeSolveInfo& info) {
+    const auto t0 = std::chrono::steady_clock::now();
+    build_hierarchy(sys, embed);
+    ++info.setups;
+    info.setup_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
   void build_hierarchy(const PpeSystem& sys, bool embed) {
     hier_ = AmgHierarchy(kAmgRelaxWeight);
     double d_id = 0.0;

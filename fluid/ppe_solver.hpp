@@ -36,6 +36,11 @@ struct PpeSolveInfo {
   double residual = 0.0;  // |b - A x| / |b| at exit
   bool converged = false;
   bool reused_preconditioner = false;  // amg_hypre: a hierarchy kept from an earlier solve served
+  // Preconditioner builds in this solve and their wall time (amg_hypre: each
+  // BoomerAMG setup with its IJ matrix and the copy into the cycle), so that
+  // a timing can tell the setups from the iterations (bench_fluid_dam_break).
+  int setups = 0;
+  double setup_seconds = 0.0;
 };
 
 class PpeSolver {

@@ -125,6 +125,15 @@ TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
     // (30 here would mean it no longer preconditions; measured: 9-11).
     EXPECT_LT(info.iterations, 30) << "step " << step;
     reused += info.reused_preconditioner ? 1 : 0;
+    // Each solve reports its setups: none on a kept hierarchy, one on a fresh
+    // one (two when a kept one failed and was rebuilt), each taking time.
+    if (info.reused_preconditioner) {
+      EXPECT_EQ(info.setups, 0) << "step " << step;
+      EXPECT_EQ(info.setup_seconds, 0.0) << "step " << step;
+    } else {
+      EXPECT_GE(info.setups, 1) << "step " << step;
+      EXPECT_GT(info.setup_seconds, 0.0) << "step " << step;
+    }
     ASSERT_TRUE(exact->solve(sorted, y).converged);
     double err = 0.0, ref = 0.0;
     for (std::size_t r = 0; r < x.size(); ++r) {
@@ -184,6 +193,7 @@ TEST(PpeHypre, KeptHierarchyThatFailsIsRebuilt) {
   const PpeSolveInfo second = solver->solve(grid, xg);
   EXPECT_TRUE(second.converged) << second.iterations << " iterations, residual " << second.residual;
   EXPECT_FALSE(second.reused_preconditioner);  // rebuilt after the kept one failed
+  EXPECT_EQ(second.setups, 1);                 // the rebuild (the kept one came from the first solve)
   EXPECT_GT(second.iterations, 15);            // the failed attempt's 15 are counted too
   double err = 0.0;
   for (std::size_t i = 0; i < n; ++i) err = std::max(err, std::abs(xg[i] - exact[i]));
