@@ -208,7 +208,6 @@ void build_sorted_particles(const SceneSpec& scene, ParticleStore& store) {
   store.permute(grid.cell_order());
 }
 
-
 SceneReport inspect_scene(const SceneSpec& scene, const PhysicsRegistry& registry) {
   ParticleStore store;
   build_sorted_particles(scene, store);
