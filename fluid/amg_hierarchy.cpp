@@ -59,23 +59,36 @@ void multiply(const AmgCsr& m, const double* v, double* y, bool add, std::span<c
   });
 }
 
-// omega / sum_j |a_ij| per row, rows in parallel; throws naming the first bad row.
-template <class I>
-void inverse_l1(std::size_t rows, const I* start, const double* val, double omega, const std::string& what,
-                std::vector<double>& d) {
+// omega / sum_j |a_ij| per row, rows in parallel, the sums from row_sum(i);
+// throws naming the first bad row.
+template <class F>
+void inverse_l1(std::size_t rows, F&& row_sum, double omega, const std::string& what, std::vector<double>& d) {
   d.resize(rows);
   const auto n = static_cast<std::ptrdiff_t>(rows);
   std::ptrdiff_t bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (rows > kParallelWork)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    double s = 0.0;
-    for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k) s += std::abs(val[k]);
+    const double s = row_sum(i);
     if (!(s > 0.0) || !std::isfinite(s)) bad = std::min(bad, ii);
     d[i] = omega / s;
   }
   if (bad < n)
     throw std::runtime_error("AmgHierarchy: row " + std::to_string(bad) + " of " + what + " is zero or not finite");
+}
+
+template <class I>
+void inverse_l1(std::size_t rows, const I* start, const double* val, double omega, const std::string& what,
+                std::vector<double>& d) {
+  inverse_l1(
+      rows,
+      [&](std::size_t i) {
+        double s = 0.0;
+        for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k)
+          s += std::abs(val[k]);
+        return s;
+      },
+      omega, what, d);
 }
 
 AmgCsr transpose(const AmgCsr& p) {
@@ -201,9 +214,12 @@ void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> m
     // them), so the rows without an entry stay zero.
     res_mapped_.assign(fine_rows_, 0.0);
   }
+  use_upper_ = false;
   x_[0].resize(a0.rows());
   if (levels() > 1) res_[0].resize(a0.rows());
   if (levels() == 1) {
+    if (a0.upper_only)
+      throw std::logic_error("AmgHierarchy: a single-level hierarchy needs the fine matrix in rows (not upper_only)");
     if (a0.rows() > kMaxDenseRows)
       throw std::runtime_error("AmgHierarchy: a single-level hierarchy for " + std::to_string(a0.rows()) +
                                " rows (the dense solve is for small systems)");
@@ -212,13 +228,35 @@ void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> m
     dense_n_ = a0.rows();
     return;
   }
-  inverse_l1(a0.rows(), a0.row_start.data(), a0.value.data(), omega_, "the fine matrix", inv_l1_[0]);
+  // The matrix stored once, when the assembly filled it (fluid/symmetric_csr.hpp):
+  // its products read half the bytes, and it holds the l1 norms.
+  use_upper_ = a0.upper_only;
+  if (use_upper_) {
+    const std::vector<double>& sums = a0.upper.abs_row_sums();
+    inverse_l1(a0.rows(), [&](std::size_t i) { return sums[i]; }, omega_, "the fine matrix", inv_l1_[0]);
+    ax_.resize(a0.rows());
+  } else {
+    inverse_l1(a0.rows(), a0.row_start.data(), a0.value.data(), omega_, "the fine matrix", inv_l1_[0]);
+  }
+}
+
+// res = b - A_0 x for the fine matrix (with out_map: row i into res[out_map[i]]).
+void AmgHierarchy::fine_residual(const PpeSystem& a0, const double* b, const double* x, double* res,
+                                 const std::int32_t* out_map) const {
+  if (!use_upper_) {
+    residual(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), b, x, res, out_map);
+    return;
+  }
+  a0.upper.multiply(x, ax_.data());
+  const double* ax = ax_.data();
+  const std::size_t n = a0.rows();
+  for_rows(n, n, [&](std::size_t i) { res[out_map ? static_cast<std::size_t>(out_map[i]) : i] = b[i] - ax[i]; });
 }
 
 // Level l's operator applied as res = b - A x (level 0: the system's matrix).
 void AmgHierarchy::residual_of(std::size_t l, const PpeSystem& a0, const double* b, const double* x, double* res) const {
   if (l == 0) {
-    residual(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), b, x, res);
+    fine_residual(a0, b, x, res);
   } else {
     const AmgCsr& a = coarse_[l - 1];
     residual(a.rows, a.start.data(), a.column.data(), a.value.data(), b, x, res);
@@ -234,8 +272,7 @@ void AmgHierarchy::smooth_down(std::size_t l, const PpeSystem& a0, const double*
   if (l == 0 && !map_.empty()) {
     // The residual straight into the hierarchy's numbering (set_fine keeps
     // the rows without an entry at zero), then restricted from there.
-    residual(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), b, x, res_mapped_.data(),
-             map_.data());
+    fine_residual(a0, b, x, res_mapped_.data(), map_.data());
     multiply(restriction_[0], res_mapped_.data(), b_[1].data(), false);
     return;
   }

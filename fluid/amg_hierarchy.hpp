@@ -68,7 +68,8 @@ class AmgHierarchy {
   bool empty() const { return fine_rows_ == 0; }
 
   // Prepares the cycle for this fine matrix: its l1 norms, and for a
-  // single-level hierarchy its dense factor. Without a map, a0 has
+  // single-level hierarchy its dense factor. When a0.upper holds a0's
+  // matrix (PpeSystem::upper), the fine level's products use it. Without a map, a0 has
   // fine_rows() rows. With a map, row i of a0 is row map[i] of the level the
   // hierarchy was built for (map increasing, entries < fine_rows()): the
   // hierarchy kept from an earlier system in a larger numbering (a PPE in
@@ -82,6 +83,8 @@ class AmgHierarchy {
 
  private:
   void residual_of(std::size_t level, const PpeSystem& a0, const double* b, const double* x, double* res) const;
+  void fine_residual(const PpeSystem& a0, const double* b, const double* x, double* res,
+                     const std::int32_t* out_map = nullptr) const;
   void smooth_down(std::size_t level, const PpeSystem& a0, const double* b) const;
   void smooth_up(std::size_t level, const PpeSystem& a0, const double* b, double* out) const;
   void solve_coarsest() const;
@@ -98,7 +101,9 @@ class AmgHierarchy {
   // Work vectors per level: right-hand side, iterate, residual (level 0's
   // right-hand side and result are apply()'s r and z).
   mutable std::vector<std::vector<double>> b_, x_, res_;
-  mutable std::vector<double> res_mapped_;  // level 0's residual in the hierarchy's numbering (map only; zero elsewhere)
+  mutable std::vector<double> res_mapped_;
+  bool use_upper_ = false;            // set_fine's a0 carries its matrix stored once (PpeSystem::upper)
+  mutable std::vector<double> ax_;    // A_0 x, for the residuals with a0.upper  // level 0's residual in the hierarchy's numbering (map only; zero elsewhere)
 };
 
 }  // namespace mpsfsi

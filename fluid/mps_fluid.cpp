@@ -248,7 +248,7 @@ void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
     assemble_ppe(lap, role_, surface, source_, n0_lap_, lambda_lap_, sys_, unknown_,
                  rho_ * cfg_.compressibility / (dt * dt),
                  cfg_.surface_extrapolated ? std::span<const double>(surface_q_) : std::span<const double>(),
-                 solver_->needs_sorted_columns());
+                 solver_->needs_sorted_columns(), solver_->upper_triangle_from_rows());
     x_.assign(sys_.rows(), 0.0);
     if (cfg_.warm_start)
       for (std::size_t i = 0; i < n; ++i)

@@ -113,10 +113,95 @@ void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<con
   });
 }
 
+namespace {
+
+// Row r's entries as assemble_ppe forms them (unknown neighbours -w_ij in
+// neighbour-list order, then the diagonal), passed to emit(col, val, len),
+// with b_r; buf holds them (at least the neighbours + 1 entries).
+template <class Emit>
+double ppe_row(const NeighbourList& lap, std::span<const Role> role, std::span<const std::int32_t> unknown,
+               std::span<const double> surface_value, double diag_extra, std::size_t r, std::size_t i,
+               std::int32_t* col, double* val, Emit&& emit) {
+  std::size_t m = 0;
+  double diag = 0.0, known = 0.0;
+  for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
+    const std::size_t j = lap.index[k];
+    if (!in_pressure_set(role[j])) continue;
+    const double w = lap.w(k);
+    diag += w;
+    if (unknown[j] >= 0) {
+      col[m] = unknown[j];
+      val[m] = -w;
+      ++m;
+    } else if (!surface_value.empty()) {
+      known += w * surface_value[j];  // Dirichlet neighbour moved to the right-hand side
+    }
+  }
+  col[m] = static_cast<std::int32_t>(r);
+  val[m] = diag + diag_extra;
+  ++m;
+  emit(col, val, m);
+  return known;
+}
+
+// The matrix stored once (sys.upper_only): counts, then each row formed in a
+// small buffer and copied into sys.upper. False (sys left for the row form)
+// when the rows reach too far for it (SymmetricCsr::finish).
+bool assemble_upper(const NeighbourList& lap, std::span<const Role> role, std::span<const std::int32_t> unknown,
+                    std::span<const double> source, std::span<const double> surface_value, double scale,
+                    double compress, PpeSystem& sys) {
+  const std::size_t rows = sys.row_particle.size();
+  sys.upper.reset(rows);
+  for_particles(rows, [&](std::size_t r) {
+    const auto i = static_cast<std::size_t>(sys.row_particle[r]);
+    const auto ri = static_cast<std::int32_t>(r);
+    const auto hi = static_cast<std::int32_t>(sys.upper.block_end(r));
+    std::int64_t inside = 0, beyond = 0;
+    for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
+      const std::int32_t u = unknown[lap.index[k]];
+      inside += (u > ri) & (u < hi);
+      beyond += u >= hi;
+    }
+    sys.upper.set_row_counts(r, inside, beyond);
+  });
+  sys.upper.allocate();
+  sys.rhs.resize(rows);
+  for_particles(rows, [&](std::size_t r) {
+    const auto i = static_cast<std::size_t>(sys.row_particle[r]);
+    constexpr std::size_t kRow = 256;
+    std::int32_t col[kRow];
+    double val[kRow];
+    std::vector<std::int32_t> long_col;
+    std::vector<double> long_val;
+    std::int32_t* c = col;
+    double* v = val;
+    if (lap.end(i) - lap.begin(i) + 1 > kRow) {  // a very wide neighbourhood
+      long_col.resize(lap.end(i) - lap.begin(i) + 1);
+      long_val.resize(long_col.size());
+      c = long_col.data();
+      v = long_val.data();
+    }
+    const double known = ppe_row(lap, role, unknown, surface_value, scale * compress, r, i, c, v,
+                                 [&](const std::int32_t* cc, const double* vv, std::size_t m) {
+                                   sys.upper.fill_row(r, cc, vv, m);
+                                 });
+    sys.rhs[r] = scale * source[i] + known;
+  });
+  if (!sys.upper.finish()) return false;
+  sys.upper_only = true;
+  std::vector<std::int64_t>(1, 0).swap(sys.row_start);
+  std::vector<std::int32_t>().swap(sys.column);
+  std::vector<double>().swap(sys.value);
+  sys.columns_sorted = false;
+  return true;
+}
+
+}  // namespace
+
 void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
                   std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
                   std::vector<std::int32_t>& unknown, double compress, std::span<const double> surface_value,
-                  bool sort_columns) {
+                  bool sort_columns, std::size_t upper_from_rows) {
   const std::size_t np = lap.particles();
   unknown.assign(np, -1);
   std::int32_t rows = 0;
@@ -126,6 +211,12 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
   sys.particles = np;
   for (std::size_t i = 0; i < np; ++i)
     if (unknown[i] >= 0) sys.row_particle[static_cast<std::size_t>(unknown[i])] = static_cast<std::int32_t>(i);
+  const double scale = lambda0 * n0 / (2.0 * kD);
+  if (static_cast<std::size_t>(rows) >= upper_from_rows &&
+      assemble_upper(lap, role, unknown, source, surface_value, scale, compress, sys))
+    return;
+  sys.upper_only = false;
+  sys.upper.clear();
 
   // Counting pass: the diagonal plus every unknown neighbour.
   sys.row_start.assign(static_cast<std::size_t>(rows) + 1, 0);
@@ -142,43 +233,29 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
   sys.value.resize(nnz);
   sys.rhs.resize(static_cast<std::size_t>(rows));
   sys.columns_sorted = sort_columns;
-  const double scale = lambda0 * n0 / (2.0 * kD);
 
   for_particles(static_cast<std::size_t>(rows), [&](std::size_t r) {
     const auto i = static_cast<std::size_t>(sys.row_particle[r]);
     const auto base = static_cast<std::size_t>(sys.row_start[r]);
-    std::size_t m = base;
-    double diag = 0.0, known = 0.0;
-    for (std::size_t k = lap.begin(i); k < lap.end(i); ++k) {
-      const std::size_t j = lap.index[k];
-      if (!in_pressure_set(role[j])) continue;
-      const double w = lap.w(k);
-      diag += w;
-      if (unknown[j] >= 0) {
-        sys.column[m] = unknown[j];
-        sys.value[m] = -w;
-        ++m;
-      } else if (!surface_value.empty()) {
-        known += w * surface_value[j];  // Dirichlet neighbour moved to the right-hand side
-      }
-    }
-    sys.column[m] = static_cast<std::int32_t>(r);
-    sys.value[m] = diag + scale * compress;
-    ++m;
-    // Sort the row by column (insertion sort: rows are short, ~45 entries,
-    // but in cell order, far from sorted: two thirds of the assembly time).
-    for (std::size_t a = base + 1; sort_columns && a < m; ++a) {
-      const std::int32_t c = sys.column[a];
-      const double v = sys.value[a];
-      std::size_t b = a;
-      while (b > base && sys.column[b - 1] > c) {
-        sys.column[b] = sys.column[b - 1];
-        sys.value[b] = sys.value[b - 1];
-        --b;
-      }
-      sys.column[b] = c;
-      sys.value[b] = v;
-    }
+    const double known = ppe_row(
+        lap, role, unknown, surface_value, scale * compress, r, i, sys.column.data() + base, sys.value.data() + base,
+        [&](std::int32_t* col, double* val, std::size_t m) {
+          // Sort the row by column (insertion sort: rows are short, ~45
+          // entries, but in cell order, far from sorted: two thirds of the
+          // assembly time).
+          for (std::size_t a = 1; sort_columns && a < m; ++a) {
+            const std::int32_t c = col[a];
+            const double v = val[a];
+            std::size_t b = a;
+            while (b > 0 && col[b - 1] > c) {
+              col[b] = col[b - 1];
+              val[b] = val[b - 1];
+              --b;
+            }
+            col[b] = c;
+            val[b] = v;
+          }
+        });
     sys.rhs[r] = scale * source[i] + known;
   });
 }

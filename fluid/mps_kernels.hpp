@@ -106,10 +106,16 @@ void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<con
 // sort_columns: sort each row by column (sys.columns_sorted = true); false
 // leaves the neighbour list's order with the diagonal last, for a solver
 // that takes any order (PpeSolver::needs_sorted_columns).
+// upper_from_rows: with at least this many rows the matrix is stored once
+// instead of in rows (sys.upper_only, sys.upper: fluid/symmetric_csr.hpp;
+// for a solver whose upper_triangle_from_rows() asks for it), unless its rows
+// reach too far beyond their blocks for it (SymmetricCsr::finish): then it is
+// assembled in rows as usual.
 void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::span<const std::uint8_t> surface,
                   std::span<const double> source, double n0, double lambda0, PpeSystem& sys,
                   std::vector<std::int32_t>& unknown, double compress = 0.0,
-                  std::span<const double> surface_value = {}, bool sort_columns = true);
+                  std::span<const double> surface_value = {}, bool sort_columns = true,
+                  std::size_t upper_from_rows = static_cast<std::size_t>(-1));
 
 // Eq. (11) with the neighbourhood minimum pressure (Koshizuka & Oka 1996):
 //   <grad p>_i = d/n0 sum_j (p_j - p^_i)/r_ij^2 (x_j - x_i) w_ij,

@@ -40,6 +40,10 @@ double row_product(const PpeSystem& a, const std::vector<double>& x, std::size_t
 }  // namespace
 
 void ppe_spmv(const PpeSystem& a, const std::vector<double>& x, std::vector<double>& y) {
+  if (a.upper_only) {
+    a.upper.multiply(x.data(), y.data());
+    return;
+  }
   const auto n = static_cast<std::ptrdiff_t>(a.rows());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) y[static_cast<std::size_t>(ii)] = row_product(a, x, static_cast<std::size_t>(ii));
@@ -51,6 +55,9 @@ PpeSolveInfo pcg_solve(const PpeSystem& a, const PpePreconditioner& m, std::vect
   if (n == 0) { info.converged = true; return info; }
   std::vector<double> r(n), z(n), p(n), q(n);
   const std::vector<double>& b = a.rhs;
+  // The matrix stored once, when the assembly filled it (half the bytes per
+  // product; fluid/symmetric_csr.hpp).
+  const SymmetricCsr* sym = a.upper_only ? &a.upper : nullptr;
   const double nb = std::sqrt(blocked_sum(n, [&](std::size_t lo, std::size_t hi) {
     double s = 0.0;
     for (std::size_t i = lo; i < hi; ++i) s += b[i] * b[i];
@@ -59,6 +66,17 @@ PpeSolveInfo pcg_solve(const PpeSystem& a, const PpePreconditioner& m, std::vect
   const double target = tol * (nb > 0.0 ? nb : 1.0);
   // r = b - A x, returns |r|^2.
   auto residual = [&] {
+    if (sym != nullptr) {
+      sym->multiply(x.data(), r.data());
+      return blocked_sum(n, [&](std::size_t lo, std::size_t hi) {
+        double s = 0.0;
+        for (std::size_t i = lo; i < hi; ++i) {
+          r[i] = b[i] - r[i];
+          s += r[i] * r[i];
+        }
+        return s;
+      });
+    }
     return blocked_sum(n, [&](std::size_t lo, std::size_t hi) {
       double s = 0.0;
       for (std::size_t i = lo; i < hi; ++i) {
@@ -87,15 +105,21 @@ PpeSolveInfo pcg_solve(const PpeSystem& a, const PpePreconditioner& m, std::vect
     p = z;
     double rz = dot(r, z);
     while (it < max_it) {
-      // q = A p and p.q in one pass.
-      const double pq = blocked_sum(n, [&](std::size_t lo, std::size_t hi) {
-        double s = 0.0;
-        for (std::size_t i = lo; i < hi; ++i) {
-          q[i] = row_product(a, p, i);
-          s += p[i] * q[i];
-        }
-        return s;
-      });
+      // q = A p and p.q (in one pass with the CSR rows).
+      double pq = 0.0;
+      if (sym != nullptr) {
+        sym->multiply(p.data(), q.data());
+        pq = dot(p, q);
+      } else {
+        pq = blocked_sum(n, [&](std::size_t lo, std::size_t hi) {
+          double s = 0.0;
+          for (std::size_t i = lo; i < hi; ++i) {
+            q[i] = row_product(a, p, i);
+            s += p[i] * q[i];
+          }
+          return s;
+        });
+      }
       if (!(pq > 0.0)) break;  // breakdown (not SPD or exact solution)
       const double alpha = rz / pq;
       // x += alpha p, r -= alpha q and |r|^2 in one pass.

@@ -77,6 +77,11 @@ AmgCsr copy_local_rows(hypre_ParCSRMatrix* m, const char* what) {
 // in row order (the same bits on any number of threads).
 double mean_diagonal(const PpeSystem& sys) {
   const std::size_t n = sys.rows();
+  if (sys.upper_only) {
+    double sum = 0.0;
+    for (double d : sys.upper.diagonal()) sum += d;
+    return n > 0 ? sum / static_cast<double>(n) : 0.0;
+  }
   std::vector<double> diag(n);
   const auto ns = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
@@ -98,10 +103,18 @@ double mean_diagonal(const PpeSystem& sys) {
 // numbering (rows 0 .. sys.particles - 1): particle p with row r of sys gets
 // that row, its columns mapped by sys.row_particle; a particle without a row
 // gets an identity row of value d_id. It is built in chunks of rows, so no
-// copy of the system is made.
+// copy of the system is made (a system stored once, PpeSystem::upper_only,
+// is first written out in rows, for the time of the build).
 class IjSystem {
  public:
   IjSystem(const PpeSystem& sys, bool embed, double d_id, const std::vector<std::int32_t>& row_of) {
+    std::vector<std::int64_t> full_start;
+    std::vector<std::int32_t> full_column;
+    std::vector<double> full_value;
+    if (sys.upper_only) sys.upper.full_rows(full_start, full_column, full_value);
+    const std::int64_t* row_start = sys.upper_only ? full_start.data() : sys.row_start.data();
+    const std::int32_t* column = sys.upper_only ? full_column.data() : sys.column.data();
+    const double* value = sys.upper_only ? full_value.data() : sys.value.data();
     const std::size_t n = embed ? sys.particles : sys.rows();
     const auto last = static_cast<HYPRE_BigInt>(n) - 1;
     MPI_Comm comm = MPI_COMM_WORLD;
@@ -110,7 +123,7 @@ class IjSystem {
     for (std::size_t i = 0; i < n; ++i) {
       const std::int32_t r = row_of_index(i);
       const auto ru = static_cast<std::size_t>(r);
-      ncols[i] = r < 0 ? 1 : static_cast<HYPRE_Int>(sys.row_start[ru + 1] - sys.row_start[ru]);
+      ncols[i] = r < 0 ? 1 : static_cast<HYPRE_Int>(row_start[ru + 1] - row_start[ru]);
     }
     HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &ij_a_);
     HYPRE_IJMatrixSetObjectType(ij_a_, HYPRE_PARCSR);
@@ -142,10 +155,10 @@ class IjSystem {
           continue;
         }
         const auto ru = static_cast<std::size_t>(r);
-        for (auto k = static_cast<std::size_t>(sys.row_start[ru]); k < static_cast<std::size_t>(sys.row_start[ru + 1]); ++k) {
-          const auto c = static_cast<std::size_t>(sys.column[k]);
-          cols.push_back(static_cast<HYPRE_BigInt>(embed ? sys.row_particle[c] : sys.column[k]));
-          vals.push_back(sys.value[k]);
+        for (auto k = static_cast<std::size_t>(row_start[ru]); k < static_cast<std::size_t>(row_start[ru + 1]); ++k) {
+          const auto c = static_cast<std::size_t>(column[k]);
+          cols.push_back(static_cast<HYPRE_BigInt>(embed ? sys.row_particle[c] : column[k]));
+          vals.push_back(value[k]);
         }
       }
       HYPRE_IJMatrixSetValues(ij_a_, static_cast<HYPRE_Int>(hi - lo), ncols.data() + lo, rows.data(), cols.data(),
@@ -201,6 +214,18 @@ class IjSystem {
 // The kept hierarchy is solver state outside the checkpoint: with K > 1 a
 // restarted run rebuilds it at its first solve, so it agrees with the
 // uninterrupted run to the tolerance, not bitwise.
+// From this many rows on amg_hypre takes the PPE with its matrix stored once
+// (PpeSystem::upper_only, fluid/symmetric_csr.hpp): the PCG's and the fine
+// level's products read half the bytes, and the IJ matrix of a setup is
+// built from its rows written out for the time of the build. Measured
+// (session 8, bench_fluid_dam_break PER_L 6 amg_hypre 1e-8 warm 1000, 3
+// interleaved pairs): at 1 008 733 particles the step 708-804 against
+// 798-1 289 ms (PPE solve 429-499 against 543-884, assembly 84-100 against
+// 54-97) and 2 411-2 413 against 2 603-2 605 bytes per particle; at 24 444
+// particles, where the matrix is in cache, it was slower (assembly 1.8-2.0
+// against 1.0 ms, PPE solve 9.0-9.3 against 8.1-8.5 ms), hence the bound.
+inline constexpr std::size_t kAmgUpperTriangleRows = 100000;
+
 class HypreAmgSolver final : public PpeSolver {
  public:
   HypreAmgSolver(double tol, int max_it, int setup_every)
@@ -210,6 +235,9 @@ class HypreAmgSolver final : public PpeSolver {
   std::string name() const override { return "amg_hypre"; }
   // The IJ matrix, the cycle and the PCG take a row's entries in any order.
   bool needs_sorted_columns() const override { return false; }
+  std::size_t upper_triangle_from_rows() const override {
+    return kAmgUpperTriangleRows;
+  }
 
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
     PpeSolveInfo info;

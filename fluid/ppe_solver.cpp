@@ -20,6 +20,10 @@ using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 // The Eigen, CHOLMOD and IC(0) solvers read rows in column order.
 void require_sorted_columns(const PpeSystem& s, const std::string& solver) {
+  if (s.upper_only)
+    throw std::invalid_argument(solver + ": the PPE matrix is stored once (upper triangle), not in rows; assemble "
+                                "the system with upper_from_rows above its size (the solver's "
+                                "upper_triangle_from_rows())");
   if (!s.columns_sorted)
     throw std::invalid_argument(solver + ": the PPE rows are not sorted by column; assemble the system with "
                                 "sort_columns = true (the solver's needs_sorted_columns())");
@@ -178,6 +182,7 @@ class ThrowOnFailure final : public PpeSolver {
       : inner_(std::move(inner)), tol_(tol), max_it_(max_it) {}
   std::string name() const override { return inner_->name(); }
   bool needs_sorted_columns() const override { return inner_->needs_sorted_columns(); }
+  std::size_t upper_triangle_from_rows() const override { return inner_->upper_triangle_from_rows(); }
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
     const PpeSolveInfo info = inner_->solve(sys, x);
     if (info.converged) return info;

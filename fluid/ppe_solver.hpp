@@ -5,10 +5,13 @@
 // BoomerAMG over MPI) can implement the same interface later.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "fluid/symmetric_csr.hpp"
 
 namespace mpsfsi {
 
@@ -28,7 +31,13 @@ struct PpeSystem {
   // keep a system of fixed size and order from step to step.
   std::vector<std::int32_t> row_particle;
   std::size_t particles = 0;
-  std::size_t rows() const { return row_start.size() - 1; }
+  // For a solver that asks for it (PpeSolver::upper_triangle_from_rows):
+  // the matrix stored once instead of in rows (upper_only; row_start, column
+  // and value are then empty), whose products read half the bytes
+  // (fluid/symmetric_csr.hpp). pcg_solve and amg_hypre's cycle use it.
+  bool upper_only = false;
+  SymmetricCsr upper;
+  std::size_t rows() const { return upper_only ? upper.rows() : row_start.size() - 1; }
 };
 
 struct PpeSolveInfo {
@@ -54,6 +63,10 @@ class PpeSolver {
   // (PpeSystem::columns_sorted). True for the Eigen, CHOLMOD and IC(0)
   // solvers; amg_hypre takes any order.
   virtual bool needs_sorted_columns() const { return true; }
+  // From how many rows on solve() takes a system whose matrix is stored once
+  // (PpeSystem::upper_only; never by default). amg_hypre:
+  // kAmgUpperTriangleRows (fluid/ppe_hypre.cpp).
+  virtual std::size_t upper_triangle_from_rows() const { return static_cast<std::size_t>(-1); }
 };
 
 // What a solver does when a solve ends above its tolerance (after

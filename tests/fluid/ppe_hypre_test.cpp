@@ -200,5 +200,50 @@ TEST(PpeHypre, KeptHierarchyThatFailsIsRebuilt) {
   EXPECT_LT(err, 1e-5);  // relative residual 1e-8, cond ~ 400, max|x*| ~ 1.5
 }
 
+// A system stored once (PpeSystem::upper_only, as assemble_ppe gives amg_hypre
+// from kAmgUpperTriangleRows rows on) is solved as its rows are: the same
+// solution to the tolerance, with a hierarchy built every solve and kept.
+TEST(PpeHypre, SolvesASystemStoredOnceAsItsRows) {
+  if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
+  constexpr int nx = 100;  // 10 000 particles: several blocks of the stored-once product
+  constexpr double l0 = 0.01;
+  std::vector<Vec2> pos = test::lattice(nx, nx, l0);
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    pos[i] += Vec2{0.1 * l0 * std::sin(0.7 * static_cast<double>(i)), 0.1 * l0 * std::cos(1.3 * static_cast<double>(i))};
+  const auto lap = test::list_for(pos, 4.0 * l0);
+  const auto c = square_lattice_constants(l0, 4.0 * l0);
+  std::vector<Role> role(pos.size(), Role::fluid);
+  std::fill(role.begin(), role.begin() + 2 * nx, Role::wall);
+  std::vector<std::uint8_t> surface(pos.size(), 0);
+  std::fill(surface.end() - nx, surface.end(), std::uint8_t{1});
+  std::vector<double> src(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) src[i] = 1000.0 * std::sin(0.05 * static_cast<double>(i % nx));
+  PpeSystem rows, once;
+  std::vector<std::int32_t> u;
+  assemble_ppe(lap, role, surface, src, c.n0, c.lambda0, rows, u, 1e-3, {}, false);
+  assemble_ppe(lap, role, surface, src, c.n0, c.lambda0, once, u, 1e-3, {}, false, 0);
+  ASSERT_TRUE(once.upper_only);
+  for (int every : {1, 4}) {
+    auto a = make_ppe_solver("amg_hypre", 1e-10, 200, PpeFailure::report, every);
+    auto b = make_ppe_solver("amg_hypre", 1e-10, 200, PpeFailure::report, every);
+    std::vector<double> xr(rows.rows(), 0.0), xo(once.rows(), 0.0);
+    for (int solve = 0; solve < 2; ++solve) {  // the second on a kept hierarchy when every = 4
+      const PpeSolveInfo ir = a->solve(rows, xr);
+      const PpeSolveInfo io = b->solve(once, xo);
+      ASSERT_TRUE(ir.converged && io.converged) << ir.residual << " " << io.residual;
+      EXPECT_LE(io.residual, 1e-10 * 1.0001);  // the true residual, from the stored-once product
+      // The same cycle and PCG, products summed in another order: the
+      // iterations agree within one.
+      EXPECT_LE(std::abs(io.iterations - ir.iterations), 1) << "every " << every << ", solve " << solve;
+    }
+    double err = 0.0, ref = 0.0;
+    for (std::size_t r = 0; r < xr.size(); ++r) {
+      err = std::max(err, std::abs(xo[r] - xr[r]));
+      ref = std::max(ref, std::abs(xr[r]));
+    }
+    EXPECT_LT(err / ref, 1e-7) << "every " << every;  // both to a relative residual of 1e-10, cond ~ 1e3-1e4
+  }
+}
+
 }  // namespace
 }  // namespace mpsfsi
