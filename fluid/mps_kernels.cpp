@@ -115,9 +115,10 @@ void hs_source(const NeighbourList& nd, std::span<const Vec2> pos, std::span<con
 
 namespace {
 
-// Row r's entries as assemble_ppe forms them (unknown neighbours -w_ij in
-// neighbour-list order, then the diagonal), passed to emit(col, val, len),
-// with b_r; buf holds them (at least the neighbours + 1 entries).
+// Row r (particle i) as assemble_ppe forms it: the unknown neighbours' -w_ij
+// in neighbour-list order, then the diagonal, written to col/val (room for
+// the neighbours + 1 entries) and passed to emit(col, val, len). Returns the
+// Dirichlet neighbours' part of b_r.
 template <class Emit>
 double ppe_row(const NeighbourList& lap, std::span<const Role> role, std::span<const std::int32_t> unknown,
                std::span<const double> surface_value, double diag_extra, std::size_t r, std::size_t i,
