@@ -72,6 +72,9 @@ class MpsFluid final : public Physics {
   // over the solves of this object's life (diagnostics for the benchmarks,
   // not part of the checkpoint).
   int ppe_setups() const { return ppe_setups_; }
+  // Whether the last PPE was assembled with its matrix stored once
+  // (PpeSystem::upper_only, for amg_hypre from 100 000 rows on).
+  bool ppe_stored_once() const { return sys_.upper_only; }
   double ppe_setup_seconds() const { return ppe_setup_seconds_; }
   double n0_density() const { return n0_n_; }
   double n0_laplacian() const { return n0_lap_; }

@@ -9,6 +9,7 @@
 
 #include "common/checkpoint/checkpoint.hpp"
 #include "common/checkpoint/state_stream.hpp"
+#include "common/driver.hpp"
 #include "common/neighbour_search.hpp"
 #include "common/particle_store.hpp"
 #include "common/phase_timer.hpp"
@@ -32,11 +33,13 @@ struct CaseRun {
     scene = load_scene(std::string(MPSFSI_SOURCE_DIR) + "/" + rel, overrides);
     start(rel);
   }
-  // A scene given as YAML text (in-memory tests).
+  // A scene given as YAML text (in-memory tests); sorted: the particles
+  // sorted by cell as a run has them (build_sorted_particles), instead of the
+  // builder's order.
   struct Text { std::string yaml; };
-  explicit CaseRun(const Text& text) {
+  explicit CaseRun(const Text& text, bool sorted = false) {
     scene = parse_scene(text.yaml, "t.yaml");
-    start("t.yaml");
+    start("t.yaml", sorted);
   }
 
   // Steps k times with the scene's dt.
@@ -63,8 +66,9 @@ struct CaseRun {
   void run_to(double end) { run_to(end, [] {}); }
 
  private:
-  void start(const std::string& name) {
-    build_particles(scene, particles);
+  void start(const std::string& name, bool sorted = false) {
+    if (sorted) build_sorted_particles(scene, particles);
+    else build_particles(scene, particles);
     const PhysicsSection* sec = nullptr;
     for (const auto& s : scene.physics)
       if (s.name == "fluid") sec = &s;

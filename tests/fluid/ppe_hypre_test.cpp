@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "common/kernel.hpp"
 #include "fluid/mps_kernels.hpp"
 #include "fluid/ppe_hypre.hpp"
 #include "fluid/ppe_solver.hpp"
+#include "tests/fluid/case_runner.hpp"
 #include "tests/fluid/fluid_test_util.hpp"
 
 namespace mpsfsi {
@@ -243,6 +245,41 @@ TEST(PpeHypre, SolvesASystemStoredOnceAsItsRows) {
     }
     EXPECT_LT(err / ref, 1e-7) << "every " << every;  // both to a relative residual of 1e-10, cond ~ 1e3-1e4
   }
+}
+
+// MpsFluid with amg_hypre on a PPE of more than kAmgUpperTriangleRows rows
+// (105 000 fluid particles, sorted by cell as a run has them) steps on the
+// matrix stored once and gives the pressure that cg_ic gives on its rows.
+TEST(PpeHypre, MpsFluidStepsOnTheMatrixStoredOnceAbove100000Rows) {
+  if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
+  auto scene = [](const std::string& solver) {
+    return "name: t\nspacing: 0.001\ndomain: {min: [-0.01, -0.01], max: [0.32, 0.4]}\nbody_force: [0, -9.81]\n"
+           "time: {end: 0.001, dt: 1.0e-4}\nmaterials: {water: {type: fluid, density: 1000, viscosity: 1.0e-6}}\n"
+           "regions:\n"
+           "  - {name: water, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [0.299, 0.349]}\n"
+           "  - {name: tank, kind: wall, shape: wall, min: [0, 0], max: [0.3, 0.36], sides: [left, right, bottom],"
+           " layers: 2, dummy_layers: 2}\n"
+           "physics:\n  - fluid: {solver: " + solver + ", tolerance: 1.0e-10, amg_setup_every: 2}\n";
+  };
+  test::CaseRun amg(test::CaseRun::Text{scene("amg_hypre")}, true);
+  test::CaseRun ref(test::CaseRun::Text{scene("cg_ic")}, true);
+  amg.steps(2);  // the second on a kept hierarchy
+  ref.steps(2);
+  EXPECT_TRUE(amg.fluid->ppe_stored_once());
+  EXPECT_FALSE(ref.fluid->ppe_stored_once());
+  for (const auto& r : amg.fluid->records()) EXPECT_TRUE(r.converged) << r.residual;
+  ASSERT_GT(amg.fluid->records().back().unknowns, 100000U);
+  auto pa = amg.particles.field<double>("pressure");
+  auto pr = ref.particles.field<double>("pressure");
+  double dmax = 0.0, pmax = 0.0;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    dmax = std::max(dmax, std::abs(pa[i] - pr[i]));
+    pmax = std::max(pmax, std::abs(pr[i]));
+  }
+  ASSERT_GT(pmax, 100.0);  // the column's weight: about rho g h = 3.4 kPa at the bottom
+  // Both solved to a relative residual of 1e-10; cond(A) ~ 1e5 at 350 rows of
+  // depth bounds the pressure's difference by ~1e-5 of its largest value.
+  EXPECT_LT(dmax, 1e-5 * pmax);
 }
 
 }  // namespace
