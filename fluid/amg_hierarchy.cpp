@@ -214,7 +214,6 @@ void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> m
     // them), so the rows without an entry stay zero.
     res_mapped_.assign(fine_rows_, 0.0);
   }
-  use_upper_ = false;
   x_[0].resize(a0.rows());
   if (levels() > 1) res_[0].resize(a0.rows());
   if (levels() == 1) {
@@ -230,8 +229,7 @@ void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> m
   }
   // The matrix stored once, when the assembly filled it (fluid/symmetric_csr.hpp):
   // its products read half the bytes, and it holds the l1 norms.
-  use_upper_ = a0.upper_only;
-  if (use_upper_) {
+  if (a0.upper_only) {
     const std::vector<double>& sums = a0.upper.abs_row_sums();
     inverse_l1(a0.rows(), [&](std::size_t i) { return sums[i]; }, omega_, "the fine matrix", inv_l1_[0]);
     ax_.resize(a0.rows());
@@ -243,7 +241,7 @@ void AmgHierarchy::set_fine(const PpeSystem& a0, std::span<const std::int32_t> m
 // res = b - A_0 x for the fine matrix (with out_map: row i into res[out_map[i]]).
 void AmgHierarchy::fine_residual(const PpeSystem& a0, const double* b, const double* x, double* res,
                                  const std::int32_t* out_map) const {
-  if (!use_upper_) {
+  if (!a0.upper_only) {
     residual(a0.rows(), a0.row_start.data(), a0.column.data(), a0.value.data(), b, x, res, out_map);
     return;
   }

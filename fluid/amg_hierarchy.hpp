@@ -102,8 +102,7 @@ class AmgHierarchy {
   // right-hand side and result are apply()'s r and z).
   mutable std::vector<std::vector<double>> b_, x_, res_;
   mutable std::vector<double> res_mapped_;
-  bool use_upper_ = false;            // set_fine's a0 carries its matrix stored once (PpeSystem::upper)
-  mutable std::vector<double> ax_;    // A_0 x, for the residuals with a0.upper  // level 0's residual in the hierarchy's numbering (map only; zero elsewhere)
+  mutable std::vector<double> ax_;    // A_0 x, for the residuals of an a0 stored once (PpeSystem::upper_only)  // level 0's residual in the hierarchy's numbering (map only; zero elsewhere)
 };
 
 }  // namespace mpsfsi

@@ -209,21 +209,15 @@ TEST(PpeHypre, SolvesASystemStoredOnceAsItsRows) {
   if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
   constexpr int nx = 100;  // 10 000 particles: several blocks of the stored-once product
   constexpr double l0 = 0.01;
-  std::vector<Vec2> pos = test::lattice(nx, nx, l0);
-  for (std::size_t i = 0; i < pos.size(); ++i)
-    pos[i] += Vec2{0.1 * l0 * std::sin(0.7 * static_cast<double>(i)), 0.1 * l0 * std::cos(1.3 * static_cast<double>(i))};
-  const auto lap = test::list_for(pos, 4.0 * l0);
+  const test::LatticeTank t = test::lattice_tank(nx, l0);
+  const auto lap = test::list_for(t.pos, 4.0 * l0);
   const auto c = square_lattice_constants(l0, 4.0 * l0);
-  std::vector<Role> role(pos.size(), Role::fluid);
-  std::fill(role.begin(), role.begin() + 2 * nx, Role::wall);
-  std::vector<std::uint8_t> surface(pos.size(), 0);
-  std::fill(surface.end() - nx, surface.end(), std::uint8_t{1});
-  std::vector<double> src(pos.size());
-  for (std::size_t i = 0; i < pos.size(); ++i) src[i] = 1000.0 * std::sin(0.05 * static_cast<double>(i % nx));
+  std::vector<double> src(t.pos.size());
+  for (std::size_t i = 0; i < t.pos.size(); ++i) src[i] = 1000.0 * std::sin(0.05 * static_cast<double>(i % nx));
   PpeSystem rows, once;
   std::vector<std::int32_t> u;
-  assemble_ppe(lap, role, surface, src, c.n0, c.lambda0, rows, u, 1e-3, {}, false);
-  assemble_ppe(lap, role, surface, src, c.n0, c.lambda0, once, u, 1e-3, {}, false, 0);
+  assemble_ppe(lap, t.role, t.surface, src, c.n0, c.lambda0, rows, u, 1e-3, {}, false);
+  assemble_ppe(lap, t.role, t.surface, src, c.n0, c.lambda0, once, u, 1e-3, {}, false, 0);
   ASSERT_TRUE(once.upper_only);
   for (int every : {1, 4}) {
     auto a = make_ppe_solver("amg_hypre", 1e-10, 200, PpeFailure::report, every);
@@ -238,12 +232,11 @@ TEST(PpeHypre, SolvesASystemStoredOnceAsItsRows) {
       // iterations agree within one.
       EXPECT_LE(std::abs(io.iterations - ir.iterations), 1) << "every " << every << ", solve " << solve;
     }
-    double err = 0.0, ref = 0.0;
-    for (std::size_t r = 0; r < xr.size(); ++r) {
-      err = std::max(err, std::abs(xo[r] - xr[r]));
-      ref = std::max(ref, std::abs(xr[r]));
-    }
-    EXPECT_LT(err / ref, 1e-7) << "every " << every;  // both to a relative residual of 1e-10, cond ~ 1e3-1e4
+    // Both to a relative residual of 1e-10 with the same cycle: measured
+    // 1.0e-12 apart (the bound cond x residual, cond ~ 1e3-1e4, would allow
+    // 1e-6); 1e-10 keeps a margin of 100 and fails on any product error
+    // above the solves' own.
+    EXPECT_LT(test::relative_max_difference(xo, xr), 1e-10) << "every " << every;
   }
 }
 
@@ -271,15 +264,12 @@ TEST(PpeHypre, MpsFluidStepsOnTheMatrixStoredOnceAbove100000Rows) {
   ASSERT_GT(amg.fluid->records().back().unknowns, 100000U);
   auto pa = amg.particles.field<double>("pressure");
   auto pr = ref.particles.field<double>("pressure");
-  double dmax = 0.0, pmax = 0.0;
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    dmax = std::max(dmax, std::abs(pa[i] - pr[i]));
-    pmax = std::max(pmax, std::abs(pr[i]));
-  }
-  ASSERT_GT(pmax, 100.0);  // the column's weight: about rho g h = 3.4 kPa at the bottom
-  // Both solved to a relative residual of 1e-10; cond(A) ~ 1e5 at 350 rows of
-  // depth bounds the pressure's difference by ~1e-5 of its largest value.
-  EXPECT_LT(dmax, 1e-5 * pmax);
+  ASSERT_GT(*std::max_element(pr.begin(), pr.end()), 100.0);  // the column's weight: about rho g h = 3.4 kPa at the bottom
+  // Both solved to a relative residual of 1e-10 (different solvers: cg_ic's
+  // iterates converge differently): measured 3.4e-10 of the largest value
+  // apart; 1e-8 keeps a margin of 30 (cond(A) x residual, cond ~ 1e5 here,
+  // would allow 1e-5).
+  EXPECT_LT(test::relative_max_difference(pa, pr), 1e-8);
 }
 
 }  // namespace

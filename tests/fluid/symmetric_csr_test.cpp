@@ -81,15 +81,10 @@ TEST(SymmetricCsr, ProductMatchesTheRowProduct) {
   const std::vector<double> ref = row_product(a, x);
   std::vector<double> y(a.rows(), -7.0);  // overwritten, not added to
   s.multiply(x.data(), y.data());
-  double dmax = 0.0, ymax = 0.0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    dmax = std::max(dmax, std::abs(y[i] - ref[i]));
-    ymax = std::max(ymax, std::abs(ref[i]));
-  }
   // The same products added in another order: rounding, ~1e-16 of the
   // largest term per addition over at most 7 terms; 1e-13 leaves margin and
   // still catches any lost or doubled entry (>= 1e-4 of the row).
-  EXPECT_LT(dmax, 1e-13 * ymax);
+  EXPECT_LT(test::relative_max_difference(y, ref), 1e-13);
   // The l1 norms and the diagonal, summed in the rows' order: equal bits.
   for (std::size_t i = 0; i < a.rows(); ++i) {
     double abs_sum = 0.0, d = 0.0;
@@ -182,21 +177,15 @@ TEST(SymmetricCsr, AMatrixThatIsNotSymmetricIsRefused) {
 TEST(SymmetricCsr, AssembledUpperOnlyHoldsTheRowsMatrix) {
   constexpr int nx = 120;
   constexpr double l0 = 0.01;
-  std::vector<Vec2> pos = test::lattice(nx, nx, l0);
-  for (std::size_t i = 0; i < pos.size(); ++i)  // off the lattice, so that weights differ
-    pos[i] += Vec2{0.1 * l0 * std::sin(0.7 * static_cast<double>(i)), 0.1 * l0 * std::cos(1.3 * static_cast<double>(i))};
-  const auto nl = test::list_for(pos, 4.0 * l0);
+  const test::LatticeTank t = test::lattice_tank(nx, l0);
+  const auto nl = test::list_for(t.pos, 4.0 * l0);
   const auto c = square_lattice_constants(l0, 4.0 * l0);
-  std::vector<Role> role(pos.size(), Role::fluid);
-  std::fill(role.begin(), role.begin() + 2 * nx, Role::wall);
-  std::vector<std::uint8_t> surface(pos.size(), 0);
-  std::fill(surface.end() - nx, surface.end(), std::uint8_t{1});
-  std::vector<double> src(pos.size());
-  for (std::size_t i = 0; i < pos.size(); ++i) src[i] = 1000.0 * std::sin(0.3 * static_cast<double>(i));
+  std::vector<double> src(t.pos.size());
+  for (std::size_t i = 0; i < t.pos.size(); ++i) src[i] = 1000.0 * std::sin(0.3 * static_cast<double>(i));
   PpeSystem rows, once;
   std::vector<std::int32_t> ur, uo;
-  assemble_ppe(nl, role, surface, src, c.n0, c.lambda0, rows, ur, 1e-3, {}, false);
-  assemble_ppe(nl, role, surface, src, c.n0, c.lambda0, once, uo, 1e-3, {}, false, 0);
+  assemble_ppe(nl, t.role, t.surface, src, c.n0, c.lambda0, rows, ur, 1e-3, {}, false);
+  assemble_ppe(nl, t.role, t.surface, src, c.n0, c.lambda0, once, uo, 1e-3, {}, false, 0);
   ASSERT_FALSE(rows.upper_only);
   ASSERT_TRUE(once.upper_only);
   EXPECT_TRUE(once.column.empty());  // the rows are not kept beside it
@@ -226,13 +215,8 @@ TEST(SymmetricCsr, AssembledUpperOnlyHoldsTheRowsMatrix) {
   EXPECT_EQ(once.upper.abs_row_sums(), from_rows.abs_row_sums());
   ppe_spmv(once, x, y3);  // the PPE's product takes either form
   EXPECT_EQ(y3, y1);
-  const std::vector<double> ref = row_product(rows, x);
-  double dmax = 0.0, ymax = 0.0;
-  for (std::size_t i = 0; i < ref.size(); ++i) {
-    dmax = std::max(dmax, std::abs(y1[i] - ref[i]));
-    ymax = std::max(ymax, std::abs(ref[i]));
-  }
-  EXPECT_LT(dmax, 1e-12 * ymax);  // ~46 terms added in another order (rounding)
+  // ~46 terms added in another order (rounding).
+  EXPECT_LT(test::relative_max_difference(y1, row_product(rows, x)), 1e-12);
   // The solvers that read rows refuse it, naming the fix.
   for (const char* name : {"cg_ic", "cg_diag", "cholmod", "cg_ic_eigen"}) {
     auto solver = make_ppe_solver(name, 1e-8, 100);
