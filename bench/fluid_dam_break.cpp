@@ -1,6 +1,6 @@
 // Benchmark of the MPS fluid step on a dam break (issue 4, "Speed").
 //   bench_fluid_dam_break [particles_per_L=100] [steps=20] [solver=cg_ic] [tolerance=1e-8] [starts=warm,cold]
-//                         [amg_setup_every=1]
+//                         [amg_setup_every=1000]
 // Builds the Koshizuka & Oka column (L x 2L, L = 0.1 m, l0 = L/particles_per_L)
 // in a tank 5L wide, runs a few warm-up steps, then `steps` timed steps with
 // warm start and the same number without, and prints particle-steps per second,
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   const std::string solver = argc > 3 ? argv[3] : "cg_ic";
   const double tolerance = argc > 4 ? std::atof(argv[4]) : 1e-8;
   const std::string starts = argc > 5 ? argv[5] : "warm,cold";
-  const int amg_setup_every = argc > 6 ? std::atoi(argv[6]) : 1;
+  const int amg_setup_every = argc > 6 ? std::atoi(argv[6]) : 1000;  // the scene's default
   const SceneSpec scene = parse_scene(bench::dam_break_scene_text(per_l), "bench_fluid_dam_break");
   ParticleStore probe;
   build_particles(scene, probe);

@@ -64,6 +64,11 @@ class AmgHierarchy {
   // (std::runtime_error if it is not positive definite).
   void set(std::vector<AmgCsr> coarse, std::vector<AmgCsr> interpolation, std::size_t fine_rows);
   std::size_t levels() const { return interpolation_.size() + 1; }
+  // What set() was given (A_1 .. A_{L-1}, P_0 .. P_{L-2}): set() with these
+  // and fine_rows() rebuilds the same hierarchy, bit for bit (a checkpoint,
+  // fluid/amg_state.hpp).
+  const std::vector<AmgCsr>& coarse() const { return coarse_; }
+  const std::vector<AmgCsr>& interpolation() const { return interpolation_; }
   std::size_t fine_rows() const { return fine_rows_; }
   bool empty() const { return fine_rows_ == 0; }
 
@@ -101,8 +106,8 @@ class AmgHierarchy {
   // Work vectors per level: right-hand side, iterate, residual (level 0's
   // right-hand side and result are apply()'s r and z).
   mutable std::vector<std::vector<double>> b_, x_, res_;
-  mutable std::vector<double> res_mapped_;
-  mutable std::vector<double> ax_;    // A_0 x, for the residuals of an a0 stored once (PpeSystem::upper_only)  // level 0's residual in the hierarchy's numbering (map only; zero elsewhere)
+  mutable std::vector<double> res_mapped_;  // level 0's residual in the hierarchy's numbering (map only; zero elsewhere)
+  mutable std::vector<double> ax_;          // A_0 x, for the residuals of an a0 stored once (PpeSystem::upper_only)
 };
 
 }  // namespace mpsfsi

@@ -49,6 +49,25 @@ class AmgRebuildPolicy {
   int solves_since_setup() const { return solves_; }
   int extra_iterations() const { return extra_; }
 
+  // What the policy has counted, for a checkpoint (fluid/amg_state.hpp):
+  // restored into a policy of the same setup_every and budget, it decides
+  // the next solves as the saved one would have.
+  struct Count {
+    bool built = false;
+    int fresh = 0;   // iterations of the solve after the last setup
+    int solves = 0;  // solves on the current hierarchy
+    int extra = 0;   // their iterations beyond `fresh`, summed
+  };
+  Count count() const { return {built_, fresh_, solves_, extra_}; }
+  void restore(const Count& c) {
+    if (c.fresh < 0 || c.solves < 0 || c.extra < 0 || (!c.built && (c.solves != 0 || c.extra != 0)))
+      throw std::invalid_argument("AmgRebuildPolicy: a count with negative or inconsistent entries");
+    built_ = c.built;
+    fresh_ = c.fresh;
+    solves_ = c.solves;
+    extra_ = c.extra;
+  }
+
  private:
   int setup_every_;
   int budget_;

@@ -105,7 +105,11 @@ struct FluidConfig {
   std::string solver = "cg_ic";  // cg_ic | cg_diag | cholmod
   double tolerance = 1e-8;       // relative residual |b - A p| / |b|
   int max_iterations = 2000;
-  int amg_setup_every = 1;  // amg_hypre: rebuild the BoomerAMG hierarchy every that many steps
+  // amg_hypre: build the BoomerAMG hierarchy at most every that many steps
+  // and keep it in between (the rebuild rule of fluid/amg_rebuild_policy.hpp
+  // decides before; 1 = a fresh hierarchy every step). The kept hierarchy is
+  // in the checkpoint, so restarts stay bitwise (session 9).
+  int amg_setup_every = 1000;
   bool warm_start = true;
   bool clip_negative = true;
   bool collision = true;

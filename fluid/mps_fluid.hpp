@@ -59,9 +59,11 @@ class MpsFluid final : public Physics {
   // lists; the driver's setup() rebuilt them at the initial positions, so the
   // first step after load_state() rebuilds them at the saved ones), the step
   // records (fluid_ppe.csv, checks), front and gauge histories, the
-  // hydrostatic averaging sums and the dt-limit counters. The PPE warm start
-  // is the particle field "pressure" (saved by the driver); the solver and
-  // the other buffers are rebuilt every step. load_state() throws
+  // hydrostatic averaging sums and the dt-limit counters, then the PPE
+  // solver's name and what it keeps between solves (PpeSolver::save_state:
+  // amg_hypre's kept hierarchy). The PPE warm start is the particle field
+  // "pressure" (saved by the driver); the other buffers are rebuilt every
+  // step. load_state() throws
   // CheckpointError (via StateReader::fail) on a stream that does not fit.
   void save_state(StateWriter& out) const override;
   void load_state(StateReader& in) override;

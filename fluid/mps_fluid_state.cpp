@@ -11,7 +11,10 @@ namespace mpsfsi {
 
 namespace {
 
-constexpr std::uint32_t kStateVersion = 1;
+// 2 (session 9): the PPE solver's name and its kept state follow the
+// records below (PpeSolver::save_state). Version 1 streams, which end before
+// them, are still read: the solver then starts afresh, as it did then.
+constexpr std::uint32_t kStateVersion = 2;
 
 void put_history(StateWriter& w, const std::vector<std::pair<double, double>>& h) {
   w.put<std::uint64_t>(h.size());
@@ -55,12 +58,14 @@ void MpsFluid::save_state(StateWriter& w) const {
   w.put<std::int32_t>(hydro_samples_);
   w.put<std::uint64_t>(dt_violations_);
   w.put(max_courant_);
+  w.put_string(solver_->name());
+  solver_->save_state(w);
 }
 
 void MpsFluid::load_state(StateReader& r) {
   const auto version = r.get<std::uint32_t>();
-  if (version != kStateVersion)
-    r.fail("fluid state version " + std::to_string(version) + ", this build reads " + std::to_string(kStateVersion));
+  if (version != kStateVersion && version != 1)
+    r.fail("fluid state version " + std::to_string(version) + ", this build reads 1 to " + std::to_string(kStateVersion));
   const auto particles = r.get<std::uint64_t>();
   if (particles != particles_)
     r.fail("fluid state for " + std::to_string(particles) + " particles, the run has " + std::to_string(particles_));
@@ -92,6 +97,13 @@ void MpsFluid::load_state(StateReader& r) {
   hydro_samples_ = r.get<std::int32_t>();
   dt_violations_ = static_cast<std::size_t>(r.get<std::uint64_t>());
   r.get(max_courant_);
+  if (version >= 2) {
+    const std::string solver = r.get_string();
+    if (solver != solver_->name())
+      r.fail("the fluid state is for the PPE solver '" + solver + "', this run's physics.fluid.solver is '" +
+             solver_->name() + "'; restart with the solver the checkpoint was written with");
+    solver_->load_state(r);
+  }
   rebuild_pending_ = true;
 }
 

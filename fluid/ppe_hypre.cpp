@@ -21,6 +21,7 @@
 
 #include "fluid/amg_hierarchy.hpp"
 #include "fluid/amg_rebuild_policy.hpp"
+#include "fluid/amg_state.hpp"
 #include "fluid/pcg.hpp"
 
 namespace mpsfsi {
@@ -211,9 +212,11 @@ class IjSystem {
 // repeated from the same guess; one whose iterations beyond those of the
 // solve after its setup add up to kAmgRebuildIterations (about one setup's
 // cost) is rebuilt at the next solve (fluid/amg_rebuild_policy.hpp).
-// The kept hierarchy is solver state outside the checkpoint: with K > 1 a
-// restarted run rebuilds it at its first solve, so it agrees with the
-// uninterrupted run to the tolerance, not bitwise.
+// The kept hierarchy and the policy's count are in the checkpoint
+// (save_state, fluid/amg_state.hpp), so that with K > 1 a restarted run
+// takes the same hierarchy as the uninterrupted one and is bitwise identical
+// to it (session 9; before, it rebuilt the hierarchy at its first solve and
+// agreed only to the tolerance).
 // From this many rows on amg_hypre takes the PPE with its matrix stored once
 // (PpeSystem::upper_only, fluid/symmetric_csr.hpp): the PCG's and the fine
 // level's products read half the bytes, and the IJ matrix of a setup is
@@ -237,6 +240,15 @@ class HypreAmgSolver final : public PpeSolver {
   bool needs_sorted_columns() const override { return false; }
   std::size_t upper_triangle_from_rows() const override {
     return kAmgUpperTriangleRows;
+  }
+
+  void save_state(StateWriter& w) const override {
+    save_amg_hierarchy(w, hier_);
+    save_rebuild_count(w, policy_);
+  }
+  void load_state(StateReader& r) override {
+    load_amg_hierarchy(r, hier_);
+    load_rebuild_count(r, policy_);
   }
 
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {

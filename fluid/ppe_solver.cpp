@@ -183,6 +183,8 @@ class ThrowOnFailure final : public PpeSolver {
   std::string name() const override { return inner_->name(); }
   bool needs_sorted_columns() const override { return inner_->needs_sorted_columns(); }
   std::size_t upper_triangle_from_rows() const override { return inner_->upper_triangle_from_rows(); }
+  void save_state(StateWriter& out) const override { inner_->save_state(out); }
+  void load_state(StateReader& in) override { inner_->load_state(in); }
   PpeSolveInfo solve(const PpeSystem& sys, std::vector<double>& x) override {
     const PpeSolveInfo info = inner_->solve(sys, x);
     if (info.converged) return info;

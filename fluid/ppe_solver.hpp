@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/checkpoint/state_stream.hpp"
 #include "fluid/symmetric_csr.hpp"
 
 namespace mpsfsi {
@@ -67,6 +68,15 @@ class PpeSolver {
   // (PpeSystem::upper_only; never by default). amg_hypre:
   // kAmgUpperTriangleRows (fluid/ppe_hypre.cpp).
   virtual std::size_t upper_triangle_from_rows() const { return static_cast<std::size_t>(-1); }
+  // Checkpoints: what the solver keeps from one solve to the next that
+  // changes the results of later solves (amg_hypre with amg_setup_every > 1:
+  // the kept hierarchy and its rebuild count, fluid/amg_state.hpp; nothing
+  // for the others, whose solves depend only on the system and the initial
+  // guess). MpsFluid writes it into its own state, so that a restarted run is
+  // bitwise identical to the uninterrupted one. load_state throws
+  // CheckpointError (StateReader::fail) on a record that does not fit.
+  virtual void save_state(StateWriter& /*out*/) const {}
+  virtual void load_state(StateReader& /*in*/) {}
 };
 
 // What a solver does when a solve ends above its tolerance (after

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "fluid/ppe_hypre.hpp"
 #include "tests/app/run_binary.hpp"
 
 namespace fs = std::filesystem;
@@ -115,18 +116,32 @@ struct Case {
   const char* scene;
   const char* sets;        // short run
   const char* checkpoint;  // interval, s
+  bool needs_hypre = false;
 };
 const Case kCases[] = {
     {"hydrostatic", "cases/hydrostatic/scene.yaml", "--set time.end=0.03 --set output.every=0.005", "0.01"},
     {"viscoplastic_bar", "cases/viscoplastic_bar/scene.yaml", "--set output.every=0.1", "0.5"},
     // Its scene names a reference file by a relative path: the restart reads it from scene.used.yaml.
     {"dam_break", "cases/dam_break/scene.yaml", "--set time.end=0.03 --set output.every=0.01", "0.01"},
+    // amg_hypre keeping its hierarchy between steps: the hierarchy is in the
+    // checkpoint (fluid/amg_state.hpp) and does not depend on the threads.
+    {"dam_break_kept_amg", "cases/dam_break/scene.yaml",
+     "--set time.end=0.03 --set output.every=0.01 --set physics.0.fluid.solver=amg_hypre "
+     "--set physics.0.fluid.amg_setup_every=1000",
+     "0.01", true},
 };
+
+void skip_without_hypre(const Case& c) {
+  if (c.needs_hypre && !mpsfsi::hypre_ppe_available())
+    GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake, or a sanitizer build)";
+}
 
 class RealCase : public ::testing::TestWithParam<Case> {};
 
 TEST_P(RealCase, OneAndTwoThreadsGiveTheSameBytes) {
   const Case c = GetParam();
+  skip_without_hypre(c);
+  if (testing::Test::IsSkipped()) return;
   const fs::path dir = fresh_dir(std::string("threads_") + c.name);
   const std::string scene = quote(std::string(MPSFSI_SOURCE_DIR) + "/" + c.scene);
   for (int t : {1, 2}) {
@@ -143,6 +158,8 @@ TEST_P(RealCase, OneAndTwoThreadsGiveTheSameBytes) {
 
 TEST_P(RealCase, RestartFromTheLastCheckpointGivesTheSameBytes) {
   const Case c = GetParam();
+  skip_without_hypre(c);
+  if (testing::Test::IsSkipped()) return;
   const fs::path dir = fresh_dir(std::string("restart_") + c.name);
   const std::string scene = quote(std::string(MPSFSI_SOURCE_DIR) + "/" + c.scene);
   const Result r = run_binary("run " + scene + " " + c.sets + " -q --checkpoint-every " + c.checkpoint + " --out " +

@@ -105,7 +105,10 @@ TEST(FluidConfig, Integrator) {
 }
 
 TEST(FluidConfig, AmgSetupEvery) {
-  EXPECT_EQ(read("{}").amg_setup_every, 1);  // default: a fresh BoomerAMG hierarchy every step
+  // Default: the hierarchy is kept until the rebuild rule or 1000 steps call
+  // for a new one (the setting of issue 4's loss goal; restarts stay bitwise).
+  EXPECT_EQ(read("{}").amg_setup_every, 1000);
+  EXPECT_EQ(read("{amg_setup_every: 1}").amg_setup_every, 1);  // a fresh hierarchy every step
   EXPECT_EQ(read("{amg_setup_every: 8}").amg_setup_every, 8);  // read with any solver (used by amg_hypre only)
   const std::string e = error_of("{amg_setup_every: 0}");
   EXPECT_NE(e.find("physics[0].fluid.amg_setup_every"), std::string::npos) << e;

@@ -3,12 +3,14 @@
 // driver's checkpoint does) must reproduce the uninterrupted run bit for bit.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
 
 #include "common/checkpoint/checkpoint.hpp"
 #include "common/checkpoint/state_stream.hpp"
+#include "fluid/ppe_hypre.hpp"
 #include "tests/fluid/case_runner.hpp"
 
 namespace mpsfsi {
@@ -114,6 +116,93 @@ TEST(FluidState, WithoutTheSavedNeighbourPositionsTheRestartDiffers) {
   steps(a, 5);
   steps(b, 5);
   EXPECT_FALSE(same_fields(a.particles, b.particles));
+}
+
+// amg_hypre keeping its hierarchy (amg_setup_every: 1000, the rebuild rule
+// decides): the hierarchy and the rule's count are in the fluid's state, so
+// the restarted run takes the same hierarchy for its next solves and is
+// bitwise identical to the uninterrupted one.
+const std::vector<std::string> kKeptAmg = {"physics.0.fluid.solver=amg_hypre",
+                                           "physics.0.fluid.amg_setup_every=1000"};
+
+TEST(FluidState, KeptAmgHierarchyRestartReproducesTheRunExactly) {
+  if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
+  test::CaseRun a("cases/dam_break/scene.yaml", kKeptAmg);
+  steps(a, 15);
+  const int setups_before = a.fluid->ppe_setups();
+  const std::string state = test::state_blob(*a.fluid);
+  test::CaseRun b("cases/dam_break/scene.yaml", kKeptAmg);
+  test::restore_into(a, state, b);
+  EXPECT_EQ(test::state_blob(*b.fluid), state);  // the hierarchy read back writes the same bytes
+  steps(a, 15);
+  steps(b, 15);
+  expect_same_fields(a.particles, b.particles);
+  for (std::size_t k = 15; k < 30; ++k) {
+    EXPECT_EQ(a.fluid->records()[k].iterations, b.fluid->records()[k].iterations) << k;
+    EXPECT_EQ(a.fluid->records()[k].residual, b.fluid->records()[k].residual) << k;
+  }
+  // Not vacuous: the uninterrupted run kept a hierarchy over most of these
+  // steps (fewer setups than steps; measured: none, one hierarchy from step 1
+  // to 30), and the restarted one built exactly as many, none for its first
+  // step (a restart that dropped the hierarchy fails both checks above and
+  // this one: checked by discarding it in load_state).
+  const int setups_after = a.fluid->ppe_setups() - setups_before;
+  EXPECT_LT(setups_after, 15);
+  EXPECT_EQ(b.fluid->ppe_setups(), setups_after);
+  EXPECT_EQ(test::state_blob(*a.fluid), test::state_blob(*b.fluid));
+}
+
+TEST(FluidState, AVersion1StreamRestartsWithAFreshSolver) {
+  // A checkpoint of the previous format (version 1) ends before the solver's
+  // name and state. It is still read; the solver then builds its hierarchy
+  // at the first step, so the run continues to the PPE tolerance but not
+  // bitwise, which is also the guard of the test above.
+  if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
+  test::CaseRun a("cases/dam_break/scene.yaml", kKeptAmg);
+  steps(a, 15);
+  std::string v1 = test::state_blob(*a.fluid);
+  const std::size_t name_at = v1.rfind("amg_hypre");
+  ASSERT_NE(name_at, std::string::npos);
+  v1.resize(name_at - sizeof(std::uint64_t));  // drop the name's length, the name and the solver state
+  const std::uint32_t version = 1;
+  std::memcpy(v1.data(), &version, sizeof version);
+  test::CaseRun b("cases/dam_break/scene.yaml", kKeptAmg);
+  test::restore_into(a, v1, b);
+  steps(a, 5);
+  steps(b, 5);
+  EXPECT_FALSE(same_fields(a.particles, b.particles));
+  // b built a hierarchy for its first step
+  EXPECT_GE(b.fluid->ppe_setups(), 1);
+  // ... and agrees with the uninterrupted run to about the PPE tolerance
+  // (relative residual 1e-8): the largest pressure difference after 5 steps
+  // was measured at 2.8e-9 of the largest pressure; 1e-6 keeps a margin of
+  // 300 for the growth of differences from step to step, and fails if the
+  // version-1 stream were misread.
+  auto pa = a.particles.field<double>("pressure");
+  auto pb = b.particles.field<double>("pressure");
+  double diff = 0.0, top = 0.0;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    diff = std::max(diff, std::abs(pa[i] - pb[i]));
+    top = std::max(top, std::abs(pa[i]));
+  }
+  EXPECT_GT(top, 100.0);
+  EXPECT_LT(diff / top, 1e-6);
+}
+
+TEST(FluidState, AStreamForAnotherSolverIsRefused) {
+  test::CaseRun a("cases/dam_break/scene.yaml");  // cg_ic
+  steps(a, 2);
+  const std::string state = test::state_blob(*a.fluid);
+  test::CaseRun b("cases/dam_break/scene.yaml", {"physics.0.fluid.solver=cholmod"});
+  StateReader r(state, "test");
+  try {
+    b.fluid->load_state(r);
+    FAIL() << "a cg_ic state was read by a cholmod run";
+  } catch (const CheckpointError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'cg_ic'"), std::string::npos) << m;
+    EXPECT_NE(m.find("physics.fluid.solver is 'cholmod'"), std::string::npos) << m;
+  }
 }
 
 TEST(FluidState, ACorruptStreamIsRefused) {
