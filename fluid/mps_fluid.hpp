@@ -63,8 +63,8 @@ class MpsFluid final : public Physics {
   // solver's name and what it keeps between solves (PpeSolver::save_state:
   // amg_hypre's kept hierarchy). The PPE warm start is the particle field
   // "pressure" (saved by the driver); the other buffers are rebuilt every
-  // step. load_state() throws
-  // CheckpointError (via StateReader::fail) on a stream that does not fit.
+  // step. load_state() throws CheckpointError (via StateReader::fail) on a
+  // stream that does not fit, or one written for another PPE solver.
   void save_state(StateWriter& out) const override;
   void load_state(StateReader& in) override;
 
