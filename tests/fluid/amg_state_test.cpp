@@ -4,7 +4,6 @@
 // a record that does not fit must be refused, not half read.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -13,63 +12,17 @@
 #include <vector>
 
 #include "fluid/amg_state.hpp"
+#include "tests/fluid/amg_test_util.hpp"
 
 namespace mpsfsi {
 namespace {
 
-// tridiag(-1, 2, -1) on n points (Dirichlet ends) as a PpeSystem.
-PpeSystem laplacian(std::size_t n) {
-  PpeSystem s;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i == 0 ? 0 : i - 1; j <= std::min(n - 1, i + 1); ++j) {
-      s.column.push_back(static_cast<std::int32_t>(j));
-      s.value.push_back(j == i ? 2.0 : -1.0);
-    }
-    s.row_start.push_back(static_cast<std::int64_t>(s.column.size()));
-  }
-  s.rhs.assign(n, 0.0);
-  return s;
-}
-
-// Two levels: linear interpolation from the (n - 1) / 2 odd points and the
-// Galerkin operator P^T A P, formed densely (n is small).
-AmgHierarchy two_level(const PpeSystem& a) {
-  const std::size_t n = a.rows(), m = (n - 1) / 2;
-  std::vector<std::vector<double>> p(n, std::vector<double>(m, 0.0)), ad(n, std::vector<double>(n, 0.0));
-  for (std::size_t c = 0; c < m; ++c) {
-    p[2 * c + 1][c] = 1.0;
-    p[2 * c][c] = 0.5;
-    p[2 * c + 2][c] = 0.5;
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
-      ad[i][static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)])] = a.value[static_cast<std::size_t>(k)];
-  AmgCsr pc, ac;
-  pc.rows = n;
-  pc.cols = m;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t c = 0; c < m; ++c)
-      if (p[i][c] != 0.0) {
-        pc.column.push_back(static_cast<std::int32_t>(c));
-        pc.value.push_back(p[i][c]);
-      }
-    pc.start.push_back(static_cast<std::int32_t>(pc.column.size()));
-  }
-  ac.rows = ac.cols = m;
-  for (std::size_t r = 0; r < m; ++r) {
-    for (std::size_t c = 0; c < m; ++c) {
-      double v = 0.0;
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = 0; j < n; ++j) v += p[i][r] * ad[i][j] * p[j][c];
-      if (v != 0.0) {
-        ac.column.push_back(static_cast<std::int32_t>(c));
-        ac.value.push_back(v);
-      }
-    }
-    ac.start.push_back(static_cast<std::int32_t>(ac.column.size()));
-  }
+// The two-level hierarchy of the 1D Laplacian (tests/fluid/amg_test_util.hpp).
+AmgHierarchy two_level_hierarchy(const PpeSystem& a) {
+  AmgCsr p, ac;
+  test::two_level(a, p, ac);
   AmgHierarchy h(1.6);
-  h.set({ac}, {pc}, n);
+  h.set({ac}, {p}, a.rows());
   return h;
 }
 
@@ -82,8 +35,8 @@ std::vector<double> cycle(AmgHierarchy& h, const PpeSystem& a) {
 }
 
 TEST(AmgState, TheHierarchyReadBackGivesTheSameCycleBitForBit) {
-  const PpeSystem a = laplacian(31);
-  AmgHierarchy h = two_level(a);
+  const PpeSystem a = test::laplacian_1d(31);
+  AmgHierarchy h = two_level_hierarchy(a);
   StateWriter w;
   save_amg_hierarchy(w, h);
   AmgHierarchy back(1.6);
@@ -105,7 +58,7 @@ TEST(AmgState, AnEmptyHierarchyIsOneByteAndReadsBackEmpty) {
   StateWriter w;
   save_amg_hierarchy(w, AmgHierarchy(1.6));
   EXPECT_EQ(w.data().size(), 1u);
-  AmgHierarchy back = two_level(laplacian(15));  // whatever it held is dropped
+  AmgHierarchy back = two_level_hierarchy(test::laplacian_1d(15));  // whatever it held is dropped
   StateReader r(w.data(), "test");
   load_amg_hierarchy(r, back);
   EXPECT_TRUE(back.empty());
@@ -114,7 +67,7 @@ TEST(AmgState, AnEmptyHierarchyIsOneByteAndReadsBackEmpty) {
 
 TEST(AmgState, ATruncatedOrInconsistentHierarchyIsRefused) {
   StateWriter w;
-  save_amg_hierarchy(w, two_level(laplacian(31)));
+  save_amg_hierarchy(w, two_level_hierarchy(test::laplacian_1d(31)));
   const std::string full = w.data();
   for (std::size_t cut : {full.size() - 1, full.size() / 2, std::size_t{5}}) {
     AmgHierarchy back(1.6);

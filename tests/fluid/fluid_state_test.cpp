@@ -3,6 +3,7 @@
 // driver's checkpoint does) must reproduce the uninterrupted run bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -12,6 +13,7 @@
 #include "common/checkpoint/state_stream.hpp"
 #include "fluid/ppe_hypre.hpp"
 #include "tests/fluid/case_runner.hpp"
+#include "tests/fluid/fluid_test_util.hpp"
 
 namespace mpsfsi {
 namespace {
@@ -180,13 +182,8 @@ TEST(FluidState, AVersion1StreamRestartsWithAFreshSolver) {
   // version-1 stream were misread.
   auto pa = a.particles.field<double>("pressure");
   auto pb = b.particles.field<double>("pressure");
-  double diff = 0.0, top = 0.0;
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    diff = std::max(diff, std::abs(pa[i] - pb[i]));
-    top = std::max(top, std::abs(pa[i]));
-  }
-  EXPECT_GT(top, 100.0);
-  EXPECT_LT(diff / top, 1e-6);
+  EXPECT_GT(*std::max_element(pa.begin(), pa.end()), 100.0);  // the column's weight: a pressure to compare
+  EXPECT_LT(test::relative_max_difference(pb, pa), 1e-6);
 }
 
 TEST(FluidState, AStreamForAnotherSolverIsRefused) {
