@@ -26,8 +26,13 @@ struct Normalisation {
   double at(std::size_t i) const { return per_particle.empty() ? constant : per_particle[i]; }
 };
 
-// Eq. (7): n_i = sum_j w(r_ij).
-void number_density(const NeighbourList& nl, std::span<double> n);
+// Eq. (7): n_i = sum_j w(r_ij). With r_cap > 0 (m), a pair nearer than r_cap
+// counts as if at r_cap, w(r_cap) = re/r_cap - 1: the weight of Eq. (6) grows
+// without bound as r -> 0, and one near-overlapping pair would otherwise make
+// n_i, and with it the pressure source, arbitrarily large (the fluid's
+// `weight_cap`, docs/fluid.md "Robustness through impacts"). Pairs at
+// r >= r_cap add nl.w(k) exactly as without the cap.
+void number_density(const NeighbourList& nl, std::span<double> n, double r_cap = 0.0);
 
 // Eq. (8): (lap f)_i = sum_j 2d (f_j - f_i)/r_ij^2 w_ij / n.
 void laplacian(const NeighbourList& nl, std::span<const double> f, Normalisation n,

@@ -112,6 +112,10 @@ struct FluidConfig {
   int amg_setup_every = 1000;
   bool warm_start = true;
   bool clip_negative = true;
+  // Pairs nearer than weight_cap spacings count as at that distance in the
+  // number density (Eq. 7) and the pressure gradient (Eq. 11); 0 = Eq. (6)
+  // exactly (docs/fluid.md, "Robustness through impacts", session 10).
+  double weight_cap = 0.5;
   bool collision = true;
   double collision_distance = 0.5;   // in spacings
   double collision_coefficient = 0.2;  // restitution e

@@ -88,7 +88,7 @@ void MpsFluid::setup(RunContext& ctx) {
   role_.resize(ps.size());
   roles_from_kinds(ps.kind(), role_);
   const NeighbourList& nd = ctx.neighbours.list(h_n_);
-  number_density(nd, ps.field<double>("number_density"));
+  number_density(nd, ps.field<double>("number_density"), cfg_.weight_cap * l0_);
   detect_free_surface(nd, role_, ps.field<double>("number_density"), cfg_.beta, n0_n_,
                       cfg_.surface_count_ratio * lattice_neighbours_n_, ps.field<std::uint8_t>("free_surface"));
 }
@@ -129,10 +129,11 @@ void MpsFluid::gradient(const NeighbourList& nd, std::span<const Vec2> pos, std:
   switch (cfg_.gradient) {
     case PressureGradient::gc:
     case PressureGradient::gc_minimum:
-      pressure_gradient_corrected(nd, role_, pos, p, n0_n_, cfg_.gradient == PressureGradient::gc_minimum, out);
+      pressure_gradient_corrected(nd, role_, pos, p, n0_n_, cfg_.gradient == PressureGradient::gc_minimum, out,
+                                  cfg_.weight_cap * l0_);
       break;
     case PressureGradient::minimum:
-      pressure_gradient(nd, role_, pos, p, n0_n_, out);
+      pressure_gradient(nd, role_, pos, p, n0_n_, out, cfg_.weight_cap * l0_);
       break;
   }
 }
@@ -228,7 +229,7 @@ void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
         if (role_[i] == Role::fluid) pos[i] += dt * (ustar_[i] - grad_[i]);
       }
     }
-    number_density(nd, nd_field);
+    number_density(nd, nd_field, cfg_.weight_cap * l0_);
     detect_free_surface(nd, role_, nd_field, cfg_.beta, n0_n_, cfg_.surface_count_ratio * lattice_neighbours_n_,
                         surface);
   }

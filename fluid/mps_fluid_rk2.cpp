@@ -121,7 +121,7 @@ void MpsFluid::rk2_step(RunContext& ctx, double dt, FluidStepRecord& rec) {
     auto t = ctx.timers.scope("explicit");
     const NeighbourList& nd = ctx.neighbours.list(h_n_);
     auto nd_field = ps.field<double>("number_density");
-    number_density(nd, nd_field);
+    number_density(nd, nd_field, cfg_.weight_cap * l0_);
     detect_free_surface(nd, role_, nd_field, cfg_.beta, n0_n_, cfg_.surface_count_ratio * lattice_neighbours_n_,
                         ps.field<std::uint8_t>("free_surface"));
   }

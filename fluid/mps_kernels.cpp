@@ -261,8 +261,23 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
   });
 }
 
+namespace {
+
+// The factor f of pair k in the gradients of Eq. (11), whose term is
+// (p_j - q_i) f (x_j - x_i): w(r)/r^2, or for a pair nearer than r_cap
+// w(r_cap)/(r_cap r), which makes the term (p_j - q_i) w(r_cap)/r_cap t_ij, as
+// if the pair were at r_cap. The corrective matrix of the gc gradient uses the
+// same f, so that gradient stays exact for linear fields.
+inline double gradient_factor(const NeighbourList& nd, std::size_t k, double r_cap) {
+  const double r = nd.distance[k];
+  if (r >= r_cap) return nd.w(k) / (r * r);
+  return (nd.re / r_cap - 1.0) / (r_cap * r);
+}
+
+}  // namespace
+
 void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
-                       std::span<const double> p, double n0, std::span<Vec2> out) {
+                       std::span<const double> p, double n0, std::span<Vec2> out, double r_cap) {
   const double c = kD / n0;
   for_particles(nd.particles(), [&](std::size_t i) {
     if (role[i] != Role::fluid) { out[i] = Vec2{}; return; }
@@ -276,14 +291,18 @@ void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std:
       const std::size_t j = nd.index[k];
       if (!in_pressure_set(role[j])) continue;
       const double r = nd.distance[k];
-      s += (p[j] - pmin) / (r * r) * nd.w(k) * (pos[j] - pos[i]);
+      if (r >= r_cap)
+        s += (p[j] - pmin) / (r * r) * nd.w(k) * (pos[j] - pos[i]);
+      else
+        s += (p[j] - pmin) * gradient_factor(nd, k, r_cap) * (pos[j] - pos[i]);
     }
     out[i] = c * s;
   });
 }
 
 void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
-                                 std::span<const double> p, double n0, bool use_minimum, std::span<Vec2> out) {
+                                 std::span<const double> p, double n0, bool use_minimum, std::span<Vec2> out,
+                                 double r_cap) {
   const double c = kD / n0;
   for_particles(nd.particles(), [&](std::size_t i) {
     if (role[i] != Role::fluid) { out[i] = Vec2{}; return; }
@@ -298,9 +317,8 @@ void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> 
     for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
       const std::size_t j = nd.index[k];
       if (!in_pressure_set(role[j])) continue;
-      const double r = nd.distance[k];
       const Vec2 x = pos[j] - pos[i];
-      const double f = nd.w(k) / (r * r);
+      const double f = gradient_factor(nd, k, r_cap);
       s += (p[j] - q) * f * x;
       axx += f * x.x * x.x;
       axy += f * x.x * x.y;

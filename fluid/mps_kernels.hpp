@@ -121,9 +121,14 @@ void assemble_ppe(const NeighbourList& lap, std::span<const Role> role, std::spa
 //   <grad p>_i = d/n0 sum_j (p_j - p^_i)/r_ij^2 (x_j - x_i) w_ij,
 //   p^_i = min(p_i, min_j p_j),
 // for fluid particles over fluid and wall neighbours in `nd` (dummies left
-// out). Other entries of out are zero.
+// out). Other entries of out are zero. With r_cap > 0 (m), a pair nearer than
+// r_cap is evaluated as if at r_cap along the same direction, i.e. its term is
+// (p_j - p^_i) w(r_cap)/r_cap t_ij: without it the term grows as 1/r^2 and one
+// near-overlapping pair gets an acceleration of 1e5-1e6 m/s^2 in a single
+// step (docs/fluid.md, "Robustness through impacts"). Pairs at r >= r_cap
+// give the same bits as without the cap.
 void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
-                       std::span<const double> p, double n0, std::span<Vec2> out);
+                       std::span<const double> p, double n0, std::span<Vec2> out, double r_cap = 0.0);
 
 // Gradient-corrected Eq. (11) (Khayyer & Gotoh 2011, "GC"; the corrective
 // matrix of Randles & Libersky 1996 in MPS form):
@@ -133,9 +138,12 @@ void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std:
 // arrangement, so a hydrostatic field exerts no lattice-scale force) or
 // q_i = p^_i of Eq. (11) (use_minimum true). Where the matrix is near singular
 // (det below 0.25 of the lattice value: free surface, splashes), C_i = I.
-// Same roles as pressure_gradient.
+// Same roles and the same r_cap as pressure_gradient; a capped pair enters C_i
+// with the same factor as its term, so the gradient stays exact for linear
+// fields.
 void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
-                                 std::span<const double> p, double n0, bool use_minimum, std::span<Vec2> out);
+                                 std::span<const double> p, double n0, bool use_minimum, std::span<Vec2> out,
+                                 double r_cap = 0.0);
 
 // Collision model (as in the public MPS code of Koshizuka's group): a fluid
 // particle i closer than `distance` (m) to a fluid or wall particle j that it

@@ -111,6 +111,7 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.amg_setup_every = r.get_int("amg_setup_every", 1000, 1, 1000);
   cfg.warm_start = r.get_bool("warm_start", true);
   cfg.clip_negative = r.get_bool("clip_negative", true);
+  cfg.weight_cap = r.get_double("weight_cap", 0.5, Bounds::closed(0.0, 1.0), "spacings");
   {
     SceneReader c = r.child("collision");
     cfg.collision = c.get_bool("enabled", true);

@@ -62,6 +62,10 @@ case "$mode" in
     ;;
   test)
     echo "== running the tests"
+    # Idle OpenMP threads sleep instead of spinning: ctest runs tests in
+    # parallel, and spinning threads steal the cores from each other (the whole
+    # suite took about 300 s instead of about 60 s on 2 cores with the default policy).
+    export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 900
     ;;
   asan)
