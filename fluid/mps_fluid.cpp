@@ -336,8 +336,12 @@ void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
                                  " s): particle id " + std::to_string(ps.id()[i]) + " left the domain at (" +
                                  std::to_string(pos[i].x) + ", " + std::to_string(pos[i].y) +
                                  ") with speed " + std::to_string(norm(u[i])) +
-                                 " m/s: the run blew up; reduce time.dt or the fluid's relaxation, or use "
-                                 "dt: {mode: adaptive}");
+                                 " m/s. If water can leave the tank there (a splash over an open side), "
+                                 "enlarge the scene's domain or raise the walls; if that speed is far above "
+                                 "the flow's, the run blew up: reduce time.dt or the fluid's relaxation, or use "
+                                 "dt: {mode: adaptive}" +
+                                 (cfg_.weight_cap > 0.0 ? std::string()
+                                                        : std::string(", and keep weight_cap > 0 (default 0.5)")));
     for (std::size_t i = 0; i < n; ++i)
       if (role_[i] == Role::fluid && !(is_finite(pos[i]) && is_finite(u[i])))
         throw std::runtime_error("fluid: step " + std::to_string(ctx.step) + " (t = " + std::to_string(ctx.time) +

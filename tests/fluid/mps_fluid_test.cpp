@@ -76,5 +76,27 @@ TEST(MpsFluid, UnmeasuredHydrostaticCheckFails) {
   EXPECT_EQ(seen, 2);
 }
 
+TEST(MpsFluid, AParticleLeavingTheDomainNamesBothCausesAndTheFixes) {
+  // The whole block at 1000 m/s leaves the 0.5 m domain within one 1 ms step.
+  // The message names the particle and its speed (999.99 m/s after the step),
+  // the physical cause (a splash over an open side: enlarge the domain), the
+  // numerical one (a blow-up: a smaller dt), and weight_cap only when it was
+  // switched off.
+  for (const std::string cap : {"0.5", "0"}) {
+    test::CaseRun s(test::CaseRun::Text{scene("[0, 0]", "[0, 1000]", "{weight_cap: " + cap + "}")});
+    try {
+      s.steps(1);
+      ADD_FAILURE() << "no error for a particle out of the domain";
+    } catch (const std::runtime_error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("left the domain at ("), std::string::npos) << m;
+      EXPECT_NE(m.find("with speed 999.99"), std::string::npos) << m;
+      EXPECT_NE(m.find("enlarge the scene's domain or raise the walls"), std::string::npos) << m;
+      EXPECT_NE(m.find("reduce time.dt"), std::string::npos) << m;
+      EXPECT_EQ(m.find("weight_cap") != std::string::npos, cap == "0") << m;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mpsfsi
