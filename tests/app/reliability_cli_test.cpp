@@ -121,6 +121,8 @@ struct Case {
 const Case kCases[] = {
     {"hydrostatic", "cases/hydrostatic/scene.yaml", "--set time.end=0.03 --set output.every=0.005", "0.01"},
     {"viscoplastic_bar", "cases/viscoplastic_bar/scene.yaml", "--set output.every=0.1", "0.5"},
+    // The README's default scene (a fluid with a pressure probe): its probe CSV is compared too.
+    {"default", "cases/default/scene.yaml", "--set time.end=0.03 --set output.every=0.01", "0.01"},
     // Its scene names a reference file by a relative path: the restart reads it from scene.used.yaml.
     {"dam_break", "cases/dam_break/scene.yaml", "--set time.end=0.03 --set output.every=0.01", "0.01"},
     // amg_hypre keeping its hierarchy between steps: the hierarchy is in the
