@@ -2,6 +2,7 @@
 // dam-break front, wave height) and the per-step PPE log.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -107,29 +108,53 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
     try {
       ref = read_curve_csv(dc.reference_file);
       const double tscale = std::sqrt(2.0 * norm(g_) / dc.column_width);
-      double se = 0.0, sr = 0.0;
-      int c = 0;
-      for (std::size_t k = 0; k < ref.x.size(); ++k) {
-        const double T = ref.x[k];
-        if (T > dc.t_max || T <= 0.0) continue;
-        const double t = T / tscale;
-        if (t > front_.back().first) continue;
-        // Front at time t: linear interpolation in the recorded history.
-        auto it = std::lower_bound(front_.begin(), front_.end(), t,
-                                   [](const auto& a, double v) { return a.first < v; });
-        double x = it->second;
-        if (it != front_.begin()) {
-          const auto& a = *(it - 1);
-          const double s = (t - a.first) / (it->first - a.first);
-          x = a.second + s * (it->second - a.second);
+      // The RMS with the reference's time axis divided by `stretch` (1: the
+      // check) and the number of reference points the run's history covers.
+      auto rms = [&](double stretch, int& c) {
+        double se = 0.0, sr = 0.0;
+        c = 0;
+        for (std::size_t k = 0; k < ref.x.size(); ++k) {
+          const double T = ref.x[k];
+          if (T > dc.t_max || T <= 0.0) continue;
+          const double t = T / (stretch * tscale);
+          if (t > front_.back().first) continue;
+          // Front at time t: linear interpolation in the recorded history.
+          auto it = std::lower_bound(front_.begin(), front_.end(), t,
+                                     [](const auto& a, double v) { return a.first < v; });
+          double x = it->second;
+          if (it != front_.begin()) {
+            const auto& a = *(it - 1);
+            const double s = (t - a.first) / (it->first - a.first);
+            x = a.second + s * (it->second - a.second);
+          }
+          const double z = (x - dc.wall_x) / dc.column_width;
+          se += (z - ref.y[k]) * (z - ref.y[k]);
+          sr += ref.y[k] * ref.y[k];
+          ++c;
         }
-        const double z = (x - dc.wall_x) / dc.column_width;
-        se += (z - ref.y[k]) * (z - ref.y[k]);
-        sr += ref.y[k] * ref.y[k];
-        ++c;
-      }
-      if (c > 0) err = std::sqrt(se / sr);
+        return c > 0 ? std::sqrt(se / sr) : std::numeric_limits<double>::quiet_NaN();
+      };
+      int c = 0;
+      err = rms(1.0, c);
       note += "; " + std::to_string(c) + " reference points";
+      // Diagnostic only (docs/fluid.md, "Dam break: the front's shape against
+      // the references"): the time factor, 1 to 1.5, that fits best, when it
+      // fits to less than half the error.
+      double best = err, best_s = 1.0;
+      for (int q = 1; q <= 100; ++q) {
+        const double s = 1.0 + 0.005 * q;
+        int cs = 0;
+        const double e = rms(s, cs);
+        if (cs == c && e < best) { best = e; best_s = s; }
+      }
+      if (c > 0 && best < 0.5 * err) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "; the front has the reference's shape but runs %.3fx faster: with the reference's time "
+                      "axis divided by that, the RMS would be %.4f (scripts/dam_break_fit.py)",
+                      best_s, best);
+        note += buf;
+      }
     } catch (const std::exception& e) {
       note = e.what();
     }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "tests/fluid/case_runner.hpp"
 
@@ -27,6 +28,22 @@ TEST(DamBreakCase, LeadingEdgeAgainstKoshizukaOka1996) {
     if (c.name != "fluid.dam_break.front_rms") {
       EXPECT_TRUE(c.pass) << c.name << " measured " << c.measured;
     }
+  }
+  // The check's diagnostic of the gap (docs/fluid.md, "Dam break: the front's
+  // shape against the references"): the front is the reference's shape sped up
+  // in time. Measured: 1.180, RMS 0.0205 after the fit (1.195 and 0.020 at
+  // L/40); a front whose shape drifted from the reference's fails here.
+  if (front->measured > 0.05) {
+    const std::string key = "runs ";
+    const auto at = front->note.find(key);
+    ASSERT_NE(at, std::string::npos) << front->note;
+    const double factor = std::stod(front->note.substr(at + key.size()));
+    const auto fit = front->note.find("would be ");
+    ASSERT_NE(fit, std::string::npos) << front->note;
+    const double fitted = std::stod(front->note.substr(fit + 9));
+    EXPECT_GE(factor, 1.15);
+    EXPECT_LE(factor, 1.22);
+    EXPECT_LE(fitted, 0.03);
   }
   // Issue 4: RMS error of Z within 5% for T <= 3.
   if (front->measured > 0.05)
