@@ -34,14 +34,15 @@ TEST(DamBreakCase, LeadingEdgeAgainstKoshizukaOka1996) {
   // in time. Measured: 1.180, RMS 0.0205 after the fit (1.195 and 0.020 at
   // L/40); a front whose shape drifted from the reference's fails here.
   if (front->measured > 0.05) {
-    const std::string key = "runs ";
-    const auto at = front->note.find(key);
-    ASSERT_NE(at, std::string::npos) << front->note;
-    const double factor = std::stod(front->note.substr(at + key.size()));
-    const auto fit = front->note.find("would be ");
-    ASSERT_NE(fit, std::string::npos) << front->note;
-    const double fitted = std::stod(front->note.substr(fit + 9));
-    EXPECT_GE(factor, 1.15);
+    // The number that follows `key` in the note; NaN (failing the checks
+    // below) if the note does not have it.
+    auto number_after = [&](const std::string& key) {
+      const auto at = front->note.find(key);
+      return at == std::string::npos ? std::nan("") : std::stod(front->note.substr(at + key.size()));
+    };
+    const double factor = number_after("runs ");
+    const double fitted = number_after("would be ");
+    EXPECT_GE(factor, 1.15) << front->note;
     EXPECT_LE(factor, 1.22);
     EXPECT_LE(fitted, 0.03);
   }
