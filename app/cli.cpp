@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -118,8 +119,10 @@ int do_run(Args a) {
   }
   std::printf("%s: %s, %lld steps to t = %g s in %.3g s wall (%d threads)\n", scene.name.c_str(),
               s.status.c_str(), static_cast<long long>(s.steps), s.physical_time, s.wall_time, s.threads);
+  int width = 28;  // the names line up in one column
+  for (const auto& c : s.checks) width = std::max(width, static_cast<int>(c.name.size()));
   for (const auto& c : s.checks)
-    std::printf("  check %-28s %s  measured %.6g  reference %.6g  error %.3g (tolerance %.3g)\n",
+    std::printf("  check %-*s %s  measured %.6g  reference %.6g  error %.3g (tolerance %.3g)\n", width,
                 c.name.c_str(), c.pass ? "pass" : "FAIL", c.measured, c.reference, c.error, c.tolerance);
   if (!s.checks.empty()) std::printf("checks: %zu of %zu pass\n", passed, s.checks.size());
   std::printf("outputs in %s (open %s.pvd in ParaView)\n", a.out.c_str(), scene.name.c_str());

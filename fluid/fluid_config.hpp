@@ -57,9 +57,18 @@ struct HydrostaticCheckConfig {
   double tolerance = 0.02;    // on RMS(p - rho g (y_s - y)) / (rho g H)
 };
 
+// A further curve the front is compared with (its own check,
+// fluid.dam_break.front_rms_<name>), beside the check's reference.
+struct DamBreakExtraReference {
+  std::string name;       // [a-z0-9_]+
+  std::string file;       // CSV "T,Z", absolute (resolved from the scene's folder)
+  double tolerance = 0.05;
+};
+
 struct DamBreakCheckConfig {
   bool enabled = false;
   std::string reference_file;  // CSV "T,Z" (refdata); relative paths from the scene's folder
+  std::vector<DamBreakExtraReference> also_against;
   double column_width = 0.0;   // L, m
   double wall_x = 0.0;         // m: x of the wall the front is measured from
   double floor_y = 0.0;        // m: y of the floor surface

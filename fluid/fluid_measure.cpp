@@ -119,4 +119,31 @@ double piston_wave_height(double stroke, double omega, double depth, double g) {
   return stroke * 2.0 * (std::cosh(2.0 * kh) - 1.0) / (std::sinh(2.0 * kh) + 2.0 * kh);
 }
 
+double front_rms(const std::vector<std::pair<double, double>>& front, const Curve& ref, const FrontGeometry& geo,
+                 double stretch, int& points) {
+  const double tscale = std::sqrt(2.0 * geo.g / geo.column_width);
+  double se = 0.0, sr = 0.0;
+  points = 0;
+  if (front.empty()) return std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < ref.x.size(); ++k) {
+    const double T = ref.x[k];
+    if (T > geo.t_max || T <= 0.0) continue;
+    const double t = T / (stretch * tscale);
+    if (t > front.back().first) continue;
+    // Front at time t: linear interpolation in the recorded history.
+    auto it = std::lower_bound(front.begin(), front.end(), t, [](const auto& a, double v) { return a.first < v; });
+    double x = it->second;
+    if (it != front.begin()) {
+      const auto& a = *(it - 1);
+      const double s = (t - a.first) / (it->first - a.first);
+      x = a.second + s * (it->second - a.second);
+    }
+    const double z = (x - geo.wall_x) / geo.column_width;
+    se += (z - ref.y[k]) * (z - ref.y[k]);
+    sr += ref.y[k] * ref.y[k];
+    ++points;
+  }
+  return points > 0 ? std::sqrt(se / sr) : std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace mpsfsi

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/neighbour_list.hpp"
@@ -46,6 +47,23 @@ struct Curve {
   double at(double t) const;  // linear interpolation, clamped at the ends
 };
 Curve read_curve_csv(const std::string& path);
+
+// The dam-break check's error (docs/fluid.md, "Checks"): a run's front history
+// (t, front x) against a reference curve ref (T, Z), Z = (front - wall_x)/L,
+// T = t sqrt(2 g / L):
+//   RMS = sqrt( sum_k (Z(T_k / stretch) - Z_k)^2 / sum_k Z_k^2 )
+// over the reference points with 0 < T_k <= t_max that the history covers, Z
+// interpolated linearly in the history (stretch = 1: the check; stretch > 1:
+// the reference's time axis divided by stretch, a diagnostic). `points` gets
+// the number of points used; NaN when none is.
+struct FrontGeometry {
+  double column_width = 0.0;  // L, m
+  double wall_x = 0.0;        // m
+  double g = 9.81;            // m/s^2
+  double t_max = 3.0;         // largest T compared
+};
+double front_rms(const std::vector<std::pair<double, double>>& front, const Curve& ref, const FrontGeometry& geo,
+                 double stretch, int& points);
 
 // Linear wave-maker theory (refdata README): piston stroke S makes waves of
 // height H = S 2 (cosh 2kh - 1)/(sinh 2kh + 2kh), with k from the dispersion

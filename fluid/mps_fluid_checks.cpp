@@ -102,40 +102,14 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
   }
   if (cfg_.dam_break.enabled && !front_.empty()) {
     const auto& dc = cfg_.dam_break;
-    Curve ref;
-    std::string note = "RMS(Z - Z_ref)/RMS(Z_ref) for T <= t_max, Z = (front - wall_x)/L, T = t sqrt(2g/L)";
+    const FrontGeometry geo{dc.column_width, dc.wall_x, norm(g_), dc.t_max};
+    const std::string what = "RMS(Z - Z_ref)/RMS(Z_ref) for T <= t_max, Z = (front - wall_x)/L, T = t sqrt(2g/L)";
+    std::string note = what;
     double err = std::numeric_limits<double>::quiet_NaN();
     try {
-      ref = read_curve_csv(dc.reference_file);
-      const double tscale = std::sqrt(2.0 * norm(g_) / dc.column_width);
-      // The RMS with the reference's time axis divided by `stretch` (1: the
-      // check) and the number of reference points the run's history covers.
-      auto rms = [&](double stretch, int& c) {
-        double se = 0.0, sr = 0.0;
-        c = 0;
-        for (std::size_t k = 0; k < ref.x.size(); ++k) {
-          const double T = ref.x[k];
-          if (T > dc.t_max || T <= 0.0) continue;
-          const double t = T / (stretch * tscale);
-          if (t > front_.back().first) continue;
-          // Front at time t: linear interpolation in the recorded history.
-          auto it = std::lower_bound(front_.begin(), front_.end(), t,
-                                     [](const auto& a, double v) { return a.first < v; });
-          double x = it->second;
-          if (it != front_.begin()) {
-            const auto& a = *(it - 1);
-            const double s = (t - a.first) / (it->first - a.first);
-            x = a.second + s * (it->second - a.second);
-          }
-          const double z = (x - dc.wall_x) / dc.column_width;
-          se += (z - ref.y[k]) * (z - ref.y[k]);
-          sr += ref.y[k] * ref.y[k];
-          ++c;
-        }
-        return c > 0 ? std::sqrt(se / sr) : std::numeric_limits<double>::quiet_NaN();
-      };
+      const Curve ref = read_curve_csv(dc.reference_file);
       int c = 0;
-      err = rms(1.0, c);
+      err = front_rms(front_, ref, geo, 1.0, c);
       note += "; " + std::to_string(c) + " reference points";
       // Diagnostic only (docs/fluid.md, "Dam break: the front's shape against
       // the references"): the time factor, 1 to 1.5, that fits best, when it
@@ -144,7 +118,7 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
       for (int q = 1; q <= 100; ++q) {
         const double s = 1.0 + 0.005 * q;
         int cs = 0;
-        const double e = rms(s, cs);
+        const double e = front_rms(front_, ref, geo, s, cs);
         if (cs == c && e < best) { best = e; best_s = s; }
       }
       if (c > 0 && best < 0.5 * err) {
@@ -159,6 +133,18 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
       note = e.what();
     }
     out.push_back(Check::make("fluid.dam_break.front_rms", err, 0.0, dc.tolerance, false, note));
+    for (const auto& extra : dc.also_against) {
+      double e = std::numeric_limits<double>::quiet_NaN();
+      std::string n = what + "; against " + extra.file;
+      try {
+        int c = 0;
+        e = front_rms(front_, read_curve_csv(extra.file), geo, 1.0, c);
+        n += "; " + std::to_string(c) + " reference points";
+      } catch (const std::exception& ex) {
+        n = ex.what();
+      }
+      out.push_back(Check::make("fluid.dam_break.front_rms_" + extra.name, e, 0.0, extra.tolerance, false, n));
+    }
   }
   if (cfg_.wave.enabled && !cfg_.moving_walls.empty()) {
     const auto& wc = cfg_.wave;

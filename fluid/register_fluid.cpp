@@ -21,6 +21,19 @@ int region_or_fail(SceneReader& r, const std::string& key, const SceneSpec& scen
   return k;
 }
 
+// The `reference` key of a check: a CSV file, relative to the scene's folder.
+// scene.used.yaml gets the resolved absolute path, so that a restart from the
+// output directory (which reads scene.used.yaml) finds the file too.
+std::string resolve_reference(SceneReader& r, const SceneSpec& scene) {
+  std::filesystem::path ref = r.get_string("reference", std::nullopt);
+  if (ref.is_relative()) ref = std::filesystem::path(scene.file).parent_path() / ref;
+  if (!std::filesystem::exists(ref))
+    r.fail("reference", "file '" + ref.string() + "' does not exist; give a CSV 'T,Z' (path relative to the scene)");
+  ref = std::filesystem::absolute(ref).lexically_normal();
+  r.node()["reference"] = ref.string();
+  return ref.string();
+}
+
 void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
   const double big = 1e300;
   if (c.has("hydrostatic")) {
@@ -43,15 +56,20 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     SceneReader d = c.child("dam_break");
     auto& dc = cfg.dam_break;
     dc.enabled = true;
-    std::filesystem::path ref = d.get_string("reference", std::nullopt);
-    if (ref.is_relative()) ref = std::filesystem::path(scene.file).parent_path() / ref;
-    if (!std::filesystem::exists(ref))
-      d.fail("reference", "file '" + ref.string() + "' does not exist; give a CSV 'T,Z' (path relative to the scene)");
-    // scene.used.yaml gets the resolved absolute path, so that a restart from
-    // the output directory (which reads scene.used.yaml) finds the file too.
-    ref = std::filesystem::absolute(ref).lexically_normal();
-    d.node()["reference"] = ref.string();
-    dc.reference_file = ref.string();
+    dc.reference_file = resolve_reference(d, scene);
+    for (std::size_t k = 0, n = d.sequence_size("also_against"); k < n; ++k) {
+      SceneReader a = d.item("also_against", k);
+      DamBreakExtraReference e;
+      e.name = a.get_string("name", std::nullopt);
+      if (e.name.empty() || e.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+        a.fail("name", "'" + e.name + "' is not a check name: use lower-case letters, digits and '_' only");
+      for (const auto& other : dc.also_against)
+        if (other.name == e.name) a.fail("name", "'" + e.name + "' is given twice in also_against; name each curve once");
+      e.file = resolve_reference(a, scene);
+      e.tolerance = a.get_double("tolerance", 0.05, Bounds::positive(), "1");
+      a.finish();
+      dc.also_against.push_back(std::move(e));
+    }
     dc.column_width = d.get_double("column_width", std::nullopt, Bounds::positive(), "m");
     dc.wall_x = d.get_double("wall_x", 0.0, {}, "m");
     dc.floor_y = d.get_double("floor_y", 0.0, {}, "m");

@@ -2,12 +2,16 @@
 """Where the dam-break front differs from a reference curve: in level or in time (docs/fluid.md,
 "Dam break: the front's shape against the references").
 
-Usage: scripts/dam_break_fit.py RUN_DIR [L WALL_X [T_MAX]]
+Usage: scripts/dam_break_fit.py RUN_DIR [L WALL_X [T_MAX]] [--reference FILE.csv ...]
 RUN_DIR: the output of `mpsfsi run cases/dam_break/scene.yaml --out RUN_DIR` (its fluid_front.csv).
 L: column width (m, default 0.1); WALL_X: the left wall's surface (m, default -0.0025, the case at
 l0 = L/20); T_MAX: last reference time used (default 3, as the case's check).
+--reference: one more curve to compare with, in the refdata's form (lines "T,Z" after '#' comments,
+the same normalisation); may be given several times.
 
-For each reference in ../shared/refdata (Koshizuka & Oka 1996, Martin & Moyce 1952) prints
+For each reference in ../shared/refdata (Koshizuka & Oka 1996, Martin & Moyce 1952), Koshizuka &
+Oka's MPS front (cases/dam_break/koshizuka_oka_1996_mps.csv) and each one given with --reference,
+prints
 - the RMS error of the case's check, sqrt(sum (Z - Z_ref)^2 / sum Z_ref^2) over the reference
   points with T <= T_MAX, Z = (front - WALL_X)/L, T = t sqrt(2 g / L), Z(T) interpolated linearly in
   the run's front (T = 0 left out, as the check does);
@@ -52,16 +56,36 @@ def rms(points, model):
 
 
 def main():
-    if len(sys.argv) < 2:
+    args, extra = [], []
+    argv = sys.argv[1:]
+    while argv:
+        a = argv.pop(0)
+        if a == "--reference":
+            if not argv:
+                raise SystemExit("dam_break_fit: --reference needs a CSV file after it")
+            extra.append(argv.pop(0))
+        else:
+            args.append(a)
+    if not args or len(args) > 4:
         raise SystemExit(__doc__)
-    run_dir = sys.argv[1]
-    width = float(sys.argv[2]) if len(sys.argv) > 2 else 0.1
-    wall_x = float(sys.argv[3]) if len(sys.argv) > 3 else -0.0025
-    t_max = float(sys.argv[4]) if len(sys.argv) > 4 else 3.0
+    run_dir = args[0]
+    width = float(args[1]) if len(args) > 1 else 0.1
+    wall_x = float(args[2]) if len(args) > 2 else -0.0025
+    t_max = float(args[3]) if len(args) > 3 else 3.0
     ts, zs = load_front(run_dir, width, wall_x)
-    refdata = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "refdata")
-    for name in ("dam_break_koshizuka_oka_1996.csv", "dam_break_martin_moyce_1952.csv"):
-        pts = load_reference(os.path.join(refdata, name), t_max)
+    here = os.path.dirname(os.path.abspath(__file__))
+    refdata = os.path.join(here, "..", "..", "shared", "refdata")
+    paths = [os.path.join(refdata, n)
+             for n in ("dam_break_koshizuka_oka_1996.csv", "dam_break_martin_moyce_1952.csv")]
+    paths += [os.path.join(here, "..", "cases", "dam_break", "koshizuka_oka_1996_mps.csv")] + extra
+    for path in paths:
+        if not os.path.isfile(path):
+            raise SystemExit(f"dam_break_fit: no reference file {path}")
+    for path in paths:
+        name = os.path.basename(path)
+        pts = load_reference(path, t_max)
+        if not pts:
+            raise SystemExit(f"dam_break_fit: {path} has no 'T,Z' line with 0 < T <= {t_max}")
         plain = rms(pts, lambda t: interpolate(ts, zs, t))
         scaled = min((rms(pts, lambda t, s=s: interpolate(ts, zs, t / s)), s)
                      for s in (1.0 + 0.005 * k for k in range(81)))

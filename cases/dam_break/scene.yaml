@@ -1,7 +1,8 @@
 # Dam break (Koshizuka & Oka 1996): a water column L wide and 2L high against
 # the left wall of a tank collapses. Check: the leading edge on the floor,
 # Z = z/L against T = t sqrt(2 g / L), within 5% RMS of the Koshizuka & Oka
-# (1996) curve for T <= 3 (refdata). Coarse (L = 0.1 m, l0 = L/20: 800 fluid
+# (1996) curve for T <= 3 (refdata), and within 3% of their MPS front (also_against
+# below; docs/fluid.md, "Which Koshizuka & Oka curve"). Coarse (L = 0.1 m, l0 = L/20: 800 fluid
 # particles) so that the regression test runs in seconds.
 name: dam_break
 description: collapse of a water column L x 2L (Koshizuka & Oka 1996)
@@ -33,3 +34,9 @@ physics:
           floor_y: 0.0        # the bottom fluid row; the front is sought within 2 l0 above it
           t_max: 3.0
           tolerance: 0.05
+          # A second curve: Koshizuka & Oka's own MPS front (digitised in PySPH,
+          # this folder's CSV). 3%: the digitising of a printed figure (its points
+          # scatter about 1% of Z about a smooth curve) plus the front's
+          # resolution (l0/2 = 0.025 L, about 1% of Z at T = 1.5-3). Measured 0.8%.
+          also_against:
+            - {name: koshizuka_oka_mps, reference: koshizuka_oka_1996_mps.csv, tolerance: 0.03}

@@ -17,13 +17,22 @@ TEST(DamBreakCase, LeadingEdgeAgainstKoshizukaOka1996) {
   std::vector<Check> checks;
   run.fluid->checks(*run.ctx, checks);
   const Check* front = nullptr;
+  const Check* mps = nullptr;
   for (const auto& c : checks) {
     if (c.name == "fluid.dam_break.front_rms") front = &c;
+    if (c.name == "fluid.dam_break.front_rms_koshizuka_oka_mps") mps = &c;
     std::printf("check %s measured %.5g (%s)\n", c.name.c_str(), c.measured, c.note.c_str());
   }
   ASSERT_NE(front, nullptr);
   ASSERT_TRUE(std::isfinite(front->measured)) << front->note;
-  // The run itself must be clean: no step beyond the Courant limit, every PPE converged.
+  // Koshizuka & Oka's own MPS front (cases/dam_break/koshizuka_oka_1996_mps.csv,
+  // digitised in PySPH): within the scene's 3% (its reason is in the scene);
+  // measured 0.79% (1.0% at L/40). docs/fluid.md, "Which Koshizuka & Oka curve".
+  ASSERT_NE(mps, nullptr);
+  EXPECT_LE(mps->measured, 0.03) << mps->note;
+  EXPECT_EQ(mps->tolerance, 0.03);
+  // The run itself must be clean: no step beyond the Courant limit, every PPE
+  // converged; and the front within 3% of the K&O MPS curve (above).
   for (const auto& c : checks) {
     if (c.name != "fluid.dam_break.front_rms") {
       EXPECT_TRUE(c.pass) << c.name << " measured " << c.measured;

@@ -95,6 +95,31 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
             std::string::npos);
 }
 
+// The dam-break check's further curves (also_against): each has its own name,
+// its file resolved to an absolute path, and a tolerance; mistakes name the key.
+TEST(FluidConfig, DamBreakAlsoAgainst) {
+  const std::string csv = std::string(MPSFSI_SOURCE_DIR) + "/cases/dam_break/koshizuka_oka_1996_mps.csv";
+  const std::string head = "{checks: {dam_break: {reference: " + csv + ", column_width: 0.1, also_against: [";
+  const FluidConfig c = read(head + "{name: ko_mps, reference: " + csv + ", tolerance: 0.03}]}}}");
+  ASSERT_EQ(c.dam_break.also_against.size(), 1u);
+  EXPECT_EQ(c.dam_break.also_against[0].name, "ko_mps");
+  EXPECT_EQ(c.dam_break.also_against[0].file, csv);
+  EXPECT_EQ(c.dam_break.also_against[0].tolerance, 0.03);
+  EXPECT_TRUE(read("{checks: {dam_break: {reference: " + csv + ", column_width: 0.1}}}").dam_break.also_against.empty());
+  const std::string bad_name = error_of(head + "{name: K&O, reference: " + csv + "}]}}}");
+  EXPECT_NE(bad_name.find("also_against[0].name"), std::string::npos) << bad_name;
+  EXPECT_NE(bad_name.find("lower-case"), std::string::npos);
+  const std::string twice =
+      error_of(head + "{name: a, reference: " + csv + "}, {name: a, reference: " + csv + "}]}}}");
+  EXPECT_NE(twice.find("also_against[1].name"), std::string::npos) << twice;
+  const std::string missing = error_of(head + "{name: a, reference: nope.csv}]}}}");
+  EXPECT_NE(missing.find("nope.csv"), std::string::npos) << missing;
+  EXPECT_NE(error_of(head + "{name: a, reference: " + csv + ", tolerance: 0}]}}}").find("tolerance"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "{name: a, reference: " + csv + ", tolrance: 0.1}]}}}").find("tolrance"),
+            std::string::npos);
+}
+
 TEST(FluidConfig, Integrator) {
   EXPECT_EQ(read("{}").integrator, FluidIntegrator::euler);  // default: the semi-implicit step once
   EXPECT_EQ(read("{integrator: rk2}").integrator, FluidIntegrator::rk2);

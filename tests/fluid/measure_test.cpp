@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "fluid/fluid_measure.hpp"
 #include "tests/fluid/fluid_test_util.hpp"
@@ -41,6 +43,42 @@ TEST(WaveTheory, DispersionAndRefdataWavelength) {
   const double kh = wave_number(ws, 1.0, g);
   EXPECT_NEAR(piston_wave_height(1.0, ws, 1.0, g) / kh, 1.0, 1e-3);  // O(kh^2) = 1e-4 correction
   EXPECT_NEAR(piston_wave_height(1.0, w, 10.0, g), 2.0, 1e-6);      // kh = 40: exp(-80) corrections
+}
+
+// The dam-break check's RMS (front_rms) on a front with a known answer: the
+// front x(t) = wall_x + L (1 + a T), T = t sqrt(2 g / L), so Z(T) = 1 + a T.
+TEST(Measure, FrontRmsOfAKnownFront) {
+  const FrontGeometry geo{0.1, -0.0025, 9.81, 3.0};
+  const double tscale = std::sqrt(2.0 * geo.g / geo.column_width), a = 0.8;
+  std::vector<std::pair<double, double>> front;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.003 * k;  // to T = 4.2
+    front.emplace_back(t, geo.wall_x + geo.column_width * (1.0 + a * t * tscale));
+  }
+  Curve ref;
+  for (double T : {0.0, 0.5, 1.0, 2.0, 3.0, 3.5}) {  // T = 0 and T > t_max are left out
+    ref.x.push_back(T);
+    ref.y.push_back(1.0 + a * T);
+  }
+  int points = 0;
+  EXPECT_NEAR(front_rms(front, ref, geo, 1.0, points), 0.0, 1e-12);
+  EXPECT_EQ(points, 4);
+  // A reference 10% higher everywhere: RMS = 0.1 / 1.1 exactly.
+  Curve high = ref;
+  for (double& z : high.y) z *= 1.1;
+  EXPECT_NEAR(front_rms(front, high, geo, 1.0, points), 0.1 / 1.1, 1e-12);
+  // A reference whose time axis runs 1.2x slower: Z_ref(T) = 1 + a T / 1.2.
+  // The check sees a gap; with stretch 1.2 it vanishes (the note's diagnostic).
+  Curve slow = ref;
+  for (std::size_t k = 0; k < slow.x.size(); ++k) slow.y[k] = 1.0 + a * slow.x[k] / 1.2;
+  EXPECT_GT(front_rms(front, slow, geo, 1.0, points), 0.05);
+  EXPECT_NEAR(front_rms(front, slow, geo, 1.2, points), 0.0, 1e-12);
+  // A history that stops at T = 1.5 covers two points; none at all: NaN.
+  front.resize(static_cast<std::size_t>(1.5 / tscale / 0.003) + 1);
+  EXPECT_NEAR(front_rms(front, ref, geo, 1.0, points), 0.0, 1e-12);
+  EXPECT_EQ(points, 2);
+  EXPECT_TRUE(std::isnan(front_rms({}, ref, geo, 1.0, points)));
+  EXPECT_EQ(points, 0);
 }
 
 TEST(Measure, FrontGaugeAndPointPressure) {
