@@ -1,10 +1,13 @@
 // The inner loop of the neighbour search (common/neighbour_list.cpp): of a
 // contiguous range of candidates in the cell grid's sorted order, keep those
 // within the radius. With AVX-512 it runs 8 candidates at a time and
-// compacts them with compress stores; the scalar loop is the same predicate
-// and the same arithmetic (squared_distance), so both give the same bits.
+// compacts them with compress stores; with AVX2 and FMA (no AVX-512, e.g.
+// AMD Zen 2) 4 at a time, compacted by a permutation looked up from the
+// mask; the scalar loop is the same predicate and the same arithmetic
+// (squared_distance), so all three give the same bits.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -14,6 +17,9 @@
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 #include <immintrin.h>
 #define MPSFSI_AVX512_CANDIDATES 1
+#elif defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#define MPSFSI_AVX2_CANDIDATES 1
 #endif
 
 namespace mpsfsi {
@@ -46,17 +52,117 @@ inline std::size_t filter_candidates_scalar(const Vec2* spos, const std::uint32_
   return m;
 }
 
-// Whether filter_candidates uses the AVX-512 loop in this build.
-constexpr bool filter_candidates_vectorised() {
-#ifdef MPSFSI_AVX512_CANDIDATES
-  return true;
+// Which loop filter_candidates uses in this build: "AVX-512", "AVX2" or "scalar".
+constexpr const char* filter_candidates_loop() {
+#if defined(MPSFSI_AVX512_CANDIDATES)
+  return "AVX-512";
+#elif defined(MPSFSI_AVX2_CANDIDATES)
+  return "AVX2";
 #else
-  return false;
+  return "scalar";
 #endif
 }
 
+#ifdef MPSFSI_AVX2_CANDIDATES
+namespace candidate_filter_detail {
+// For each 4-bit keep mask, the 32-bit lanes that move the kept entries to
+// the front in order: `pairs` for 4 doubles (two lanes each), `singles` for
+// 4 32-bit indices. Lanes past the kept ones are don't-cares (0).
+struct CompressTable {
+  std::array<std::array<std::int32_t, 8>, 16> pairs{}, singles{};
+};
+constexpr CompressTable make_compress_table() {
+  CompressTable t;
+  for (int mask = 0; mask < 16; ++mask) {
+    int n = 0;
+    for (int lane = 0; lane < 4; ++lane)
+      if (mask & (1 << lane)) {
+        t.pairs[mask][2 * n] = 2 * lane;
+        t.pairs[mask][2 * n + 1] = 2 * lane + 1;
+        t.singles[mask][n] = lane;
+        ++n;
+      }
+  }
+  return t;
+}
+inline constexpr CompressTable kCompress = make_compress_table();
+
+// Candidates [a, a + 4 q) of filter_candidates, 4 at a time; returns the new
+// count. Each step stores 4 entries at m and advances m by the kept ones, so
+// it writes at most m + 3 < m0 + (b - a): within the room the caller gives.
+inline std::size_t filter_avx2(const Vec2* spos, const std::uint32_t* sorted, std::uint32_t a, std::uint32_t q,
+                               const Vec2& xi, double re2, std::uint32_t self, std::uint32_t* sj, double* sr,
+                               std::size_t m) {
+  static_assert(sizeof(Vec2) == 2 * sizeof(double), "Vec2 must be two packed doubles");
+  const __m256d vx = _mm256_set1_pd(xi.x), vy = _mm256_set1_pd(xi.y), vre2 = _mm256_set1_pd(re2);
+  const __m128i vself = _mm_set1_epi32(static_cast<int>(self));
+  const double* p = &spos[0].x;
+  for (std::uint32_t s = 0; s < q; ++s) {
+    const std::size_t k = a + 4u * static_cast<std::size_t>(s);
+    const __m256d p0 = _mm256_loadu_pd(p + 2 * k);      // x0 y0 x1 y1
+    const __m256d p1 = _mm256_loadu_pd(p + 2 * k + 4);  // x2 y2 x3 y3
+    // unpack gives x0 x2 x1 x3; the lane permutation 0 2 1 3 puts them in order.
+    const __m256d dx = _mm256_sub_pd(_mm256_permute4x64_pd(_mm256_unpacklo_pd(p0, p1), 0xD8), vx);
+    const __m256d dy = _mm256_sub_pd(_mm256_permute4x64_pd(_mm256_unpackhi_pd(p0, p1), 0xD8), vy);
+    const __m256d r2 = _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy));  // as squared_distance
+    const __m128i ids = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sorted + k));
+    const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, vre2, _CMP_LT_OQ));
+    const int is_self = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(ids, vself)));
+    const int keep = near & ~is_self;
+    const __m256i pd_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.pairs[keep].data()));
+    const __m256i id_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.singles[keep].data()));
+    _mm256_storeu_pd(sr + m, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), pd_perm)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(sj + m),
+                     _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(ids), id_perm)));
+    m += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
+  }
+  return m;
+}
+
+// restrict_kept's loop over [0, 4 q), 4 entries at a time (the same
+// compaction as filter_avx2).
+inline std::size_t restrict_avx2(const std::uint32_t* index, const double* distance, std::size_t q, double re,
+                                 std::uint32_t* sj, double* sr) {
+  const __m256d vre = _mm256_set1_pd(re);
+  std::size_t m = 0;
+  for (std::size_t s = 0; s < q; ++s) {
+    const __m256d r = _mm256_loadu_pd(distance + 4 * s);
+    const __m128i ids = _mm_loadu_si128(reinterpret_cast<const __m128i*>(index + 4 * s));
+    const int keep = _mm256_movemask_pd(_mm256_cmp_pd(r, vre, _CMP_LT_OQ));
+    const __m256i pd_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.pairs[keep].data()));
+    const __m256i id_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.singles[keep].data()));
+    _mm256_storeu_pd(sr + m, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r), pd_perm)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(sj + m),
+                     _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(ids), id_perm)));
+    m += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
+  }
+  return m;
+}
+}  // namespace candidate_filter_detail
+#endif
+
+// The rows of a shorter radius from a longer one's (restrict_neighbour_list):
+// copies to sj / sr, in order, the index[k] and distance[k] of the k < len
+// with distance[k] < re; returns how many. sj and sr need room for len
+// entries. With AVX2, 4 at a time; the same entries either way.
+inline std::size_t restrict_kept(const std::uint32_t* index, const double* distance, std::size_t len, double re,
+                                 std::uint32_t* sj, double* sr) {
+  std::size_t m = 0, k = 0;
+#ifdef MPSFSI_AVX2_CANDIDATES
+  m = candidate_filter_detail::restrict_avx2(index, distance, len / 4, re, sj, sr);
+  k = len - len % 4;
+#endif
+  for (; k < len; ++k) {  // branch-free, as filter_candidates_scalar
+    sj[m] = index[k];
+    sr[m] = distance[k];
+    m += static_cast<std::size_t>(distance[k] < re);
+  }
+  return m;
+}
+
 // filter_candidates_scalar's result, 8 candidates per step with AVX-512
-// (about 2x faster on the dam break's 4.0 l0 list, session 7), else the scalar loop.
+// (about 2x faster on the dam break's 4.0 l0 list, session 7), 4 per step
+// with AVX2 (the last b - a mod 4 by the scalar loop), else the scalar loop.
 inline std::size_t filter_candidates(const Vec2* spos, const std::uint32_t* sorted, std::uint32_t a, std::uint32_t b,
                                      const Vec2& xi, double re2, std::uint32_t self, std::uint32_t* sj, double* sr,
                                      std::size_t m) {
@@ -88,6 +194,10 @@ inline std::size_t filter_candidates(const Vec2* spos, const std::uint32_t* sort
     m += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
   }
   return m;
+#elif defined(MPSFSI_AVX2_CANDIDATES)
+  const std::uint32_t q = b > a ? (b - a) / 4 : 0;
+  m = candidate_filter_detail::filter_avx2(spos, sorted, a, q, xi, re2, self, sj, sr, m);
+  return filter_candidates_scalar(spos, sorted, a + 4 * q, b, xi, re2, self, sj, sr, m);
 #else
   return filter_candidates_scalar(spos, sorted, a, b, xi, re2, self, sj, sr, m);
 #endif

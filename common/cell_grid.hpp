@@ -28,9 +28,15 @@ class CellGrid {
   std::size_t cells() const { return static_cast<std::size_t>(nx_) * ny_; }
   Vec2 origin() const { return origin_; }
 
-  // Cell coordinates of a point (clamped to the grid).
-  int cell_x(double x) const { return clamp_cell(std::floor((x - origin_.x) / h_), nx_); }
-  int cell_y(double y) const { return clamp_cell(std::floor((y - origin_.y) / h_), ny_); }
+  // Cell coordinates of a point (clamped to the grid). clamp_cell truncates
+  // inside [0, n - 1) and clamps outside it, which is floor's result there, so
+  // no floor is taken.
+  int cell_x(double x) const { return clamp_cell((x - origin_.x) / h_, nx_); }
+  int cell_y(double y) const { return clamp_cell((y - origin_.y) / h_, ny_); }
+  // cell_x with the division replaced by a product with inv_h = 1 / cell_size():
+  // it may differ from cell_x within an ulp of a cell boundary, so it is only
+  // for scan ranges that are widened by a slack far above that (the neighbour search).
+  int cell_x_scan(double x, double inv_h) const { return clamp_cell((x - origin_.x) * inv_h, nx_); }
   std::size_t cell_of(const Vec2& p) const {
     return static_cast<std::size_t>(cell_y(p.y)) * nx_ + cell_x(p.x);
   }

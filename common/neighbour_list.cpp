@@ -29,7 +29,7 @@ namespace {
 // candidate exactly (r2 < re2).
 template <class F>
 inline void for_candidate_ranges(const CellGrid& g, const Vec2& xi, double re, double re2, F&& f) {
-  const double h = g.cell_size();
+  const double h = g.cell_size(), inv_h = 1.0 / h;
   const double oy = g.origin().y;
   const double slack = 1e-9 * h;
   const int y0 = g.cell_y(xi.y - re), y1 = g.cell_y(xi.y + re);
@@ -41,8 +41,8 @@ inline void for_candidate_ranges(const CellGrid& g, const Vec2& xi, double re, d
     if (w2 <= 0.0) continue;
     const double w = std::sqrt(w2) + slack;
     const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(g.nx());
-    f(g.start(row + static_cast<std::size_t>(g.cell_x(xi.x - w))),
-      g.start(row + static_cast<std::size_t>(g.cell_x(xi.x + w)) + 1));
+    f(g.start(row + static_cast<std::size_t>(g.cell_x_scan(xi.x - w, inv_h))),
+      g.start(row + static_cast<std::size_t>(g.cell_x_scan(xi.x + w, inv_h)) + 1));
   }
 }
 
@@ -159,14 +159,8 @@ void restrict_neighbour_list(const NeighbourList& big, double re, NeighbourList&
       sj.resize(2 * len);
       sr.resize(sj.size());
     }
-    std::size_t m = 0;
-    for (std::size_t k = big.begin(i); k < big.end(i); ++k) {
-      const double r = big.distance[k];
-      sj[m] = big.index[k];
-      sr[m] = r;
-      m += static_cast<std::size_t>(r < re);
-    }
-    return m;
+    return restrict_kept(big.index.data() + big.begin(i), big.distance.data() + big.begin(i), len, re, sj.data(),
+                         sr.data());
   });
 }
 

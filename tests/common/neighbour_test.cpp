@@ -236,7 +236,38 @@ TEST(CandidateFilter, VectorLoopMatchesTheScalarLoopBitForBit) {
   // About pi/4 * (0.75)^2 of the candidates in [-1, 1]^2 lie within re: the
   // loops kept some (else nothing was compared).
   EXPECT_GT(kept, 1000u);
-  std::printf("filter_candidates: %s loop\n", filter_candidates_vectorised() ? "AVX-512" : "scalar");
+  std::printf("filter_candidates: %s loop\n", filter_candidates_loop());
+}
+
+// restrict_kept (the AVX2 loop where the build has it) keeps exactly the
+// entries with distance < re, in order, for every length 0..40 (the scalar
+// tails), with distances exactly at re among them.
+TEST(CandidateFilter, RestrictKeepsTheShorterRowsInOrder) {
+  std::mt19937_64 g(12);
+  std::uniform_real_distribution<double> u(0.0, 4.0);
+  std::vector<std::uint32_t> index(40);
+  std::vector<double> distance(40);
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    index[k] = static_cast<std::uint32_t>(500 + 3 * k);
+    distance[k] = k % 7 == 0 ? 2.1 : u(g);  // every 7th exactly at re: not kept
+  }
+  std::size_t kept_total = 0;
+  for (std::size_t len = 0; len <= index.size(); ++len) {
+    std::vector<std::uint32_t> sj(len + 1, 0);
+    std::vector<double> sr(len + 1, 0.0);
+    const std::size_t m = restrict_kept(index.data(), distance.data(), len, 2.1, sj.data(), sr.data());
+    std::size_t q = 0;
+    for (std::size_t k = 0; k < len; ++k)
+      if (distance[k] < 2.1) {
+        ASSERT_LT(q, m) << "length " << len;
+        EXPECT_EQ(sj[q], index[k]);
+        EXPECT_EQ(0, std::memcmp(&sr[q], &distance[k], sizeof(double)));
+        ++q;
+      }
+    EXPECT_EQ(m, q) << "length " << len;
+    kept_total += m;
+  }
+  EXPECT_GT(kept_total, 200u);  // about half of 820 entries lie below 2.1
 }
 
 TEST(NeighbourSearch, CellOrderSortsParticlesByCell) {
