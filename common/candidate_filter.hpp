@@ -87,6 +87,19 @@ constexpr CompressTable make_compress_table() {
 }
 inline constexpr CompressTable kCompress = make_compress_table();
 
+// Stores the lanes of `values` and `ids` whose bit is set in `keep`, in lane
+// order, at sr / sj (always writing 4 entries of each) and returns how many
+// were kept: AVX2 has no compress store, so a permutation from the table
+// moves the kept lanes to the front.
+inline std::size_t compress_store(int keep, __m256d values, __m128i ids, std::uint32_t* sj, double* sr) {
+  const __m256i pd_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.pairs[keep].data()));
+  const __m256i id_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.singles[keep].data()));
+  _mm256_storeu_pd(sr, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(values), pd_perm)));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(sj),
+                   _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(ids), id_perm)));
+  return static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
+}
+
 // Candidates [a, a + 4 q) of filter_candidates, 4 at a time; returns the new
 // count. Each step stores 4 entries at m and advances m by the kept ones, so
 // it writes at most m + 3 < m0 + (b - a): within the room the caller gives.
@@ -109,12 +122,7 @@ inline std::size_t filter_avx2(const Vec2* spos, const std::uint32_t* sorted, st
     const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, vre2, _CMP_LT_OQ));
     const int is_self = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(ids, vself)));
     const int keep = near & ~is_self;
-    const __m256i pd_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.pairs[keep].data()));
-    const __m256i id_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.singles[keep].data()));
-    _mm256_storeu_pd(sr + m, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), pd_perm)));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(sj + m),
-                     _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(ids), id_perm)));
-    m += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
+    m += compress_store(keep, r2, ids, sj + m, sr + m);
   }
   return m;
 }
@@ -129,12 +137,7 @@ inline std::size_t restrict_avx2(const std::uint32_t* index, const double* dista
     const __m256d r = _mm256_loadu_pd(distance + 4 * s);
     const __m128i ids = _mm_loadu_si128(reinterpret_cast<const __m128i*>(index + 4 * s));
     const int keep = _mm256_movemask_pd(_mm256_cmp_pd(r, vre, _CMP_LT_OQ));
-    const __m256i pd_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.pairs[keep].data()));
-    const __m256i id_perm = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompress.singles[keep].data()));
-    _mm256_storeu_pd(sr + m, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r), pd_perm)));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(sj + m),
-                     _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(ids), id_perm)));
-    m += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
+    m += compress_store(keep, r, ids, sj + m, sr + m);
   }
   return m;
 }

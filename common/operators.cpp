@@ -1,5 +1,6 @@
 #include "common/operators.hpp"
 
+#include "common/kernel.hpp"
 #include "common/parallel.hpp"
 
 #include <cstddef>
@@ -13,7 +14,7 @@ constexpr double kD = static_cast<double>(kDim);
 }  // namespace
 
 void number_density(const NeighbourList& nl, std::span<double> n, double r_cap) {
-  const double w_cap = r_cap > 0.0 ? nl.re / r_cap - 1.0 : 0.0;
+  const double w_cap = r_cap > 0.0 ? weight(r_cap, nl.re) : 0.0;  // unused without a cap
   for_particles(nl.particles(), [&](std::size_t i) {
     double s = 0.0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) s += nl.distance[k] < r_cap ? w_cap : nl.w(k);

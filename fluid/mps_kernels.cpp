@@ -1,5 +1,6 @@
 #include "fluid/mps_kernels.hpp"
 
+#include "common/kernel.hpp"
 #include "common/parallel.hpp"
 
 #include <algorithm>
@@ -271,7 +272,7 @@ namespace {
 inline double gradient_factor(const NeighbourList& nd, std::size_t k, double r_cap) {
   const double r = nd.distance[k];
   if (r >= r_cap) return nd.w(k) / (r * r);
-  return (nd.re / r_cap - 1.0) / (r_cap * r);
+  return weight(r_cap, nd.re) / (r_cap * r);
 }
 
 }  // namespace
@@ -291,6 +292,8 @@ void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std:
       const std::size_t j = nd.index[k];
       if (!in_pressure_set(role[j])) continue;
       const double r = nd.distance[k];
+      // Uncapped pairs keep Eq. (11)'s own order of operations, so they give the
+      // bits they gave before the cap (gradient_factor's w/r^2 rounds differently).
       if (r >= r_cap)
         s += (p[j] - pmin) / (r * r) * nd.w(k) * (pos[j] - pos[i]);
       else
