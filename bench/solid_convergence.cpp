@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -39,10 +40,11 @@ struct Row {
   std::size_t particles = 0;
 };
 
-// model "cases": the scene as it is (surface: trapezoid, distribution: consistent);
-// "literal": the paper's model, the overrides in `literal` switch those off.
+// model "cases": the scene as it is (surface: ghost); "trapezoid" and "literal": the
+// scene with the overrides `sets_of_model` (surface: trapezoid with distribution:
+// consistent, and the paper's literal model).
 Row run(const std::string& scene, const std::string& name, const std::string& check, double spacing,
-        const std::string& model, const std::vector<std::string>& literal) {
+        const std::string& model, const std::vector<std::string>& model_sets) {
   Row r;
   r.name = name;
   r.model = model;
@@ -51,7 +53,7 @@ Row run(const std::string& scene, const std::string& name, const std::string& ch
   sp.precision(17);
   sp << "spacing=" << spacing;
   std::vector<std::string> sets{sp.str()};
-  if (model == "literal") sets.insert(sets.end(), literal.begin(), literal.end());
+  sets.insert(sets.end(), model_sets.begin(), model_sets.end());
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = cpu();
   SceneSpec s = load_scene(scene, sets);
@@ -145,16 +147,26 @@ int main(int argc, char** argv) {
   std::vector<double> cl = {1.0 / 4, 1.0 / 6, 1.0 / 8, 1.0 / 12, 1.0 / 16, 1.0 / 24, 1.0 / 32};
   std::vector<double> tp = {2.0, 1.0, 0.5, 0.25};
   if (quick) { cl = {1.0 / 4, 1.0 / 8}; tp = {2.0, 1.0}; }
-  const std::vector<std::string> lit_c{"physics.0.solid.surface=literal", "physics.0.solid.boundaries.1.distribution=edge"};
-  const std::vector<std::string> lit_t{"physics.0.solid.surface=literal", "physics.0.solid.boundaries.2.distribution=edge",
-                                       "physics.0.solid.boundaries.3.distribution=edge"};
+  const std::vector<std::string> models{"cases", "trapezoid", "literal"};
+  // The overrides of each model: surface, and the distribution of the traction boundaries
+  // (cantilever: boundary 1; tensile plate: boundaries 2 and 3).
+  const auto sets_of_model = [](const std::string& model, std::initializer_list<int> tractions) {
+    std::vector<std::string> v;
+    if (model == "cases") return v;
+    v.push_back("physics.0.solid.surface=" + model);
+    for (int b : tractions)
+      v.push_back("physics.0.solid.boundaries." + std::to_string(b) +
+                  (model == "trapezoid" ? ".distribution=consistent" : ".distribution=edge"));
+    return v;
+  };
   try {
-    for (const std::string model : {"cases", "literal"}) {
+    for (const std::string& model : models) {
       for (double s : cl)
-        rows.push_back(run(cases + "cantilever/scene.yaml", "cantilever", "solid.cantilever_tip_deflection", s, model, lit_c));
+        rows.push_back(run(cases + "cantilever/scene.yaml", "cantilever", "solid.cantilever_tip_deflection", s, model,
+                           sets_of_model(model, {1})));
       for (double s : tp)
         rows.push_back(run(cases + "tensile_plate/scene.yaml", "tensile_plate", "solid.tensile_plate_fe_max_error", s, model,
-                           lit_t));
+                           sets_of_model(model, {2, 3})));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_solid_convergence: %s\n", e.what());
@@ -163,21 +175,24 @@ int main(int argc, char** argv) {
   std::ofstream csv(out / "solid_convergence.csv");
   csv << "# error: cantilever |v_tip - Timoshenko|/Timoshenko; tensile_plate max|u - u_FE|/max ux_FE on x = 32\n";
   csv << "# wall_s, cpu_s: scene load + particles + bonds + assembly + factorisation + solve + stresses + checks\n";
-  csv << "# model: cases = the case scene (surface: trapezoid, distribution: consistent); literal = the paper's model\n";
+  csv << "# model: cases = the case scene (surface: ghost); trapezoid = surface: trapezoid with distribution: consistent;"
+         " literal = the paper's model\n";
   csv << "case,model,spacing,particles,error,wall_s,cpu_s\n";
   for (const auto& r : rows)
     csv << r.name << ',' << r.model << ',' << r.spacing << ',' << r.particles << ',' << r.error << ',' << r.wall << ','
         << r.cpu_s << '\n';
   for (const std::string name : {"cantilever", "tensile_plate"}) {
     std::vector<std::pair<std::string, Series>> ep, et;
-    for (const std::string model : {"cases", "literal"}) {
+    for (const std::string& model : models) {
       Series a, b;
       for (const auto& r : rows)
         if (r.name == name && r.model == model && r.error > 0) {
           a.emplace_back(static_cast<double>(r.particles), r.error);
           b.emplace_back(std::max(r.wall, 1e-4), r.error);
         }
-      const std::string label = model == "cases" ? "trapezoid + consistent (cases)" : "literal (paper)";
+      const std::string label = model == "cases"       ? "ghost surfaces (cases)"
+                                : model == "trapezoid" ? "trapezoid + consistent"
+                                                       : "literal (paper)";
       ep.emplace_back(label, a);
       et.emplace_back(label, b);
     }

@@ -15,6 +15,7 @@
 
 #include "common/allocator_tuning.hpp"
 #include "solid/analytic.hpp"
+#include "solid/ghost_surface.hpp"
 #include "solid/loads.hpp"
 #include "solid/solid_model.hpp"
 
@@ -109,12 +110,51 @@ void run(const char* label, double L, double h, double l0) {
   std::printf("  max RSS so far %.3f GiB\n", max_rss_gib());
 }
 
+// The same beam with surface: ghost (solid/ghost_surface.hpp): the ghost-extended matrix
+// (not symmetric) and its load, UMFPACK LU.
+void run_ghost(const char* label, double L, double h, double l0) {
+  Case c = make_beam(L, h, l0);
+  const TimoshenkoBeam beam{1000.0, L, h, 1e7, 0.3, Plane::stress};
+  const double t0 = now(), c0 = cpu();
+  GhostSurface gs(c.model->bonds(), c.model->lame());
+  GhostSides sides;
+  sides[static_cast<std::size_t>(GhostSide::left)].kind = GhostSideCondition::Kind::field;
+  sides[static_cast<std::size_t>(GhostSide::left)].field = [&](const Vec2& x) { return beam.displacement(x.x, x.y); };
+  sides[static_cast<std::size_t>(GhostSide::right)].traction = [&](const Vec2& x) { return Vec2{0.0, beam.tau_xy(x.y)}; };
+  GhostSurface::System sys = gs.assemble(sides);
+  const std::size_t nnz = static_cast<std::size_t>(sys.A.nonZeros());
+  c.model->set_matrix(std::move(sys.A));
+  for (std::size_t d = 0; d < sys.load.size(); ++d) c.model->force()[d] += sys.load[d];
+  const double ta = now(), ca = cpu();
+  c.model->prepare_static(LinearSolver::umfpack);
+  const double t1 = now(), c1 = cpu();
+  c.model->solve_static();
+  const double t2 = now(), c2 = cpu();
+  const double tip = c.model->displacement()[c.edge[c.edge.size() / 2]].y;
+  const int reps = 10;
+  for (int r = 0; r < reps; ++r) {
+    c.model->add_point_force(c.edge[0], Vec2{0.0, 1.0});
+    c.model->solve_static();
+  }
+  const double t3 = now();
+  const double factor = c.model->solver().factor_seconds(), back = (t3 - t2) / reps;
+  std::printf("%s: particles %zu, dofs %zu, nnz(A) %zu\n", label, c.model->size(), c.model->solver().free_dofs(), nnz);
+  std::printf("  ghost assembly (matrix + load) %.4f s | factorisation (UMFPACK) %.4f s | first solve %.4f s\n",
+              ta - t0, factor, t2 - t1);
+  std::printf("  assembly + factorisation + solve = %.4f s (CPU %.4f s)\n", t2 - t0, c2 - c0);
+  std::printf("  back-substitution (new load) %.5f s = %.3f of the factorisation\n", back, back / factor);
+  std::printf("  tip deflection error %.4f %% (Timoshenko)\n", 100.0 * (tip / beam.tip_deflection() - 1.0));
+  (void)ca;
+  (void)c1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   tune_allocator_for_large_arrays();  // as the mpsfsi binary does (common/allocator_tuning.hpp)
   bool skip_large = argc > 1 && std::strcmp(argv[1], "--skip-large") == 0;
   run("cantilever 4257", 4.0, 1.0, 1.0 / 32.0);
+  run_ghost("cantilever 4257, surface: ghost", 4.0, 1.0, 1.0 / 32.0);
   if (!skip_large) run("static solid 1e5 (beam 40 x 2.5, spacing 1/32)", 40.0, 2.5, 1.0 / 32.0);
   return 0;
 }

@@ -35,6 +35,23 @@ std::vector<Vec2> edge_forces(std::span<const Vec2> x, const std::function<Vec2(
   return F;
 }
 
+std::function<Vec2(const Vec2&)> traction_profile(const Vec2& value, bool parabolic, std::span<const Vec2> x,
+                                                  bool clip) {
+  Vec2 lo = x.empty() ? Vec2{} : x[0], hi = lo;
+  for (const auto& p : x) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  const bool along_y = (hi.y - lo.y) >= (hi.x - lo.x);
+  const double mid = along_y ? 0.5 * (lo.y + hi.y) : 0.5 * (lo.x + hi.x);
+  const double half = std::max(1e-300, 0.5 * (along_y ? hi.y - lo.y : hi.x - lo.x));
+  return [=](const Vec2& p) {
+    const double s = ((along_y ? p.y : p.x) - mid) / half;
+    if (clip && std::abs(s) > 1.0 + 1e-9) return Vec2{};
+    return parabolic ? value * (1.0 - s * s) : value;
+  };
+}
+
 void scale_to_resultant(std::span<Vec2> F, const Vec2& resultant) {
   Vec2 sum{};
   for (const auto& f : F) sum += f;

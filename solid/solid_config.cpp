@@ -177,7 +177,10 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
     n.finish();
   }
   cfg.zero_dr_at_fixed = r.get_bool("zero_dr_at_fixed", false);
-  cfg.trapezoid_surface = r.get_string("surface", std::string("literal"), {"literal", "trapezoid"}) == "trapezoid";
+  const std::string surface = r.get_string("surface", std::string("literal"), {"literal", "trapezoid", "ghost"});
+  cfg.surface = surface == "trapezoid" ? SurfaceModel::trapezoid
+                : surface == "ghost"   ? SurfaceModel::ghost
+                                       : SurfaceModel::literal;
   cfg.move_particles = r.get_bool("move_particles", false);
   cfg.initial_static = r.get_string("initial", std::string("rest"), {"rest", "static"}) == "static";
   for (std::size_t k = 0, n = r.sequence_size("boundaries"); k < n; ++k) {

@@ -14,6 +14,8 @@
 namespace mpsfsi {
 
 enum class SolidScheme { static_, explicit_, newmark };
+// surface: literal (the paper), trapezoid (solid/surface_correction.hpp), ghost (solid/ghost_surface.hpp).
+enum class SurfaceModel { literal, trapezoid, ghost };
 
 // Which particles a boundary entry applies to (one of region / box / at).
 struct Selection {
@@ -90,7 +92,7 @@ struct SolidConfig {
   double cfl = 0.9;
   double beta = 0.25, gamma = 0.5;
   bool zero_dr_at_fixed = false;
-  bool trapezoid_surface = false;  // surface: trapezoid (solid/surface_correction.hpp)
+  SurfaceModel surface = SurfaceModel::literal;
   bool move_particles = false;
   bool initial_static = false;   // dynamic: start from the static solution under the loads
   std::vector<BoundarySpec> boundaries;

@@ -66,6 +66,10 @@ class SolidModel {
     f_[2 * k + 1] += F.y / volume();
   }
 
+  // Uses `A` instead of the matrix of Eq. (17) over the bonds from now on (surface: ghost,
+  // solid/ghost_surface.hpp; not symmetric, so factorise it with UMFPACK).
+  void set_matrix(SparseMatrixD A) { matrix_override_ = std::move(A); has_override_ = true; }
+
   // Assembles A (Eq. 17) and factorises it. Call after constraints change or bonds break.
   void prepare_static(LinearSolver solver = LinearSolver::cholmod);
   // Solves A u = f + f_vp (visco-plastic eigenstrain load) for the current force.
@@ -141,6 +145,8 @@ class SolidModel {
   std::vector<Sym2> stress_, eig_;
   std::vector<std::uint8_t> plastic_;
   SparseMatrixD A_;
+  SparseMatrixD matrix_override_;
+  bool has_override_ = false;
   SpringSolver solver_;
   double damping_ = 0.0;
   double assembly_seconds_ = 0.0;

@@ -59,6 +59,7 @@ void SolidPhysics::setup(RunContext& ctx) {
   ParticleStore& p = ctx.particles;
   l0_ = scene.spacing;
   body_force_ = scene.body_force;
+  solver_ = cfg_.solver;
   const auto kind = p.kind();
   const auto mat = p.field<std::int32_t>("material");
   std::vector<std::uint32_t> members;
@@ -92,7 +93,7 @@ void SolidPhysics::setup(RunContext& ctx) {
   }
   Bonds bonds = build_bonds(p.position(), members, cfg_.re_spacings * l0_, l0_, cfg_.cracks);
   phi_.assign(bonds.size(), 1.0);
-  if (cfg_.trapezoid_surface) phi_ = apply_trapezoid_surface(bonds);
+  if (cfg_.surface == SurfaceModel::trapezoid) phi_ = apply_trapezoid_surface(bonds);
   for (std::size_t k = 0; k < rho.size(); ++k) rho[k] *= phi_[k];  // mass of the particle's cell share
   for (std::size_t k = 0; k < bonds.size(); ++k)
     if (!(bonds.n[k] > 0.0))
@@ -136,6 +137,7 @@ void SolidPhysics::setup(RunContext& ctx) {
   }
   if (!any_fixed && cfg_.scheme == SolidScheme::static_)
     fail("a static solid needs at least one fixed or prescribed boundary (boundaries: - {type: fixed, ...})");
+  if (cfg_.surface == SurfaceModel::ghost) setup_ghost_surface();
   // Fields.
   p.add_field<Vec2>("displacement");
   p.add_field<double>("divergence");
@@ -160,12 +162,12 @@ void SolidPhysics::setup(RunContext& ctx) {
   try {
     if (cfg_.scheme == SolidScheme::static_) {
       apply_loads(0.0);
-      model_->prepare_static(cfg_.solver);
+      model_->prepare_static(solver_);
       model_->solve_static();  // the elastic state at t = 0
     } else {
       if (cfg_.initial_static) {
         apply_loads(-std::numeric_limits<double>::infinity());
-        model_->prepare_static(cfg_.solver);
+        model_->prepare_static(solver_);
         model_->solve_static();
       }
       apply_loads(0.0);
@@ -183,6 +185,8 @@ void SolidPhysics::setup(RunContext& ctx) {
 void SolidPhysics::apply_loads(double t) {
   model_->clear_force();
   const auto& x0 = model_->bonds().x0;
+  std::span<double> f = model_->force();
+  for (std::size_t d = 0; d < ghost_support_load_.size(); ++d) f[d] += ghost_support_load_[d];
   // Body force of the scene (e.g. gravity) on every solid particle: f = ρ g.
   if (body_force_.x != 0.0 || body_force_.y != 0.0)
     for (std::size_t k = 0; k < model_->size(); ++k)
@@ -202,24 +206,13 @@ void SolidPhysics::apply_loads(double t) {
     } else if (b.type == BoundaryType::body_force) {
       for (auto k : s) model_->add_point_force(k, b.value * (mat_[k]->density * phi_[k] * model_->volume()));
     } else if (b.type == BoundaryType::traction) {
+      if (q < ghost_traction_load_.size() && !ghost_traction_load_[q].empty()) {  // surface: ghost
+        for (std::size_t d = 0; d < f.size(); ++d) f[d] += ghost_traction_load_[q][d];
+        continue;
+      }
       std::vector<Vec2> xs;
       for (auto k : s) xs.push_back(x0[k]);
-      // Edge coordinate for the parabolic profile: along the longer extent of the selection.
-      Vec2 lo = xs[0], hi = xs[0];
-      for (const auto& x : xs) {
-        lo = {std::min(lo.x, x.x), std::min(lo.y, x.y)};
-        hi = {std::max(hi.x, x.x), std::max(hi.y, x.y)};
-      }
-      const bool along_y = (hi.y - lo.y) >= (hi.x - lo.x);
-      const double mid = along_y ? 0.5 * (lo.y + hi.y) : 0.5 * (lo.x + hi.x);
-      const double half = std::max(1e-300, 0.5 * (along_y ? hi.y - lo.y : hi.x - lo.x));
-      const Vec2 val = b.value;
-      const bool par = b.parabolic;
-      const auto traction = [&](const Vec2& x) {
-        if (!par) return val;
-        const double s_ = ((along_y ? x.y : x.x) - mid) / half;
-        return val * (1.0 - s_ * s_);
-      };
+      const auto traction = traction_profile(b.value, b.parabolic, xs);
       if (b.consistent) {
         if (spread_.size() != cfg_.boundaries.size()) spread_.resize(cfg_.boundaries.size());
         if (!spread_[q]) spread_[q] = consistent_traction_shares(model_->bonds(), model_->lame(), s);
@@ -259,7 +252,7 @@ void SolidPhysics::static_solve_with_fracture(double t, double dt) {
   for (int it = 0; it < 10000; ++it) {
     if (model_->break_bonds(cfg_.fracture_strain) == 0) return;
     try {
-      model_->prepare_static(cfg_.solver);
+      model_->prepare_static(solver_);
     } catch (const std::runtime_error&) {
       fracture_time_ = t;
       return;
@@ -290,7 +283,7 @@ void SolidPhysics::step(RunContext& ctx, double dt) {
     case SolidScheme::newmark:
       if (!newmark_ready_ || std::abs(dt - newmark_dt_) > 1e-12 * dt) {
         try {
-          model_->prepare_newmark(dt, cfg_.beta, cfg_.gamma, cfg_.solver);
+          model_->prepare_newmark(dt, cfg_.beta, cfg_.gamma, solver_);
         } catch (const std::runtime_error& e) {
           fail(e.what());
         }

@@ -48,6 +48,7 @@ class SolidPhysics : public Physics {
   void write_fields(RunContext& ctx);
   void record(double t);
   void static_solve_with_fracture(double t, double dt);
+  void setup_ghost_surface();  // surface: ghost (solid_physics_ghost.cpp)
 
   SolidConfig cfg_;
   PhysicsSection section_;
@@ -56,6 +57,9 @@ class SolidPhysics : public Physics {
   std::vector<double> phi_;                    // volume fraction per local particle (surface: trapezoid)
   std::vector<std::vector<std::size_t>> sel_;  // per boundary: local indices
   std::vector<std::optional<TractionSpread>> spread_;        // per boundary: consistent traction shares (if asked)
+  LinearSolver solver_ = LinearSolver::cholmod;  // cfg_.solver; UMFPACK for surface: ghost
+  std::vector<double> ghost_support_load_;                // surface: ghost: load of the prescribed sides (2N)
+  std::vector<std::vector<double>> ghost_traction_load_;  // surface: ghost: per boundary, its traction's load
   double l0_ = 0.0;
   ParticleStore* store_ = nullptr;  // the run's store (external_force), set at setup
   Vec2 body_force_{};

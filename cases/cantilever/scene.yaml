@@ -7,13 +7,16 @@
 # spacing 0.25 gives 17 x 5 = 85 particles; the ladder (scripts/solid_convergence.sh)
 # overrides spacing down to 1/32 (4257 particles).
 # Surface treatment (docs/solid.md): particles sit on the lattice nodes including the
-# surfaces, as the paper's counts imply; `surface: trapezoid` gives the edge particles
-# half a cell (corners a quarter) and the bonds along an edge half their weight, and
-# `distribution: consistent` spreads the end load over the rows behind the edge so that
-# a uniform stress is an exact discrete equilibrium. Both are documented options beside
-# the paper's literal model (`surface: literal`, `distribution: edge`, the defaults):
-# tip error 23.5 / 7.3 / 1.7 / 0.27 % at 85 / 297 / 1105 / 4257 particles against 41.8 /
-# 22.9 / 11.5 / 5.7 % literal.
+# surfaces, as the paper's counts imply. `surface: ghost` gives every particle its full
+# lattice neighbourhood: ghost particles beyond the free sides continue the displacement
+# with the traction-free condition, beyond the loaded end with the parabolic shear, and
+# beyond the support with the prescribed Timoshenko field (solid/ghost_surface.hpp; not in
+# the paper, whose own boundary rule it replaces). The end load is then data of the
+# ghosts, so `resultant` and `distribution` apply only to the other surface models.
+# Tip error at 85 / 175 / 297 / 1105 / 4257 particles: 14.2 / 4.0 / 1.65 / 0.20 / 0.026 %
+# (ghost), 23.5 / 12.4 / 7.3 / 1.7 / 0.27 % (`surface: trapezoid` with
+# `distribution: consistent`), 41.8 / 29.8 / 22.9 / 11.5 / 5.7 % (the paper's literal
+# model: `surface: literal`, `distribution: edge`, the defaults).
 name: cantilever
 description: end-loaded cantilever against Timoshenko (paper Fig. 5-7)
 spacing: 0.25
@@ -28,10 +31,10 @@ physics:
       scheme: static
       re: 3.0
       plane: stress
-      surface: trapezoid
+      surface: ghost
       boundaries:
         - {type: prescribed, function: timoshenko, P: 1000, L: 4, h: 1, box: {min: [0, -0.5], max: [0, 0.5]}}
         - {type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 1500], profile: parabolic,
-           resultant: [0, 1000], distribution: consistent}
+           resultant: [0, 1000]}
       checks:
         timoshenko: {P: 1000, L: 4, h: 1, tolerance: 0.01, stress_tolerance: 0.05, stress_x: 2.0, edge_margin: 2}

@@ -8,8 +8,12 @@
 # change it (the discrete system is symmetric about y = 0 and x = 16).
 # Check: ux, uy on x = 32 against ../../../shared/refdata/tensile_plate_fe_reference.csv,
 # max error <= 3 % of max ux.
-# surface: trapezoid and distribution: consistent as in cases/cantilever (docs/solid.md);
-# max error 4.75 / 1.83 / 0.58 % at 289 / 1089 / 4225 particles (literal model: 3.41 / 1.24 / 0.44 %).
+# surface: ghost as in cases/cantilever (docs/solid.md): ghost particles beyond the loaded
+# sides carry the parabolic traction and beyond the free sides the zero traction, so that
+# the load is data of the ghosts (`resultant` and `distribution` apply only to the other
+# surface models). Max error 0.28 / 0.077 / 0.030 % at 289 / 1089 / 4225 particles; the
+# paper's literal model (`surface: literal`, `distribution: edge`) 3.41 / 1.24 / 0.44 %,
+# `surface: trapezoid` with `distribution: consistent` 4.75 / 1.83 / 0.58 %.
 name: tensile_plate
 description: tensile plate with parabolic end load against a converged FE reference (paper Fig. 3-4)
 spacing: 2.0
@@ -23,14 +27,14 @@ physics:
   - solid:
       scheme: static
       re: 3.0
-      surface: trapezoid
+      surface: ghost
       boundaries:
         - {type: fixed, at: [16, 0]}
         - {type: fixed, components: y, at: [32, 0]}
         - {type: traction, box: {min: [0, -16], max: [0, 16]}, value: [-1000, 0], profile: parabolic,
-           resultant: [-21333.333333333333, 0], distribution: consistent}
+           resultant: [-21333.333333333333, 0]}
         - {type: traction, box: {min: [32, -16], max: [32, 16]}, value: [1000, 0], profile: parabolic,
-           resultant: [21333.333333333333, 0], distribution: consistent}
+           resultant: [21333.333333333333, 0]}
       checks:
         fe_reference: {file: ../../../shared/refdata/tensile_plate_fe_reference.csv, x: 32, origin: [16, 0],
                        tolerance: 0.03}

@@ -27,8 +27,8 @@ double check_error(const test::CaseRun& r, const std::string& name) {
 }
 
 TEST(Cases, TensilePlateConvergesToFeReference) {
-  // 289 and 1089 particles (spacing 2 and 1), the case's surface: trapezoid and
-  // distribution: consistent; and the paper's literal model at 289 for comparison.
+  // The case (surface: ghost) at 289 and 1089 particles (spacing 2 and 1), and the paper's
+  // literal model at 289 for comparison (its known gap: 3.41 %).
   auto r1 = test::run_case(kCases + "tensile_plate/scene.yaml");
   auto r2 = test::run_case(kCases + "tensile_plate/scene.yaml", {"spacing=1.0"});
   auto lit = test::run_case(kCases + "tensile_plate/scene.yaml",
@@ -40,18 +40,17 @@ TEST(Cases, TensilePlateConvergesToFeReference) {
   const double e1 = check_error(*r1, "solid.tensile_plate_fe_max_error");
   const double e2 = check_error(*r2, "solid.tensile_plate_fe_max_error");
   const double el = check_error(*lit, "solid.tensile_plate_fe_max_error");
-  // Falling with refinement (issue 3); at 1089 particles it is within the issue's 3 %.
-  EXPECT_LT(e2, 0.6 * e1);  // first order or better: halving l0 takes at least 40 % off the error
-  EXPECT_LT(e2, 0.03);
-  if (std::min(e1, el) > 0.03)
-    GTEST_SKIP() << "known gap: at 289 particles the max error is " << 100 * e1 << " % of max ux ("
-                 << 100 * el << " % with the literal model; issue 3 asks <= 3 %); 1089 particles: " << 100 * e2
-                 << " %";
+  // Issue 3: within 3 % of max ux at 289 particles (measured 0.28 %) and falling with
+  // refinement (0.077 % at 1089: halving l0 takes at least 40 % off the error).
+  EXPECT_LT(e1, 0.03);
+  EXPECT_LT(e2, 0.6 * e1);
+  // The literal model's value, as a regression of the paper's model (3.41 %, within 0.1 %).
+  EXPECT_NEAR(el, 0.0341, 0.001);
 }
 
-TEST(Cases, CantileverTipConvergesSecondOrder) {
-  // The case (surface: trapezoid, distribution: consistent) at 85, 297, 1105 and 4257
-  // particles (spacing 1/4, 1/8, 1/16, 1/32; the paper's ladder runs from 85 to 4257).
+TEST(Cases, CantileverTipConvergesThirdOrder) {
+  // The case (surface: ghost) at 85, 297, 1105 and 4257 particles (spacing 1/4, 1/8,
+  // 1/16, 1/32; the paper's ladder runs from 85 to 4257).
   double e[4];
   int q = 0;
   std::unique_ptr<test::CaseRun> finest;
@@ -61,19 +60,38 @@ TEST(Cases, CantileverTipConvergesSecondOrder) {
     e[q++] = check_error(*r, "solid.cantilever_tip_deflection");
     finest = std::move(r);
   }
-  // Measured ratios 3.2 and 4.3 per halving of l0 (23.5 / 7.3 / 1.7 / 0.27 %): second order (first order would give 2).
-  // The window starts at 2.8 to leave the coarsest pair (pre-asymptotic) some room.
-  EXPECT_GT(e[0] / e[1], 2.8);
-  EXPECT_GT(e[1] / e[2], 2.8);
-  // At the paper's finest resolution: tip within 1 % (measured 0.27 %), and σx, τxy on
-  // x = 2 within the issue's 5 % (measured 0.59 % and 0.57 %).
-  EXPECT_LT(e[3], 0.01);
+  // Measured 14.2 / 1.65 / 0.20 / 0.026 %: ratios 8.6, 8.3 and 7.7 per halving of l0, third
+  // order (second order gives 4). The window starts at 6 to leave the pairs some room.
+  EXPECT_GT(e[0] / e[1], 6.0);
+  EXPECT_GT(e[1] / e[2], 6.0);
+  EXPECT_GT(e[2] / e[3], 6.0);
+  // From 1105 particles on within the issue's 1 % (0.20 %), and at the paper's finest
+  // resolution σx, τxy on x = 2 within the issue's 5 %.
+  EXPECT_LT(e[2], 0.01);
   EXPECT_LT(check_error(*finest, "solid.cantilever_sigma_xx"), 0.05);
   EXPECT_LT(check_error(*finest, "solid.cantilever_tau_xy"), 0.05);
   if (e[1] > 0.01)
     GTEST_SKIP() << "known gap: tip deflection error " << 100 * e[0] << " / " << 100 * e[1] << " / " << 100 * e[2]
                  << " / " << 100 * e[3]
                  << " % at 85 / 297 / 1105 / 4257 particles (issue 3 asks <= 1 % from ~200)";
+}
+
+TEST(Cases, CantileverTrapezoidConvergesSecondOrder) {
+  // surface: trapezoid with distribution: consistent (the cases' model until session 12)
+  // at 85, 297 and 1105 particles: measured 23.5 / 7.3 / 1.7 %, ratios 3.2 and 4.3 per
+  // halving of l0 (second order; first order would give 2).
+  double e[3];
+  int q = 0;
+  for (const char* s : {"0.25", "0.125", "0.0625"}) {
+    auto r = test::run_case(kCases + "cantilever/scene.yaml",
+                            {std::string("spacing=") + s, "physics.0.solid.surface=trapezoid",
+                             "physics.0.solid.boundaries.1.distribution=consistent"});
+    print(*r);
+    e[q++] = check_error(*r, "solid.cantilever_tip_deflection");
+  }
+  EXPECT_GT(e[0] / e[1], 2.8);
+  EXPECT_GT(e[1] / e[2], 2.8);
+  EXPECT_NEAR(e[0], 0.235, 0.01);  // regression of the option's values
 }
 
 TEST(Cases, CantileverLiteralModelConvergesFirstOrder) {

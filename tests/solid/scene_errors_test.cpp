@@ -147,5 +147,29 @@ TEST(SolidCoupling, ExternalForceActsLikeAPointLoad) {
   }
 }
 
+TEST(SolidSceneErrors, GhostSurfaceLimitsNameTheFix) {
+  // surface: ghost (solid/ghost_surface.hpp) is for static elastic rectangles; each case
+  // it does not cover ends in a SceneError with the key and the alternative.
+  const std::string fixed = "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}";
+  const std::string e1 = error_of("      surface: ghost\n      scheme: explicit\n" + fixed + "]\n");
+  EXPECT_NE(e1.find("t.yaml:"), std::string::npos) << e1;
+  EXPECT_NE(e1.find("scheme: static"), std::string::npos) << e1;
+  const std::string e2 = error_of("      surface: ghost\n      cracks: [{from: [2, -0.5], to: [2, 0]}]\n" + fixed + "]\n");
+  EXPECT_NE(e2.find("crack"), std::string::npos) << e2;
+  // A traction whose selection is not one side of the rectangle.
+  const std::string e3 = error_of("      surface: ghost\n" + fixed +
+                                  ", {type: traction, box: {min: [3, -0.5], max: [4, 0.5]}, value: [0, 10]}]\n");
+  EXPECT_NE(e3.find("boundaries"), std::string::npos) << e3;
+  EXPECT_NE(e3.find("one side"), std::string::npos) << e3;
+  // A traction on a fixed side.
+  const std::string e4 = error_of("      surface: ghost\n" + fixed +
+                                  ", {type: traction, box: {min: [0, -0.5], max: [0, 0.5]}, value: [10, 0]}]\n");
+  EXPECT_NE(e4.find("left side"), std::string::npos) << e4;
+  // The accepted form runs.
+  EXPECT_EQ(error_of("      surface: ghost\n" + fixed +
+                     ", {type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 10]}]\n"),
+            "");
+}
+
 }  // namespace
 }  // namespace mpsfsi

@@ -1,0 +1,95 @@
+// Ghost-particle surfaces for a rectangular lattice body (`surface: ghost`; not in the
+// paper: an option beside `literal` and `trapezoid`, docs/solid.md "Ghost surfaces").
+//
+// The paper (§2.3 a) leaves the outside neighbours of a boundary particle out of the
+// springs (n^0 normalisation) and lets D and R average over the inside ones (n_i), and
+// says itself that this "may cause some error". Here each particle keeps its full
+// lattice neighbourhood instead: every lattice site within r_e of the body but outside
+// it holds a ghost particle, whose displacement continues the field across the side
+// with the side's condition built in, so that every real particle obeys Eq. (17) with
+// the interior stencil and n_i = n^0:
+//   - beyond a side with a traction t = σ·n (t = 0: a free side), mirror particle m of
+//     ghost g across the side at the surface particle s (g − s = δ n):
+//       u_g = u_m + 2δ ∂u/∂n(s),
+//     exact for a displacement quadratic along n; the normal derivatives come from the
+//     traction and the tangential derivatives along the side (central differences of
+//     the surface particles, one-sided second order at the corners):
+//       σ_nn = (λ+2μ) ∂u_n/∂n + λ ∂u_s/∂s,  τ_ns = μ (∂u_s/∂n + ∂u_n/∂s);
+//   - beyond a corner of two such sides, the point reflection through the corner
+//     particle c with the corner's strain from both tractions and the rotation
+//     estimated from the two sides' tangential derivatives;
+//   - beyond a side whose particles are all fixed (Eq. 24), u_g = 2u_s − u_m;
+//   - beyond a side that a prescribed field supports (Eq. 31's Timoshenko field), the
+//     field itself.
+// D and R of a ghost (needed by the (D_i + D_j)/2 and (R_i + R_j)/2 terms of Eq. 17):
+// 2X_s − X_m (linear across the side; the prescribed field's own D and R beyond a
+// supported side). A uniform stress is then an exact equilibrium (patch test) and the
+// tractions enter as data of the ghosts, not as forces on the edge particles.
+//
+// Every ghost is an affine function of the real displacements, so Eq. (17) becomes
+// K u + c = −f with K no longer symmetric: the matrix A = −K is solved with UMFPACK.
+// One material, static solves, no cracks (SolidPhysics checks this).
+#pragma once
+
+#include <array>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/vec.hpp"
+#include "solid/bonds.hpp"
+#include "solid/lame.hpp"
+#include "solid/spring_system.hpp"
+
+namespace mpsfsi {
+
+enum class GhostSide : int { left = 0, right = 1, bottom = 2, top = 3 };
+const char* ghost_side_name(GhostSide s);
+
+// What the ghosts beyond one side carry.
+struct GhostSideCondition {
+  enum class Kind { traction, fixed, field } kind = Kind::traction;
+  // traction: the traction t = σ·n (force per area) at a point of the side (empty: free).
+  std::function<Vec2(const Vec2&)> traction;
+  // field: the prescribed displacement at any point beyond the side (empty: zero).
+  std::function<Vec2(const Vec2&)> field;
+};
+using GhostSides = std::array<GhostSideCondition, 4>;  // indexed by GhostSide
+
+class GhostSurface {
+ public:
+  // The particles of `bonds` must fill one rectangle of lattice nodes (spacing l0,
+  // axis-aligned) with at least ceil(r_e/l0) spacings along each side, and share one
+  // material (`lame` all equal); else std::invalid_argument saying which.
+  GhostSurface(const Bonds& bonds, std::span<const Lame> lame);
+
+  std::size_t columns() const { return nx_; }
+  std::size_t rows() const { return ny_; }
+  // The side a particle lies on (-1 inside; a corner reports its x side).
+  int side_of(std::size_t k) const;
+  // True if every particle of the side is in `particles` (local indices).
+  bool covers_side(GhostSide s, std::span<const std::size_t> particles) const;
+  // The side all of `particles` lie on, or -1 if they do not lie on one side.
+  int common_side(std::span<const std::size_t> particles) const;
+
+  // A = −K of the ghost-extended Eq. (17) (2N x 2N, dof 2k = x, 2k+1 = y), and the force
+  // per unit volume c that the sides' data (tractions, prescribed fields) put on the
+  // particles: A u = f + c. The matrix depends on the sides' kinds only; c is linear
+  // in their data, so a load can be split by calling this once per data set.
+  struct System {
+    SparseMatrixD A;
+    std::vector<double> load;
+  };
+  System assemble(const GhostSides& sides) const;
+
+ private:
+  double l0_ = 0.0, re_ = 0.0, n0_ = 0.0;
+  Lame lame_;
+  std::size_t nx_ = 0, ny_ = 0;
+  Vec2 origin_{};
+  std::vector<int> site_;  // lattice site i * ny + j -> local particle
+  std::vector<std::array<int, 2>> ij_;
+};
+
+}  // namespace mpsfsi

@@ -1,0 +1,94 @@
+// SolidPhysics with `surface: ghost` (solid/ghost_surface.hpp): which sides of the
+// rectangle are fixed, prescribed or loaded, the ghost matrix, and the loads that the
+// prescribed sides and each traction put on the particles.
+#include <stdexcept>
+#include <string>
+
+#include "solid/analytic.hpp"
+#include "solid/ghost_surface.hpp"
+#include "solid/loads.hpp"
+#include "solid/solid_physics.hpp"
+
+namespace mpsfsi {
+
+void SolidPhysics::setup_ghost_surface() {
+  using Kind = GhostSideCondition::Kind;
+  if (cfg_.scheme != SolidScheme::static_)
+    fail("surface: ghost is for scheme: static (its matrix is not symmetric, which the explicit and Newmark "
+         "schemes rely on); use surface: trapezoid or literal for a dynamic solid");
+  if (viscoplastic_) fail("surface: ghost is for elastic solids; use surface: trapezoid or literal for viscoplastic ones");
+  if (!cfg_.cracks.empty() || cfg_.fracture_strain > 0.0)
+    fail("surface: ghost has no ghosts for crack faces; use surface: trapezoid or literal with cracks or fracture");
+  std::unique_ptr<GhostSurface> gs;
+  try {
+    gs = std::make_unique<GhostSurface>(model_->bonds(), model_->lame());
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  const auto& x0 = model_->bonds().x0;
+  GhostSides kinds;
+  std::array<std::string, 4> owner;  // which boundary decided each side
+  const auto claim = [&](int side, Kind k, const BoundarySpec& b, const std::string& what) {
+    const auto s = static_cast<std::size_t>(side);
+    if (!owner[s].empty() && kinds[s].kind != k)
+      throw SceneError(b.select.loc, b.select.key_path,
+                       std::string("surface: ghost: the ") + ghost_side_name(static_cast<GhostSide>(side)) +
+                           " side is already " + owner[s] + "; it cannot also be " + what);
+    kinds[s].kind = k;
+    owner[s] = what;
+  };
+  std::vector<int> traction_side(cfg_.boundaries.size(), -1);
+  GhostSides fields = kinds;  // the prescribed fields only (filled below)
+  for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q) {
+    const BoundarySpec& b = cfg_.boundaries[q];
+    const auto& s = sel_[q];
+    if (b.type == BoundaryType::fixed && b.fix_x && b.fix_y) {
+      for (int side = 0; side < 4; ++side)
+        if (gs->covers_side(static_cast<GhostSide>(side), s)) claim(side, Kind::fixed, b, "fixed");
+    } else if (b.type == BoundaryType::prescribed) {
+      const MaterialSpec& ms = *mat_[s.front()];
+      const TimoshenkoBeam beam{b.P, b.L, b.h, ms.young, ms.poisson, cfg_.plane};
+      const Vec2 origin = b.origin;
+      for (int side = 0; side < 4; ++side)
+        if (gs->covers_side(static_cast<GhostSide>(side), s)) {
+          claim(side, Kind::field, b, "prescribed");
+          fields[static_cast<std::size_t>(side)].field = [beam, origin](const Vec2& x) {
+            const Vec2 rel = x - origin;
+            return beam.displacement(rel.x, rel.y);
+          };
+        }
+    } else if (b.type == BoundaryType::traction) {
+      const int side = gs->common_side(s);
+      if (side < 0)
+        throw SceneError(b.select.loc, b.select.key_path,
+                         "surface: ghost: a traction must select particles of one side of the rectangle; this "
+                         "selection is not on one side (use a box along a side)");
+      traction_side[q] = side;
+    }
+  }
+  for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q)
+    if (traction_side[q] >= 0 && kinds[static_cast<std::size_t>(traction_side[q])].kind != Kind::traction)
+      throw SceneError(cfg_.boundaries[q].select.loc, cfg_.boundaries[q].select.key_path,
+                       std::string("surface: ghost: a traction on the ") +
+                           ghost_side_name(static_cast<GhostSide>(traction_side[q])) + " side, which is " +
+                           owner[static_cast<std::size_t>(traction_side[q])]);
+  for (std::size_t s = 0; s < 4; ++s) fields[s].kind = kinds[s].kind;
+  // The matrix (the kinds alone decide it) and the prescribed sides' load.
+  GhostSurface::System sys = gs->assemble(fields);
+  model_->set_matrix(std::move(sys.A));
+  ghost_support_load_ = std::move(sys.load);
+  // Each traction's load on its own (a load with `until` can then be removed).
+  ghost_traction_load_.assign(cfg_.boundaries.size(), {});
+  for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q) {
+    if (traction_side[q] < 0) continue;
+    const BoundarySpec& b = cfg_.boundaries[q];
+    std::vector<Vec2> xs;
+    for (auto k : sel_[q]) xs.push_back(x0[k]);
+    GhostSides one = kinds;
+    one[static_cast<std::size_t>(traction_side[q])].traction = traction_profile(b.value, b.parabolic, xs, true);
+    ghost_traction_load_[q] = gs->assemble(one).load;
+  }
+  solver_ = LinearSolver::umfpack;  // A is not symmetric
+}
+
+}  // namespace mpsfsi

@@ -1,0 +1,192 @@
+// Unit tests of the ghost-particle surfaces (solid/ghost_surface.hpp): patch tests
+// (a uniform stress or strain is reproduced exactly, since the ghost extension is exact
+// for fields quadratic across a side), the split of the load by data, and the
+// geometry errors a user can cause.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solid/ghost_surface.hpp"
+#include "solid/solid_model.hpp"
+#include "solid_test_util.hpp"
+
+namespace mpsfsi {
+namespace {
+
+constexpr int kNx = 9, kNy = 7;
+constexpr double kL0 = 0.5, kE = 1e7;
+
+std::size_t at(int a, int b) { return static_cast<std::size_t>(b * kNx + a); }
+
+struct Block {
+  std::unique_ptr<SolidModel> model;
+  std::unique_ptr<GhostSurface> ghost;
+};
+
+// A kNx x kNy lattice block (origin 0), one material, re = 3 l0.
+Block block(double nu, Plane plane) {
+  Block b;
+  const auto p = test::lattice(kNx, kNy, kL0);
+  Bonds bonds = test::lattice_bonds(p, kL0, 3.0);
+  const std::size_t n = bonds.size();
+  b.model = std::make_unique<SolidModel>(std::move(bonds), std::vector<Lame>(n, lame_constants(kE, nu, plane)),
+                                         std::vector<double>(n, 1.0), std::vector<ViscoPlastic>(n), plane,
+                                         std::vector<double>(n, nu));
+  b.ghost = std::make_unique<GhostSurface>(b.model->bonds(), b.model->lame());
+  return b;
+}
+
+// Solves with the ghost matrix and load of `sides`; returns the largest |u - exact|.
+double solve_error(Block& b, const GhostSides& sides, const std::function<Vec2(const Vec2&)>& exact) {
+  GhostSurface::System sys = b.ghost->assemble(sides);
+  b.model->set_matrix(std::move(sys.A));
+  b.model->clear_force();
+  for (std::size_t d = 0; d < sys.load.size(); ++d) b.model->force()[d] += sys.load[d];
+  b.model->prepare_static(LinearSolver::umfpack);
+  b.model->solve_static();
+  double err = 0.0;
+  for (std::size_t k = 0; k < b.model->size(); ++k) {
+    const Vec2 d = b.model->displacement()[k] - exact(b.model->bonds().x0[k]);
+    err = std::max({err, std::abs(d.x), std::abs(d.y)});
+  }
+  return err;
+}
+
+// Tractions t = σ·n of the uniform stress (sxx, syy, sxy) on the four sides.
+GhostSides uniform_stress(double sxx, double syy, double sxy) {
+  GhostSides s;
+  s[0].traction = [=](const Vec2&) { return Vec2{-sxx, -sxy}; };  // left, n = (-1, 0)
+  s[1].traction = [=](const Vec2&) { return Vec2{sxx, sxy}; };    // right
+  s[2].traction = [=](const Vec2&) { return Vec2{-sxy, -syy}; };  // bottom, n = (0, -1)
+  s[3].traction = [=](const Vec2&) { return Vec2{sxy, syy}; };    // top
+  return s;
+}
+
+TEST(GhostSurface, UniformTensionIsExactInPlaneStressAndStrain) {
+  // σxx = σ on the left and right sides, top and bottom free: u = (σ/E' x, −ν' σ/E' y)
+  // about the centre. Plane stress E' = E, ν' = ν; plane strain E' = E/(1−ν²), ν' = ν/(1−ν).
+  // The literal model misses this by 8 % of σL/E at the free sides (docs/solid.md); the
+  // ghosts reproduce it to rounding (1e-9 of the largest displacement).
+  const double nu = 0.3, sigma = 1000.0;
+  for (Plane plane : {Plane::stress, Plane::strain}) {
+    Block b = block(nu, plane);
+    const double ep = plane == Plane::stress ? kE : kE / (1 - nu * nu);
+    const double nup = plane == Plane::stress ? nu : nu / (1 - nu);
+    const Vec2 c{4 * kL0, 3 * kL0};
+    const auto exact = [&](const Vec2& x) { return Vec2{sigma / ep * (x.x - c.x), -nup * sigma / ep * (x.y - c.y)}; };
+    // The centre fixed, and u_y of the right-middle particle (rigid rotation).
+    b.model->fix(at(4, 3), 0, 0.0);
+    b.model->fix(at(4, 3), 1, 0.0);
+    b.model->fix(at(8, 3), 1, 0.0);
+    GhostSides s = uniform_stress(sigma, 0.0, 0.0);
+    s[2].traction = s[3].traction = nullptr;  // free
+    const double umax = sigma / ep * 4 * kL0;
+    EXPECT_LT(solve_error(b, s, exact), 1e-9 * umax) << (plane == Plane::stress ? "plane stress" : "plane strain");
+  }
+}
+
+TEST(GhostSurface, UniformShearIsExactIncludingTheCorners) {
+  // τ on all four sides: a uniform shear strain γ = τ/μ, u = γ/2 (y − yc, x − xc). The
+  // corner ghosts (point reflections with the corner's strain) carry it too.
+  const double nu = 0.25, tau = 500.0;
+  Block b = block(nu, Plane::stress);
+  const double g = tau / (kE / (2 * (1 + nu)));
+  const Vec2 c{4 * kL0, 3 * kL0};
+  const auto exact = [&](const Vec2& x) { return Vec2{0.5 * g * (x.y - c.y), 0.5 * g * (x.x - c.x)}; };
+  b.model->fix(at(4, 3), 0, 0.0);
+  b.model->fix(at(4, 3), 1, 0.0);
+  b.model->fix(at(8, 3), 1, exact(b.model->bonds().x0[at(8, 3)]).y);
+  EXPECT_LT(solve_error(b, uniform_stress(0.0, 0.0, tau), exact), 1e-9 * g * 4 * kL0);
+}
+
+TEST(GhostSurface, FixedAndPrescribedSidesReproduceALinearField) {
+  // ν = 0 and σxx = σ pulling the right side; the left side either fixed at u = 0 (ghosts:
+  // the odd reflection 2 u_s − u_m) or carrying the exact field (prescribed ghosts): both
+  // leave u = (σ x/E, 0) exact.
+  const double sigma = 2000.0;
+  const auto exact = [&](const Vec2& x) { return Vec2{sigma / kE * x.x, 0.0}; };
+  for (auto kind : {GhostSideCondition::Kind::fixed, GhostSideCondition::Kind::field}) {
+    Block b = block(0.0, Plane::stress);
+    for (int j = 0; j < kNy; ++j) {
+      b.model->fix(at(0, j), 0, 0.0);
+      b.model->fix(at(0, j), 1, 0.0);
+    }
+    GhostSides s;
+    s[0].kind = kind;
+    if (kind == GhostSideCondition::Kind::field) s[0].field = exact;
+    s[1].traction = [=](const Vec2&) { return Vec2{sigma, 0.0}; };
+    EXPECT_LT(solve_error(b, s, exact), 1e-9 * sigma / kE * 8 * kL0);
+  }
+}
+
+TEST(GhostSurface, MatrixDependsOnKindsAndLoadIsLinearInTheData) {
+  // A u = f + c: A from the kinds of the sides alone, c linear in the tractions (so
+  // SolidPhysics can keep one load per traction boundary).
+  Block b = block(0.3, Plane::stress);
+  GhostSides t1, t2, both;
+  t1[1].traction = [](const Vec2& x) { return Vec2{100.0 * x.y, 0.0}; };
+  t2[3].traction = [](const Vec2& x) { return Vec2{-30.0, 40.0 * x.x}; };
+  both[1].traction = t1[1].traction;
+  both[3].traction = t2[3].traction;
+  const auto s1 = b.ghost->assemble(t1), s2 = b.ghost->assemble(t2), s12 = b.ghost->assemble(both);
+  EXPECT_EQ((s1.A - s12.A).norm(), 0.0);
+  double big = 0.0, diff = 0.0;
+  for (std::size_t d = 0; d < s12.load.size(); ++d) {
+    big = std::max(big, std::abs(s12.load[d]));
+    diff = std::max(diff, std::abs(s12.load[d] - s1.load[d] - s2.load[d]));
+  }
+  EXPECT_GT(big, 0.0);
+  EXPECT_LT(diff, 1e-12 * big);
+  // The matrix is not symmetric (the ghosts couple surface rows one way only).
+  const SparseMatrixD At = s1.A.transpose();
+  EXPECT_GT((s1.A - At).norm(), 1e-6 * s1.A.norm());
+}
+
+TEST(GhostSurface, SidesOfTheRectangle) {
+  Block b = block(0.3, Plane::stress);
+  EXPECT_EQ(b.ghost->columns(), 9u);
+  EXPECT_EQ(b.ghost->rows(), 7u);
+  std::vector<std::size_t> right, half;
+  for (int j = 0; j < kNy; ++j) right.push_back(at(8, j));
+  for (int j = 0; j < 3; ++j) half.push_back(at(8, j));
+  EXPECT_TRUE(b.ghost->covers_side(GhostSide::right, right));
+  EXPECT_FALSE(b.ghost->covers_side(GhostSide::right, half));
+  EXPECT_EQ(b.ghost->common_side(half), static_cast<int>(GhostSide::right));
+  const std::vector<std::size_t> mixed{at(8, 3), at(4, 3)};
+  EXPECT_EQ(b.ghost->common_side(mixed), -1);
+  EXPECT_EQ(b.ghost->side_of(at(4, 3)), -1);
+  EXPECT_EQ(b.ghost->side_of(at(4, 6)), static_cast<int>(GhostSide::top));
+}
+
+std::string error_of(const std::vector<Vec2>& p, const std::vector<Lame>& lame) {
+  Bonds bonds = test::lattice_bonds(p, kL0, 3.0);
+  try {
+    GhostSurface g(bonds, lame);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GhostSurface, RejectsWhatItCannotExtend) {
+  const Lame l = lame_constants(kE, 0.3, Plane::stress);
+  // An L-shaped body: not one rectangle.
+  auto p = test::lattice(kNx, kNy, kL0);
+  p.erase(p.begin() + static_cast<long>(at(8, 6)));
+  EXPECT_NE(error_of(p, std::vector<Lame>(p.size(), l)).find("rectangle"), std::string::npos);
+  // Two materials.
+  p = test::lattice(kNx, kNy, kL0);
+  std::vector<Lame> two(p.size(), l);
+  two[5] = lame_constants(2 * kE, 0.3, Plane::stress);
+  EXPECT_NE(error_of(p, two).find("one material"), std::string::npos);
+  // Too thin for the ghosts' mirrors at re = 3 l0 (2 rows).
+  p = test::lattice(kNx, 2, kL0);
+  EXPECT_NE(error_of(p, std::vector<Lame>(p.size(), l)).find("at least 3"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mpsfsi
