@@ -118,8 +118,7 @@ void run_ghost(const char* label, double L, double h, double l0) {
   const double t0 = now(), c0 = cpu();
   GhostSurface gs(c.model->bonds(), c.model->lame());
   GhostSides sides;
-  sides[static_cast<std::size_t>(GhostSide::left)].kind = GhostSideCondition::Kind::field;
-  sides[static_cast<std::size_t>(GhostSide::left)].field = [&](const Vec2& x) { return beam.displacement(x.x, x.y); };
+  sides[static_cast<std::size_t>(GhostSide::left)].kind = GhostSideCondition::Kind::dirichlet;  // Eq. (31), fixed
   sides[static_cast<std::size_t>(GhostSide::right)].traction = [&](const Vec2& x) { return Vec2{0.0, beam.tau_xy(x.y)}; };
   GhostSurface::System sys = gs.assemble(sides);
   const std::size_t nnz = static_cast<std::size_t>(sys.A.nonZeros());

@@ -42,7 +42,7 @@ struct Affine {
 
 struct Ghost {
   Affine u[2];   // displacement components, over dofs
-  Affine dr[2];  // D and R, over particles (constants beyond a prescribed field)
+  Affine dr[2];  // D and R, over particles
 };
 
 struct Offset {
@@ -97,8 +97,10 @@ GhostSurface::GhostSurface(const Bonds& b, std::span<const Lame> lame) : l0_(b.l
     if (s >= 0) throw std::invalid_argument("surface: ghost: two solid particles at " + at(b.x0[k]));
     s = static_cast<int>(k);
   }
-  const auto reach = static_cast<std::size_t>(std::ceil(re_ / l0_ - 1e-9));
-  const std::size_t need = std::max<std::size_t>(reach, 3);
+  // The reach K of the bonds (largest offset component); the corner's D/R line runs 2K
+  // inward, and the one-sided stencils need 4 particles.
+  const auto reach = static_cast<std::size_t>(std::ceil(re_ / l0_ - 1e-9)) - 1;
+  const std::size_t need = std::max<std::size_t>(2 * reach + 1, 5);
   if (nx_ < need || ny_ < need)
     throw std::invalid_argument("surface: ghost needs at least " + std::to_string(need) +
                                 " particles along each side of the rectangle (re = " + std::to_string(re_ / l0_) +
@@ -169,15 +171,26 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
     if (i < 0 || j < 0 || i > it || j > jt) return -1;
     return site_[static_cast<std::size_t>(i) * ny_ + static_cast<std::size_t>(j)];
   };
-  const auto field_side = [&](int i, int j) {
-    if (i < 0 && sides[0].kind == Kind::field) return 0;
-    if (i > it && sides[1].kind == Kind::field) return 1;
-    if (j < 0 && sides[2].kind == Kind::field) return 2;
-    if (j > jt && sides[3].kind == Kind::field) return 3;
-    return -1;
+  const auto dirichlet = [&](int s) { return sides[static_cast<std::size_t>(s)].kind == Kind::dirichlet; };
+  // The traction t = σ·n of side s at x, as (σ_nn, τ_ns) in the global axes of that side
+  // (x sides: (σxx, τxy); y sides: (σyy, τxy)), and its second derivative along the side.
+  const auto stress_of = [&](int s, const Vec2& x) {
+    const auto& fn = sides[static_cast<std::size_t>(s)].traction;
+    const Vec2 t = fn ? fn(x) : Vec2{};
+    const double n = (s == 0 || s == 2) ? -1.0 : 1.0;
+    return s < 2 ? Vec2{t.x * n, t.y * n} : Vec2{t.y * n, t.x * n};
   };
-  const auto traction = [&](int s, const Vec2& x) {
-    return sides[static_cast<std::size_t>(s)].traction ? sides[static_cast<std::size_t>(s)].traction(x) : Vec2{};
+  // Its second derivative along the side at the side's particle (i, j), exact for a
+  // profile quadratic along the side: central, or one-sided at the side's ends (so that
+  // the traction is read on the side only; beyond a selection it is zero).
+  const auto stress_ss = [&](int s, int i, int j) {
+    const bool along_y = s < 2;
+    const int k = along_y ? j : i, last = along_y ? jt : it;
+    const Vec2 x = pos(i, j), e = along_y ? Vec2{0.0, l0} : Vec2{l0, 0.0};
+    const double h2 = l0 * l0;
+    if (k == 0) return (stress_of(s, x) - stress_of(s, x + e) * 2.0 + stress_of(s, x + e * 2.0)) / h2;
+    if (k == last) return (stress_of(s, x) - stress_of(s, x - e) * 2.0 + stress_of(s, x - e * 2.0)) / h2;
+    return (stress_of(s, x + e) - stress_of(s, x) * 2.0 + stress_of(s, x - e)) / h2;
   };
   std::unordered_map<std::int64_t, Ghost> memo;
   std::function<const Ghost&(int, int)> ghost;
@@ -186,98 +199,166 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
     if (k >= 0) return Affine::unit(2 * k + c);
     return ghost(i, j).u[c];
   };
-  // Derivative of component c along axis (0: x, 1: y) at the real site (i, j): central,
-  // or one-sided second order where the lattice line leaves the body (and no prescribed
-  // field continues it).
-  const auto deriv = [&](int i, int j, int c, int axis) {
-    const auto step = [&](int q) { return axis == 0 ? std::array<int, 2>{i + q, j} : std::array<int, 2>{i, j + q}; };
-    const auto usable = [&](int q) {
-      const auto s = step(q);
-      return real(s[0], s[1]) >= 0 || field_side(s[0], s[1]) >= 0;
-    };
-    std::vector<std::pair<int, double>> pts;
-    if (usable(1) && usable(-1)) pts = {{1, 0.5}, {-1, -0.5}};
-    else if (!usable(1)) pts = {{0, 1.5}, {-1, -2.0}, {-2, 0.5}};
-    else pts = {{0, -1.5}, {1, 2.0}, {2, -0.5}};
-    Affine acc;
-    for (const auto& [q, cf] : pts) {
-      const auto s = step(q);
-      acc.add(value(s[0], s[1], c), cf / l0);
+  // The first (order 1) or third (order 3) derivative of component c along axis (0: x,
+  // 1: y) at the real site (i, j), from particles of that lattice line: central where it
+  // has two on each side, else one-sided; each stencil is exact for cubic fields.
+  const auto deriv = [&](int i, int j, int c, int axis, int order) {
+    const int k = axis == 0 ? i : j, last = axis == 0 ? it : jt;
+    const bool p2 = k + 2 <= last, p1 = k + 1 <= last, m1 = k >= 1, m2 = k >= 2;
+    std::vector<std::pair<int, double>> w;
+    if (order == 1) {
+      if (p2 && m2) w = {{2, -1.0 / 12}, {1, 8.0 / 12}, {-1, -8.0 / 12}, {-2, 1.0 / 12}};
+      else if (p1 && m2) w = {{-2, 1.0 / 6}, {-1, -1.0}, {0, 0.5}, {1, 1.0 / 3}};
+      else if (p2 && m1) w = {{-1, -1.0 / 3}, {0, -0.5}, {1, 1.0}, {2, -1.0 / 6}};
+      else if (!p1) w = {{0, 11.0 / 6}, {-1, -3.0}, {-2, 1.5}, {-3, -1.0 / 3}};
+      else w = {{0, -11.0 / 6}, {1, 3.0}, {2, -1.5}, {3, 1.0 / 3}};
+    } else {
+      if (p2 && m2) w = {{2, 0.5}, {1, -1.0}, {-1, 1.0}, {-2, -0.5}};
+      else if (p1 && m2) w = {{1, 1.0}, {0, -3.0}, {-1, 3.0}, {-2, -1.0}};
+      else if (p2 && m1) w = {{2, 1.0}, {1, -3.0}, {0, 3.0}, {-1, -1.0}};
+      else if (!p1) w = {{0, 1.0}, {-1, -3.0}, {-2, 3.0}, {-3, -1.0}};
+      else w = {{3, 1.0}, {2, -3.0}, {1, 3.0}, {0, -1.0}};
     }
+    const double scale = order == 1 ? 1.0 / l0 : 1.0 / (l0 * l0 * l0);
+    Affine acc;
+    for (const auto& [q, cf] : w) acc.add(value(axis == 0 ? i + q : i, axis == 0 ? j : j + q, c), cf * scale);
     return acc;
+  };
+  // At a point of a traction side: the third normal derivatives of the normal (a) and the
+  // tangential (b) displacement component, from the tangential third derivatives a_sss,
+  // b_sss and the traction's second derivatives (σ_nn)_ss, (τ)_ss, by differentiating the
+  // Navier equations (Eq. 1 without body force; a uniform one drops out) and the traction
+  // condition along the side:
+  //   b_nnn = −[(λ+2μ)(τ_ss/μ − a_sss) + (λ+μ)(λ a_sss − (λ+μ) τ_ss/μ)/(λ+2μ)] / μ
+  //   a_nnn = −[μ a_ssn + (λ+μ) b_snn] / (λ+2μ),  a_ssn = σ_ss/(λ+2μ) − r b_sss,
+  //   b_snn = −[(λ+2μ) b_sss + (λ+μ) a_ssn] / μ.
+  const double L2 = lam + 2.0 * mu;
+  const auto normal_third = [&](const Affine& a_sss, const Affine& b_sss, const Vec2& stress2, Affine& a_nnn,
+                                Affine& b_nnn) {
+    const double sig2 = stress2.x, tau2 = stress2.y;
+    b_nnn = Affine::constant(-(L2 * tau2 / mu - (lam + mu) * (lam + mu) * tau2 / (mu * L2)) / mu);
+    b_nnn.add(a_sss, (L2 - lam * (lam + mu) / L2) / mu);
+    Affine a_ssn = Affine::constant(sig2 / L2);
+    a_ssn.add(b_sss, -ratio);
+    Affine b_snn;
+    b_snn.add(b_sss, -L2 / mu);
+    b_snn.add(a_ssn, -(lam + mu) / mu);
+    a_nnn = Affine();
+    a_nnn.add(a_ssn, -mu / L2);
+    a_nnn.add(b_snn, -(lam + mu) / L2);
+  };
+  // Lagrange weights at t = k of the points t = 0, −1, −2 (quadratic) or 0 .. −3 (cubic).
+  const auto quad_w = [](int k) {
+    return std::array<double, 3>{(k + 1.0) * (k + 2.0) / 2.0, -k * (k + 2.0), k * (k + 1.0) / 2.0};
+  };
+  const auto cubic_w = [](int k) {
+    const double t = k;
+    return std::array<double, 4>{(t + 1) * (t + 2) * (t + 3) / 6.0, -t * (t + 2) * (t + 3) / 2.0,
+                                 t * (t + 1) * (t + 3) / 2.0, -t * (t + 1) * (t + 2) / 6.0};
   };
   ghost = [&](int i, int j) -> const Ghost& {
     const std::int64_t key = (static_cast<std::int64_t>(i) + 1000000) * 4000000 + (j + 1000000);
     if (auto f = memo.find(key); f != memo.end()) return f->second;
     Ghost g;
-    const Vec2 x = pos(i, j);
-    const int fs = field_side(i, j);
-    if (fs >= 0) {  // the prescribed field, its D and R by central differences
-      const auto& fn = sides[static_cast<std::size_t>(fs)].field;
-      const auto f = [&](const Vec2& p) { return fn ? fn(p) : Vec2{}; };
-      const double e = 1e-3 * l0;
-      const Vec2 u = f(x), fxp = f(x + Vec2{e, 0}), fxm = f(x - Vec2{e, 0}), fyp = f(x + Vec2{0, e}),
-                 fym = f(x - Vec2{0, e});
-      const double ux = (fxp.x - fxm.x) / (2 * e), vx = (fxp.y - fxm.y) / (2 * e);
-      const double uy = (fyp.x - fym.x) / (2 * e), vy = (fyp.y - fym.y) / (2 * e);
-      g.u[0] = Affine::constant(u.x);
-      g.u[1] = Affine::constant(u.y);
-      g.dr[0] = Affine::constant(ux + vy);
-      g.dr[1] = Affine::constant(vx - uy);
-    } else {
-      const bool ox = i < 0 || i > it, oy = j < 0 || j > jt;
-      const int xs = i < 0 ? 0 : 1, ys = j < 0 ? 2 : 3;  // the sides beyond which it lies
-      const double nxs = i < 0 ? -1.0 : 1.0, nys = j < 0 ? -1.0 : 1.0;
-      const int si = ox ? (i < 0 ? 0 : it) : i, sj = oy ? (j < 0 ? 0 : jt) : j;  // surface (or corner) particle
-      const int mi = 2 * si - i, mj = 2 * sj - j;                                    // mirror particle
+    const bool ox = i < 0 || i > it, oy = j < 0 || j > jt;
+    const int xs = i < 0 ? 0 : 1, ys = j < 0 ? 2 : 3;                              // the sides beyond which it lies
+    const int si = ox ? (i < 0 ? 0 : it) : i, sj = oy ? (j < 0 ? 0 : jt) : j;  // surface (or corner) particle
+    std::array<int, 2> step{}, base{si, sj};  // the D, R line: base − t·step, t = 0, 1, 2
+    int t_ghost = 1;
+    const bool alongx = ox && dirichlet(xs), alongy = !alongx && oy && dirichlet(ys);
+    if (alongx || alongy) {
+      // Beyond a Dirichlet side: the cubic through the side particle and three inward
+      // (beyond a corner, those may be ghosts of the other side).
+      const int k = alongx ? std::abs(i - si) : std::abs(j - sj);
+      const int dx = alongx ? (i < 0 ? 1 : -1) : 0, dy = alongx ? 0 : (j < 0 ? 1 : -1);  // inward
+      const int bi = alongx ? si : i, bj = alongx ? j : sj;                               // on the side's line
+      const auto w = cubic_w(k);
+      for (int c = 0; c < 2; ++c)
+        for (int q = 0; q < 4; ++q) g.u[c].add(value(bi + q * dx, bj + q * dy, c), w[static_cast<std::size_t>(q)]);
+      base = {bi, bj};
+      step = {dx, dy};
+      t_ghost = k;
+    } else if (ox != oy) {  // across one traction side: u_g = u_m + 2δ ∂u/∂n + δ³/3 ∂³u/∂n³
+      const int side = ox ? xs : ys, axis_t = ox ? 1 : 0;  // tangential axis
+      const int mi = 2 * si - i, mj = 2 * sj - j;
+      const double delta = ox ? (i - si) * l0 : (j - sj) * l0;
+      const Vec2 st = stress_of(side, pos(si, sj)), st2 = stress_ss(side, si, sj);
+      const int ca = ox ? 0 : 1, cb = 1 - ca;  // normal and tangential displacement components
+      // a_n = σ_nn/(λ+2μ) − r b_s,  b_n = τ/μ − a_s.
+      Affine an = Affine::constant(st.x / L2), bn = Affine::constant(st.y / mu);
+      an.add(deriv(si, sj, cb, axis_t, 1), -ratio);
+      bn.add(deriv(si, sj, ca, axis_t, 1), -1.0);
+      Affine annn, bnnn;
+      normal_third(deriv(si, sj, ca, axis_t, 3), deriv(si, sj, cb, axis_t, 3), st2, annn, bnnn);
+      g.u[ca] = value(mi, mj, ca);
+      g.u[ca].add(an, 2.0 * delta);
+      g.u[ca].add(annn, delta * delta * delta / 3.0);
+      g.u[cb] = value(mi, mj, cb);
+      g.u[cb].add(bn, 2.0 * delta);
+      g.u[cb].add(bnnn, delta * delta * delta / 3.0);
+      step = {ox ? (i < 0 ? 1 : -1) : 0, oy ? (j < 0 ? 1 : -1) : 0};
+      t_ghost = ox ? std::abs(i - si) : std::abs(j - sj);
+    } else {  // beyond a corner of two traction sides: point reflection through it
+      const int mi = 2 * si - i, mj = 2 * sj - j;
       const double dx = (i - si) * l0, dy = (j - sj) * l0;
-      const bool fixed = (ox && sides[static_cast<std::size_t>(xs)].kind == Kind::fixed) ||
-                         (oy && sides[static_cast<std::size_t>(ys)].kind == Kind::fixed);
+      const Vec2 sx = stress_of(xs, pos(si, sj)), sy = stress_of(ys, pos(si, sj));
+      const Vec2 sx2 = stress_ss(xs, si, sj), sy2 = stress_ss(ys, si, sj);
+      const double sxx = sx.x, syy = sy.x, tau = 0.5 * (sx.y + sy.y);
+      const double det = 4.0 * mu * (lam + mu);
+      const double exx = (L2 * sxx - lam * syy) / det, eyy = (L2 * syy - lam * sxx) / det, gam = tau / mu;
+      // The rotation (v_x − u_y)/2 from the two sides' tangential derivatives.
+      const Affine vxe = deriv(si, sj, 1, 0, 1), uye = deriv(si, sj, 0, 1, 1);
+      Affine vx = Affine::constant(0.5 * gam), uy = Affine::constant(0.5 * gam);
+      vx.add(vxe, 0.5);
+      vx.add(uye, -0.5);
+      uy.add(vxe, -0.5);
+      uy.add(uye, 0.5);
+      // Third derivatives: u_xxx, v_xxx from the x side, u_yyy, v_yyy from the y side, the
+      // mixed ones from the traction conditions differentiated along each side.
+      const Affine u_yyy_t = deriv(si, sj, 0, 1, 3), v_yyy_t = deriv(si, sj, 1, 1, 3);
+      const Affine u_xxx_t = deriv(si, sj, 0, 0, 3), v_xxx_t = deriv(si, sj, 1, 0, 3);
+      Affine uxxx, vxxx, vyyy, uyyy;
+      normal_third(u_yyy_t, v_yyy_t, sx2, uxxx, vxxx);  // x side: a = u, b = v, along y
+      normal_third(v_xxx_t, u_xxx_t, sy2, vyyy, uyyy);  // y side: a = v, b = u, along x
+      Affine uxxy = Affine::constant(sy2.y / mu), vxxy = Affine::constant(sy2.x / L2);
+      uxxy.add(v_xxx_t, -1.0);
+      vxxy.add(u_xxx_t, -ratio);
+      Affine uxyy = Affine::constant(sx2.x / L2), vxyy = Affine::constant(sx2.y / mu);
+      uxyy.add(v_yyy_t, -ratio);
+      vxyy.add(u_yyy_t, -1.0);
       for (int c = 0; c < 2; ++c) g.u[c] = value(mi, mj, c);
-      if (fixed) {  // odd reflection about the fixed surface value: 2 u_s − u_m
-        for (int c = 0; c < 2; ++c) {
-          Affine a;
-          a.add(value(si, sj, c), 2.0);
-          a.add(g.u[c], -1.0);
-          g.u[c] = std::move(a);
-        }
-      } else if (ox && !oy) {  // across a side x = const: the normal derivatives from t = σ·n
-        const Vec2 t = traction(xs, pos(si, sj));
-        const double snn = t.x * nxs, tau = t.y * nxs;
-        Affine ux = Affine::constant(snn / (lam + 2.0 * mu)), vx = Affine::constant(tau / mu);
-        ux.add(deriv(si, sj, 1, 1), -ratio);
-        vx.add(deriv(si, sj, 0, 1), -1.0);
-        g.u[0].add(ux, 2.0 * dx);
-        g.u[1].add(vx, 2.0 * dx);
-      } else if (oy && !ox) {  // across a side y = const
-        const Vec2 t = traction(ys, pos(si, sj));
-        const double snn = t.y * nys, tau = t.x * nys;
-        Affine vy = Affine::constant(snn / (lam + 2.0 * mu)), uy = Affine::constant(tau / mu);
-        vy.add(deriv(si, sj, 0, 0), -ratio);
-        uy.add(deriv(si, sj, 1, 0), -1.0);
-        g.u[0].add(uy, 2.0 * dy);
-        g.u[1].add(vy, 2.0 * dy);
-      } else {  // beyond a corner: point reflection, the corner's strain from both tractions
-        const Vec2 tx = traction(xs, pos(si, sj)), ty = traction(ys, pos(si, sj));
-        const double sxx = tx.x * nxs, syy = ty.y * nys, tau = 0.5 * (tx.y * nxs + ty.x * nys);
-        const double det = 4.0 * mu * (lam + mu);
-        const double exx = ((lam + 2.0 * mu) * sxx - lam * syy) / det;
-        const double eyy = ((lam + 2.0 * mu) * syy - lam * sxx) / det;
-        const double gam = tau / mu;
-        // The rotation (v_x − u_y)/2 from the two sides' tangential derivatives.
-        const Affine vxe = deriv(si, sj, 1, 0), uye = deriv(si, sj, 0, 1);
-        Affine vx = Affine::constant(0.5 * gam), uy = Affine::constant(0.5 * gam);
-        vx.add(vxe, 0.5);
-        vx.add(uye, -0.5);
-        uy.add(vxe, -0.5);
-        uy.add(uye, 0.5);
-        g.u[0].c += 2.0 * dx * exx;
-        g.u[0].add(uy, 2.0 * dy);
-        g.u[1].add(vx, 2.0 * dx);
-        g.u[1].c += 2.0 * dy * eyy;
+      g.u[0].c += 2.0 * dx * exx;
+      g.u[0].add(uy, 2.0 * dy);
+      g.u[1].add(vx, 2.0 * dx);
+      g.u[1].c += 2.0 * dy * eyy;
+      const double c3 = 1.0 / 3.0;
+      g.u[0].add(uxxx, c3 * dx * dx * dx);
+      g.u[0].add(uxxy, dx * dx * dy);
+      g.u[0].add(uxyy, dx * dy * dy);
+      g.u[0].add(uyyy, c3 * dy * dy * dy);
+      g.u[1].add(vxxx, c3 * dx * dx * dx);
+      g.u[1].add(vxxy, dx * dx * dy);
+      g.u[1].add(vxyy, dx * dy * dy);
+      g.u[1].add(vyyy, c3 * dy * dy * dy);
+      // D, R along the diagonal line through the corner and the ghost.
+      const int ddx = i - si, ddy = j - sj, kk = std::max(std::abs(ddx), std::abs(ddy));
+      if (std::abs(ddx) == std::abs(ddy)) {
+        step = {-ddx / kk, -ddy / kk};
+        t_ghost = kk;
+      } else {
+        step = {-ddx, -ddy};
+        t_ghost = 1;
       }
-      for (int q = 0; q < 2; ++q) {  // D and R linear across the side
-        g.dr[q].terms = {{real(si, sj), 2.0}, {real(mi, mj), -1.0}};
+    }
+    // D and R quadratic along the line base + q·step (q = 0, 1, 2 inward), at t_ghost
+    // outward; a point of the line may be a ghost itself (beyond a corner).
+    const auto w = quad_w(t_ghost);
+    for (int q = 0; q < 3; ++q) {
+      const int pi = base[0] + q * step[0], pj = base[1] + q * step[1];
+      const int p = real(pi, pj);
+      for (int r = 0; r < 2; ++r) {
+        if (p >= 0) g.dr[r].terms.emplace_back(p, w[static_cast<std::size_t>(q)]);
+        else g.dr[r].add(ghost(pi, pj).dr[r], w[static_cast<std::size_t>(q)]);
       }
     }
     for (auto& a : g.u) a.compact();

@@ -7,28 +7,36 @@
 // lattice neighbourhood instead: every lattice site within r_e of the body but outside
 // it holds a ghost particle, whose displacement continues the field across the side
 // with the side's condition built in, so that every real particle obeys Eq. (17) with
-// the interior stencil and n_i = n^0:
+// the interior stencil and n_i = n^0. Each rule is exact for displacement fields that
+// are cubic polynomials (the interior stencil of Eq. 17 on the full lattice is exact for
+// those too, so such a field, the Timoshenko cantilever among them, is reproduced to
+// rounding):
 //   - beyond a side with a traction t = σ·n (t = 0: a free side), mirror particle m of
 //     ghost g across the side at the surface particle s (g − s = δ n):
-//       u_g = u_m + 2δ ∂u/∂n(s),
-//     exact for a displacement quadratic along n; the normal derivatives come from the
-//     traction and the tangential derivatives along the side (central differences of
-//     the surface particles, one-sided second order at the corners):
-//       σ_nn = (λ+2μ) ∂u_n/∂n + λ ∂u_s/∂s,  τ_ns = μ (∂u_s/∂n + ∂u_n/∂s);
+//       u_g = u_m + 2δ ∂u/∂n(s) + δ³/3 ∂³u/∂n³(s)
+//     (u(δ) − u(−δ) has no even terms). The normal derivatives come from the traction
+//     condition, σ_nn = (λ+2μ) ∂u_n/∂n + λ ∂u_s/∂s and τ_ns = μ (∂u_s/∂n + ∂u_n/∂s), and
+//     the third ones from the Navier equations (Eq. 1) differentiated along n with the
+//     condition differentiated along the side; the tangential derivatives are lattice
+//     differences along the side that are exact for cubics (central, one-sided at the
+//     ends);
 //   - beyond a corner of two such sides, the point reflection through the corner
-//     particle c with the corner's strain from both tractions and the rotation
-//     estimated from the two sides' tangential derivatives;
-//   - beyond a side whose particles are all fixed (Eq. 24), u_g = 2u_s − u_m;
-//   - beyond a side that a prescribed field supports (Eq. 31's Timoshenko field), the
-//     field itself.
+//     particle c with the gradient and the third derivatives at c from both sides (the
+//     corner's strain from both tractions, its rotation from the two sides' tangential
+//     derivatives);
+//   - beyond a Dirichlet side (all its particles fixed in both components, Eq. 24, or
+//     prescribed, Eq. 31), the cubic through the side particle and the three behind it
+//     along the normal (beyond the corner of a Dirichlet side, through ghosts of the
+//     other side).
 // D and R of a ghost (needed by the (D_i + D_j)/2 and (R_i + R_j)/2 terms of Eq. 17):
-// 2X_s − X_m (linear across the side; the prescribed field's own D and R beyond a
-// supported side). A uniform stress is then an exact equilibrium (patch test) and the
-// tractions enter as data of the ghosts, not as forces on the edge particles.
+// the quadratic through three points of the body on the line from the ghost's surface or
+// corner particle inward. The tractions enter as data of the ghosts, not as forces on
+// the edge particles.
 //
 // Every ghost is an affine function of the real displacements, so Eq. (17) becomes
 // K u + c = −f with K no longer symmetric: the matrix A = −K is solved with UMFPACK.
-// One material, static solves, no cracks (SolidPhysics checks this).
+// The third-derivative rule assumes no body force varying in space (a uniform one,
+// gravity, drops out). One material, static solves, no cracks (SolidPhysics checks this).
 #pragma once
 
 #include <array>
@@ -49,19 +57,20 @@ const char* ghost_side_name(GhostSide s);
 
 // What the ghosts beyond one side carry.
 struct GhostSideCondition {
-  enum class Kind { traction, fixed, field } kind = Kind::traction;
-  // traction: the traction t = σ·n (force per area) at a point of the side (empty: free).
+  // traction: the side carries `traction`; dirichlet: the side's particles are all fixed
+  // (their prescribed values enter through the solver's fixed dofs).
+  enum class Kind { traction, dirichlet } kind = Kind::traction;
+  // The traction t = σ·n (force per area) at a point of the side (empty: free); it is
+  // read at the side's particles only.
   std::function<Vec2(const Vec2&)> traction;
-  // field: the prescribed displacement at any point beyond the side (empty: zero).
-  std::function<Vec2(const Vec2&)> field;
 };
 using GhostSides = std::array<GhostSideCondition, 4>;  // indexed by GhostSide
 
 class GhostSurface {
  public:
   // The particles of `bonds` must fill one rectangle of lattice nodes (spacing l0,
-  // axis-aligned) with at least ceil(r_e/l0) spacings along each side, and share one
-  // material (`lame` all equal); else std::invalid_argument saying which.
+  // axis-aligned) with at least max(5, 2 ceil(r_e/l0) − 1) particles along each side,
+  // and share one material (`lame` all equal); else std::invalid_argument saying which.
   GhostSurface(const Bonds& bonds, std::span<const Lame> lame);
 
   std::size_t columns() const { return nx_; }
@@ -74,9 +83,9 @@ class GhostSurface {
   int common_side(std::span<const std::size_t> particles) const;
 
   // A = −K of the ghost-extended Eq. (17) (2N x 2N, dof 2k = x, 2k+1 = y), and the force
-  // per unit volume c that the sides' data (tractions, prescribed fields) put on the
-  // particles: A u = f + c. The matrix depends on the sides' kinds only; c is linear
-  // in their data, so a load can be split by calling this once per data set.
+  // per unit volume c that the sides' tractions put on the particles: A u = f + c. The
+  // matrix depends on the sides' kinds only; c is linear in the tractions, so a load can
+  // be split by calling this once per traction.
   struct System {
     SparseMatrixD A;
     std::vector<double> load;

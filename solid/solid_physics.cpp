@@ -186,7 +186,6 @@ void SolidPhysics::apply_loads(double t) {
   model_->clear_force();
   const auto& x0 = model_->bonds().x0;
   std::span<double> f = model_->force();
-  for (std::size_t d = 0; d < ghost_support_load_.size(); ++d) f[d] += ghost_support_load_[d];
   // Body force of the scene (e.g. gravity) on every solid particle: f = ρ g.
   if (body_force_.x != 0.0 || body_force_.y != 0.0)
     for (std::size_t k = 0; k < model_->size(); ++k)

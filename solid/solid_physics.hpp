@@ -58,7 +58,6 @@ class SolidPhysics : public Physics {
   std::vector<std::vector<std::size_t>> sel_;  // per boundary: local indices
   std::vector<std::optional<TractionSpread>> spread_;        // per boundary: consistent traction shares (if asked)
   LinearSolver solver_ = LinearSolver::cholmod;  // cfg_.solver; UMFPACK for surface: ghost
-  std::vector<double> ghost_support_load_;                // surface: ghost: load of the prescribed sides (2N)
   std::vector<std::vector<double>> ghost_traction_load_;  // surface: ghost: per boundary, its traction's load
   double l0_ = 0.0;
   ParticleStore* store_ = nullptr;  // the run's store (external_force), set at setup

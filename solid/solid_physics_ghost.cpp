@@ -1,10 +1,9 @@
 // SolidPhysics with `surface: ghost` (solid/ghost_surface.hpp): which sides of the
-// rectangle are fixed, prescribed or loaded, the ghost matrix, and the loads that the
-// prescribed sides and each traction put on the particles.
+// rectangle are Dirichlet (fixed or prescribed) or loaded, the ghost matrix, and the
+// load that each traction puts on the particles.
 #include <stdexcept>
 #include <string>
 
-#include "solid/analytic.hpp"
 #include "solid/ghost_surface.hpp"
 #include "solid/loads.hpp"
 #include "solid/solid_physics.hpp"
@@ -38,25 +37,14 @@ void SolidPhysics::setup_ghost_surface() {
     owner[s] = what;
   };
   std::vector<int> traction_side(cfg_.boundaries.size(), -1);
-  GhostSides fields = kinds;  // the prescribed fields only (filled below)
   for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q) {
     const BoundarySpec& b = cfg_.boundaries[q];
     const auto& s = sel_[q];
-    if (b.type == BoundaryType::fixed && b.fix_x && b.fix_y) {
+    if ((b.type == BoundaryType::fixed && b.fix_x && b.fix_y) || b.type == BoundaryType::prescribed) {
+      // Every particle of a side fixed in both components: a Dirichlet side.
       for (int side = 0; side < 4; ++side)
-        if (gs->covers_side(static_cast<GhostSide>(side), s)) claim(side, Kind::fixed, b, "fixed");
-    } else if (b.type == BoundaryType::prescribed) {
-      const MaterialSpec& ms = *mat_[s.front()];
-      const TimoshenkoBeam beam{b.P, b.L, b.h, ms.young, ms.poisson, cfg_.plane};
-      const Vec2 origin = b.origin;
-      for (int side = 0; side < 4; ++side)
-        if (gs->covers_side(static_cast<GhostSide>(side), s)) {
-          claim(side, Kind::field, b, "prescribed");
-          fields[static_cast<std::size_t>(side)].field = [beam, origin](const Vec2& x) {
-            const Vec2 rel = x - origin;
-            return beam.displacement(rel.x, rel.y);
-          };
-        }
+        if (gs->covers_side(static_cast<GhostSide>(side), s))
+          claim(side, Kind::dirichlet, b, b.type == BoundaryType::fixed ? "fixed" : "prescribed");
     } else if (b.type == BoundaryType::traction) {
       const int side = gs->common_side(s);
       if (side < 0)
@@ -72,11 +60,8 @@ void SolidPhysics::setup_ghost_surface() {
                        std::string("surface: ghost: a traction on the ") +
                            ghost_side_name(static_cast<GhostSide>(traction_side[q])) + " side, which is " +
                            owner[static_cast<std::size_t>(traction_side[q])]);
-  for (std::size_t s = 0; s < 4; ++s) fields[s].kind = kinds[s].kind;
-  // The matrix (the kinds alone decide it) and the prescribed sides' load.
-  GhostSurface::System sys = gs->assemble(fields);
-  model_->set_matrix(std::move(sys.A));
-  ghost_support_load_ = std::move(sys.load);
+  // The matrix (the kinds alone decide it; the free sides put no load).
+  model_->set_matrix(gs->assemble(kinds).A);
   // Each traction's load on its own (a load with `until` can then be removed).
   ghost_traction_load_.assign(cfg_.boundaries.size(), {});
   for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q) {

@@ -40,40 +40,33 @@ TEST(Cases, TensilePlateConvergesToFeReference) {
   const double e1 = check_error(*r1, "solid.tensile_plate_fe_max_error");
   const double e2 = check_error(*r2, "solid.tensile_plate_fe_max_error");
   const double el = check_error(*lit, "solid.tensile_plate_fe_max_error");
-  // Issue 3: within 3 % of max ux at 289 particles (measured 0.28 %) and falling with
-  // refinement (0.077 % at 1089: halving l0 takes at least 40 % off the error).
+  // Issue 3: within 3 % of max ux at 289 particles (measured 0.169 %) and falling with
+  // refinement (0.092 % at 1089; the window 0.75 leaves the measured ratio 0.54 room).
   EXPECT_LT(e1, 0.03);
-  EXPECT_LT(e2, 0.6 * e1);
+  EXPECT_LT(e2, 0.75 * e1);
   // The literal model's value, as a regression of the paper's model (3.41 %, within 0.1 %).
   EXPECT_NEAR(el, 0.0341, 0.001);
 }
 
-TEST(Cases, CantileverTipConvergesThirdOrder) {
-  // The case (surface: ghost) at 85, 297, 1105 and 4257 particles (spacing 1/4, 1/8,
-  // 1/16, 1/32; the paper's ladder runs from 85 to 4257).
-  double e[4];
-  int q = 0;
+TEST(Cases, CantileverTipIsExactWithGhostSurfaces) {
+  // The case (surface: ghost) at 85, 175, 297, 1105 and 4257 particles (spacing 1/4, 1/6,
+  // 1/8, 1/16, 1/32; the paper's ladder runs from 85 to 4257). The Timoshenko field is a
+  // cubic, which the ghosts and the interior stencil reproduce exactly
+  // (GhostSurface.TimoshenkoCantileverIsReproducedExactly): the tip error is rounding,
+  // measured 1e-12 at 85 growing to 1.3e-10 at 4257 with the condition of the system.
+  // The bound 1e-8 is far below the issue's 1 % and far above rounding.
   std::unique_ptr<test::CaseRun> finest;
-  for (const char* s : {"0.25", "0.125", "0.0625", "0.03125"}) {
+  for (const char* s : {"0.25", "0.16666666666666667", "0.125", "0.0625", "0.03125"}) {
     auto r = test::run_case(kCases + "cantilever/scene.yaml", {std::string("spacing=") + s});
     print(*r);
-    e[q++] = check_error(*r, "solid.cantilever_tip_deflection");
+    EXPECT_LT(check_error(*r, "solid.cantilever_tip_deflection"), 1e-8) << "spacing " << s;
     finest = std::move(r);
   }
-  // Measured 14.2 / 1.65 / 0.20 / 0.026 %: ratios 8.6, 8.3 and 7.7 per halving of l0, third
-  // order (second order gives 4). The window starts at 6 to leave the pairs some room.
-  EXPECT_GT(e[0] / e[1], 6.0);
-  EXPECT_GT(e[1] / e[2], 6.0);
-  EXPECT_GT(e[2] / e[3], 6.0);
-  // From 1105 particles on within the issue's 1 % (0.20 %), and at the paper's finest
-  // resolution σx, τxy on x = 2 within the issue's 5 %.
-  EXPECT_LT(e[2], 0.01);
+  // σx and τxy on x = 2, >= 2 l0 from the edges, within the issue's 5 % at the finest
+  // resolution (measured 0.33 % and 0.079 %; their recovery, Eq. 19 over the real bonds,
+  // still sees the literal D and R of the surface rows).
   EXPECT_LT(check_error(*finest, "solid.cantilever_sigma_xx"), 0.05);
   EXPECT_LT(check_error(*finest, "solid.cantilever_tau_xy"), 0.05);
-  if (e[1] > 0.01)
-    GTEST_SKIP() << "known gap: tip deflection error " << 100 * e[0] << " / " << 100 * e[1] << " / " << 100 * e[2]
-                 << " / " << 100 * e[3]
-                 << " % at 85 / 297 / 1105 / 4257 particles (issue 3 asks <= 1 % from ~200)";
 }
 
 TEST(Cases, CantileverTrapezoidConvergesSecondOrder) {

@@ -4,12 +4,14 @@
 // geometry errors a user can cause.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "solid/analytic.hpp"
 #include "solid/ghost_surface.hpp"
 #include "solid/solid_model.hpp"
 #include "solid_test_util.hpp"
@@ -103,24 +105,92 @@ TEST(GhostSurface, UniformShearIsExactIncludingTheCorners) {
   EXPECT_LT(solve_error(b, uniform_stress(0.0, 0.0, tau), exact), 1e-9 * g * 4 * kL0);
 }
 
-TEST(GhostSurface, FixedAndPrescribedSidesReproduceALinearField) {
-  // ν = 0 and σxx = σ pulling the right side; the left side either fixed at u = 0 (ghosts:
-  // the odd reflection 2 u_s − u_m) or carrying the exact field (prescribed ghosts): both
-  // leave u = (σ x/E, 0) exact.
+TEST(GhostSurface, DirichletSideReproducesALinearField) {
+  // ν = 0 and σxx = σ pulling the right side; the left side fixed at u = 0 (ghosts: the
+  // cubic through the side and three particles behind it): u = (σ x/E, 0) exactly.
   const double sigma = 2000.0;
   const auto exact = [&](const Vec2& x) { return Vec2{sigma / kE * x.x, 0.0}; };
-  for (auto kind : {GhostSideCondition::Kind::fixed, GhostSideCondition::Kind::field}) {
-    Block b = block(0.0, Plane::stress);
-    for (int j = 0; j < kNy; ++j) {
-      b.model->fix(at(0, j), 0, 0.0);
-      b.model->fix(at(0, j), 1, 0.0);
-    }
-    GhostSides s;
-    s[0].kind = kind;
-    if (kind == GhostSideCondition::Kind::field) s[0].field = exact;
-    s[1].traction = [=](const Vec2&) { return Vec2{sigma, 0.0}; };
-    EXPECT_LT(solve_error(b, s, exact), 1e-9 * sigma / kE * 8 * kL0);
+  Block b = block(0.0, Plane::stress);
+  for (int j = 0; j < kNy; ++j) {
+    b.model->fix(at(0, j), 0, 0.0);
+    b.model->fix(at(0, j), 1, 0.0);
   }
+  GhostSides s;
+  s[0].kind = GhostSideCondition::Kind::dirichlet;
+  s[1].traction = [=](const Vec2&) { return Vec2{sigma, 0.0}; };
+  EXPECT_LT(solve_error(b, s, exact), 1e-9 * sigma / kE * 8 * kL0);
+}
+
+TEST(GhostSurface, CubicStressFieldIsReproducedExactly) {
+  // The Airy stress function x²y² − (x⁴ + y⁴)/6 (biharmonic) gives σxx = 2(x² − y²),
+  // σyy = −σxx, τxy = −4xy and, in plane stress, the cubic displacement
+  // u = (1+ν)/E (2x³/3 − 2xy², 2y³/3 − 2x²y) (about the block's centre). With these
+  // tractions on all four sides, quadratic and linear along each, the ghosts (cubic
+  // across the sides and corners) and the interior stencil are exact: the solution is
+  // the field to rounding. Without the third-derivative terms the error is 4 % of the
+  // largest displacement at this size (prototype, docs/solid.md).
+  const double nu = 0.3, s0 = 1e4;
+  Block b = block(nu, Plane::stress);
+  const Vec2 c{4 * kL0, 3 * kL0};
+  const auto exact = [&](const Vec2& p) {
+    const double x = p.x - c.x, y = p.y - c.y, f = s0 * (1 + nu) / kE;
+    return Vec2{f * (2 * x * x * x / 3 - 2 * x * y * y), f * (2 * y * y * y / 3 - 2 * x * x * y)};
+  };
+  const auto stress = [&](const Vec2& p) {  // (σxx, σyy, τxy)
+    const double x = p.x - c.x, y = p.y - c.y;
+    return std::array<double, 3>{s0 * 2 * (x * x - y * y), -s0 * 2 * (x * x - y * y), -s0 * 4 * x * y};
+  };
+  GhostSides s;
+  s[0].traction = [&](const Vec2& p) { const auto t = stress(p); return Vec2{-t[0], -t[2]}; };
+  s[1].traction = [&](const Vec2& p) { const auto t = stress(p); return Vec2{t[0], t[2]}; };
+  s[2].traction = [&](const Vec2& p) { const auto t = stress(p); return Vec2{-t[2], -t[1]}; };
+  s[3].traction = [&](const Vec2& p) { const auto t = stress(p); return Vec2{t[2], t[1]}; };
+  b.model->fix(at(4, 3), 0, 0.0);
+  b.model->fix(at(4, 3), 1, 0.0);
+  b.model->fix(at(8, 3), 1, exact(b.model->bonds().x0[at(8, 3)]).y);
+  const double umax = std::abs(exact(Vec2{0.0, 0.0}).x);
+  EXPECT_LT(solve_error(b, s, exact), 1e-9 * umax);
+}
+
+TEST(GhostSurface, TimoshenkoCantileverIsReproducedExactly) {
+  // The paper's cantilever at its coarsest (17 x 5 = 85 particles, L = 4, h = 1): Eq. (31)
+  // on the column x = 0 (a Dirichlet side), the parabolic end shear, free top and bottom.
+  // The Timoshenko field is a cubic, so the tip deflection is exact to rounding (the
+  // literal model: 41.8 % short; surface: trapezoid 23.5 %).
+  const double L = 4.0, h = 1.0, l0 = 0.25, nu = 0.3, P = 1000.0;
+  const auto p = test::lattice(17, 5, l0, Vec2{0.0, -0.5});
+  Bonds bonds = test::lattice_bonds(p, l0, 3.0);
+  const std::size_t n = bonds.size();
+  SolidModel model(std::move(bonds), std::vector<Lame>(n, lame_constants(kE, nu, Plane::stress)),
+                   std::vector<double>(n, 1.0), std::vector<ViscoPlastic>(n), Plane::stress,
+                   std::vector<double>(n, nu));
+  const TimoshenkoBeam beam{P, L, h, kE, nu, Plane::stress};
+  std::size_t tip = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 x = model.bonds().x0[k];
+    if (x.x < 1e-9) {
+      const Vec2 g = beam.displacement(0.0, x.y);
+      model.fix(k, 0, g.x);
+      model.fix(k, 1, g.y);
+    }
+    if (std::abs(x.x - L) < 1e-9 && std::abs(x.y) < 1e-9) tip = k;
+  }
+  GhostSurface gs(model.bonds(), model.lame());
+  GhostSides s;
+  s[0].kind = GhostSideCondition::Kind::dirichlet;
+  s[1].traction = [&](const Vec2& x) { return Vec2{0.0, beam.tau_xy(x.y)}; };
+  GhostSurface::System sys = gs.assemble(s);
+  model.set_matrix(std::move(sys.A));
+  for (std::size_t d = 0; d < sys.load.size(); ++d) model.force()[d] += sys.load[d];
+  model.prepare_static(LinearSolver::umfpack);
+  model.solve_static();
+  EXPECT_NEAR(model.displacement()[tip].y / beam.tip_deflection(), 1.0, 1e-9);
+  double err = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 x = model.bonds().x0[k], e = beam.displacement(x.x, x.y);
+    err = std::max(err, norm(model.displacement()[k] - e));
+  }
+  EXPECT_LT(err, 1e-9 * beam.tip_deflection());
 }
 
 TEST(GhostSurface, MatrixDependsOnKindsAndLoadIsLinearInTheData) {
@@ -183,9 +253,9 @@ TEST(GhostSurface, RejectsWhatItCannotExtend) {
   std::vector<Lame> two(p.size(), l);
   two[5] = lame_constants(2 * kE, 0.3, Plane::stress);
   EXPECT_NE(error_of(p, two).find("one material"), std::string::npos);
-  // Too thin for the ghosts' mirrors at re = 3 l0 (2 rows).
-  p = test::lattice(kNx, 2, kL0);
-  EXPECT_NE(error_of(p, std::vector<Lame>(p.size(), l)).find("at least 3"), std::string::npos);
+  // Too thin for the ghosts' stencils at re = 3 l0 (4 rows; 5 are needed).
+  p = test::lattice(kNx, 4, kL0);
+  EXPECT_NE(error_of(p, std::vector<Lame>(p.size(), l)).find("at least 5"), std::string::npos);
 }
 
 }  // namespace
