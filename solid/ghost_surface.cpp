@@ -413,7 +413,7 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
   for (int k = 0; k < N; ++k) {
     const auto [i, j] = ij_[static_cast<std::size_t>(k)];
     for (int c = 0; c < 2; ++c) {
-      double cst = 0.0;
+      double cst = 0.0, cd_self = 0.0, cr_self = 0.0;
       touched.clear();
       for (const Offset& o : offs) {
         const double f2 = 2.0 * d / n0_ * o.w;
@@ -423,11 +423,13 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
         put(value(i + o.a, j + o.b, c), spring, cst);
         put(Affine::unit(2 * k + c), -spring, cst);
         const double cd = lam * 0.5 / o.r * tc * f2, cr = -mu * 0.5 / o.r * sc * f2;  // D and R terms
-        dr_of(i, j, 0, cd, cst);
+        cd_self += cd;  // the particle's own D_i and R_i: once per row, below
+        cr_self += cr;
         dr_of(i + o.a, j + o.b, 0, cd, cst);
-        dr_of(i, j, 1, cr, cst);
         dr_of(i + o.a, j + o.b, 1, cr, cst);
       }
+      dr_of(i, j, 0, cd_self, cst);
+      dr_of(i, j, 1, cr_self, cst);
       std::sort(touched.begin(), touched.end());
       for (int col : touched) {
         const double v = acc[static_cast<std::size_t>(col)];

@@ -10,13 +10,15 @@
 # surfaces, as the paper's counts imply. `surface: ghost` gives every particle its full
 # lattice neighbourhood: ghost particles beyond the free sides continue the displacement
 # with the traction-free condition, beyond the loaded end with the parabolic shear, and
-# beyond the support with the prescribed Timoshenko field (solid/ghost_surface.hpp; not in
-# the paper, whose own boundary rule it replaces). The end load is then data of the
-# ghosts, so `resultant` and `distribution` apply only to the other surface models.
-# Tip error at 85 / 175 / 297 / 1105 / 4257 particles: 14.2 / 4.0 / 1.65 / 0.20 / 0.026 %
-# (ghost), 23.5 / 12.4 / 7.3 / 1.7 / 0.27 % (`surface: trapezoid` with
-# `distribution: consistent`), 41.8 / 29.8 / 22.9 / 11.5 / 5.7 % (the paper's literal
-# model: `surface: literal`, `distribution: edge`, the defaults).
+# beyond the support (a Dirichlet side: Eq. 31 on the column x = 0) by the cubic through
+# the support and three columns behind it (solid/ghost_surface.hpp; not in the paper,
+# whose own boundary rule it replaces). The end load is then data of the ghosts, so
+# `resultant` and `distribution` apply only to the other surface models. The ghosts and
+# the interior stencil are exact for cubic fields, and the Timoshenko field is one: the
+# tip error is rounding (1e-12 at 85 particles, 1.3e-10 at 4257). Other models, tip
+# error at 85 / 175 / 297 / 1105 / 4257 particles: 23.5 / 12.4 / 7.3 / 1.7 / 0.27 %
+# (`surface: trapezoid` with `distribution: consistent`), 41.8 / 29.8 / 22.9 / 11.5 /
+# 5.7 % (the paper's literal model: `surface: literal`, `distribution: edge`, the defaults).
 name: cantilever
 description: end-loaded cantilever against Timoshenko (paper Fig. 5-7)
 spacing: 0.25

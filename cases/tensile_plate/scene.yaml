@@ -11,7 +11,8 @@
 # surface: ghost as in cases/cantilever (docs/solid.md): ghost particles beyond the loaded
 # sides carry the parabolic traction and beyond the free sides the zero traction, so that
 # the load is data of the ghosts (`resultant` and `distribution` apply only to the other
-# surface models). Max error 0.28 / 0.077 / 0.030 % at 289 / 1089 / 4225 particles; the
+# surface models). Max error 0.169 / 0.092 / 0.023 / 0.0042 % at 289 / 1089 / 4225 / 16641
+# particles (this solution is not a polynomial, so it converges rather than being exact); the
 # paper's literal model (`surface: literal`, `distribution: edge`) 3.41 / 1.24 / 0.44 %,
 # `surface: trapezoid` with `distribution: consistent` 4.75 / 1.83 / 0.58 %.
 name: tensile_plate
