@@ -144,6 +144,18 @@ int GhostSurface::common_side(std::span<const std::size_t> particles) const {
   return -1;
 }
 
+std::vector<std::size_t> GhostSurface::side_particles(GhostSide s) const {
+  std::vector<std::size_t> out;
+  const bool x_side = s == GhostSide::left || s == GhostSide::right;
+  const std::size_t n = x_side ? ny_ : nx_;
+  const std::size_t fixed_index = s == GhostSide::right ? nx_ - 1 : s == GhostSide::top ? ny_ - 1 : 0;
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t i = x_side ? fixed_index : q, j = x_side ? q : fixed_index;
+    out.push_back(static_cast<std::size_t>(site_[i * ny_ + j]));
+  }
+  return out;
+}
+
 GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
   using Kind = GhostSideCondition::Kind;
   const int it = static_cast<int>(nx_) - 1, jt = static_cast<int>(ny_) - 1;

@@ -81,6 +81,8 @@ class GhostSurface {
   bool covers_side(GhostSide s, std::span<const std::size_t> particles) const;
   // The side all of `particles` lie on, or -1 if they do not lie on one side.
   int common_side(std::span<const std::size_t> particles) const;
+  // The particles of a side in order along it (corners included).
+  std::vector<std::size_t> side_particles(GhostSide s) const;
 
   // A = −K of the ghost-extended Eq. (17) (2N x 2N, dof 2k = x, 2k+1 = y), and the force
   // per unit volume c that the sides' tractions put on the particles: A u = f + c. The

@@ -60,6 +60,24 @@ void SolidPhysics::setup_ghost_surface() {
                        std::string("surface: ghost: a traction on the ") +
                            ghost_side_name(static_cast<GhostSide>(traction_side[q])) + " side, which is " +
                            owner[static_cast<std::size_t>(traction_side[q])]);
+  // A side that is not Dirichlet may hold isolated point supports (a fixed particle whose
+  // neighbours along the side are free, such as the tensile plate's rotation stop); a
+  // stretch of fixed particles there has no ghost rule (the ghosts would assume the
+  // side's traction where the support acts).
+  const auto fixed = model_->fixed();
+  for (int side = 0; side < 4; ++side) {
+    if (kinds[static_cast<std::size_t>(side)].kind == Kind::dirichlet) continue;
+    const auto ps = gs->side_particles(static_cast<GhostSide>(side));
+    for (std::size_t q = 0; q + 1 < ps.size(); ++q) {
+      const auto is_fixed = [&](std::size_t k) { return fixed[2 * k] || fixed[2 * k + 1]; };
+      if (is_fixed(ps[q]) && is_fixed(ps[q + 1]))
+        fail(std::string("surface: ghost: the ") + ghost_side_name(static_cast<GhostSide>(side)) +
+             " side has a stretch of fixed particles (at " + std::to_string(x0[ps[q]].x) + ", " +
+             std::to_string(x0[ps[q]].y) + " and the next); ghost surfaces cover a side that is free or loaded "
+             "with at most isolated point supports, or fixed in both components along its whole length "
+             "(fix the whole side, or use surface: trapezoid or literal)");
+    }
+  }
   // The matrix (the kinds alone decide it; the free sides put no load).
   model_->set_matrix(gs->assemble(kinds).A);
   // Each traction's load on its own (a load with `until` can then be removed).

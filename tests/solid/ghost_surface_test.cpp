@@ -230,6 +230,9 @@ TEST(GhostSurface, SidesOfTheRectangle) {
   EXPECT_EQ(b.ghost->common_side(mixed), -1);
   EXPECT_EQ(b.ghost->side_of(at(4, 3)), -1);
   EXPECT_EQ(b.ghost->side_of(at(4, 6)), static_cast<int>(GhostSide::top));
+  const auto top = b.ghost->side_particles(GhostSide::top);  // in order along the side
+  ASSERT_EQ(top.size(), static_cast<std::size_t>(kNx));
+  for (int a = 0; a < kNx; ++a) EXPECT_EQ(top[static_cast<std::size_t>(a)], at(a, kNy - 1));
 }
 
 std::string error_of(const std::vector<Vec2>& p, const std::vector<Lame>& lame) {

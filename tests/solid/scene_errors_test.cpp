@@ -165,6 +165,13 @@ TEST(SolidSceneErrors, GhostSurfaceLimitsNameTheFix) {
   const std::string e4 = error_of("      surface: ghost\n" + fixed +
                                   ", {type: traction, box: {min: [0, -0.5], max: [0, 0.5]}, value: [10, 0]}]\n");
   EXPECT_NE(e4.find("left side"), std::string::npos) << e4;
+  // Half a side clamped: no ghost rule for a stretch of fixed particles on a free side.
+  const std::string e5 = error_of("      surface: ghost\n" + fixed + ", {type: fixed, box: {min: [2, -0.5], max: [3, -0.5]}}]\n");
+  EXPECT_NE(e5.find("bottom side has a stretch of fixed particles"), std::string::npos) << e5;
+  // A side fixed in one component only (a roller) is such a stretch too.
+  const std::string e6 = error_of("      surface: ghost\n" + fixed +
+                                  ", {type: fixed, components: y, box: {min: [0, -0.5], max: [4, -0.5]}}]\n");
+  EXPECT_NE(e6.find("stretch of fixed particles"), std::string::npos) << e6;
   // The accepted form runs.
   EXPECT_EQ(error_of("      surface: ghost\n" + fixed +
                      ", {type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 10]}]\n"),
