@@ -454,6 +454,19 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
   }
   sys.A.resize(2 * N, 2 * N);
   sys.A.setFromTriplets(trip.begin(), trip.end());
+  // D and R of the real particles with their ghosts (for the recovered stresses).
+  std::vector<Eigen::Triplet<double, int>> td, tr;
+  sys.dr_offset.assign(static_cast<std::size_t>(2 * N), 0.0);
+  for (int k = 0; k < N; ++k) {
+    for (const auto& [col, v] : D[static_cast<std::size_t>(k)].terms) td.emplace_back(k, col, v);
+    for (const auto& [col, v] : R[static_cast<std::size_t>(k)].terms) tr.emplace_back(k, col, v);
+    sys.dr_offset[static_cast<std::size_t>(k)] = D[static_cast<std::size_t>(k)].c;
+    sys.dr_offset[static_cast<std::size_t>(N + k)] = R[static_cast<std::size_t>(k)].c;
+  }
+  sys.D.resize(N, 2 * N);
+  sys.D.setFromTriplets(td.begin(), td.end());
+  sys.R.resize(N, 2 * N);
+  sys.R.setFromTriplets(tr.begin(), tr.end());
   return sys;
 }
 

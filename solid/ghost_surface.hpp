@@ -88,9 +88,13 @@ class GhostSurface {
   // per unit volume c that the sides' tractions put on the particles: A u = f + c. The
   // matrix depends on the sides' kinds only; c is linear in the tractions, so a load can
   // be split by calling this once per traction.
+  // Also D and R of the particles (Eqs. 15-16 over their full neighbourhoods):
+  // D = D_op u + dr_offset[0, N), R = R_op u + dr_offset[N, 2N), linear in the tractions.
   struct System {
     SparseMatrixD A;
     std::vector<double> load;
+    SparseMatrixD D, R;            // N x 2N
+    std::vector<double> dr_offset;  // 2N
   };
   System assemble(const GhostSides& sides) const;
 

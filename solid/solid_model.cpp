@@ -34,7 +34,10 @@ void SolidModel::fix(std::size_t k, int c, double value) {
   u_fixed_[2 * k + c] = value;
 }
 
-void SolidModel::clear_force() { std::fill(f_.begin(), f_.end(), 0.0); }
+void SolidModel::clear_force() {
+  std::fill(f_.begin(), f_.end(), 0.0);
+  std::fill(dr_offset_.begin(), dr_offset_.end(), 0.0);
+}
 
 void SolidModel::assemble() {
   const auto t0 = std::chrono::steady_clock::now();
@@ -207,7 +210,17 @@ double SolidModel::elastic_energy() const {
 }
 
 void SolidModel::update_stress() {
-  divergence_rotation(bonds_, u_, D_, R_);
+  if (d_op_.rows() > 0) {
+    const std::vector<double> x = flat_u();
+    const Eigen::Map<const Eigen::VectorXd> xu(x.data(), static_cast<Eigen::Index>(x.size()));
+    const Eigen::VectorXd d = d_op_ * xu, r = r_op_ * xu;
+    for (std::size_t k = 0; k < size(); ++k) {
+      D_[k] = d[static_cast<Eigen::Index>(k)] + dr_offset_[k];
+      R_[k] = r[static_cast<Eigen::Index>(k)] + dr_offset_[size() + k];
+    }
+  } else {
+    divergence_rotation(bonds_, u_, D_, R_);
+  }
   if (zero_dr_at_fixed_)
     for (std::size_t k = 0; k < size(); ++k)
       if (fixed_[2 * k] && fixed_[2 * k + 1]) D_[k] = R_[k] = 0.0;

@@ -69,6 +69,15 @@ class SolidModel {
   // Uses `A` instead of the matrix of Eq. (17) over the bonds from now on (surface: ghost,
   // solid/ghost_surface.hpp; not symmetric, so factorise it with UMFPACK).
   void set_matrix(SparseMatrixD A) { matrix_override_ = std::move(A); has_override_ = true; }
+  // And D = Dop u + offset[0, N), R = Rop u + offset[N, 2N) in place of Eqs. (15)-(16) over
+  // the bonds, for the recovered stresses (surface: ghost). The offset is the load's part
+  // (dr_offset(), zeroed by clear_force()).
+  void set_divergence_rotation(SparseMatrixD Dop, SparseMatrixD Rop) {
+    d_op_ = std::move(Dop);
+    r_op_ = std::move(Rop);
+    dr_offset_.assign(2 * size(), 0.0);
+  }
+  std::span<double> dr_offset() { return dr_offset_; }
 
   // Assembles A (Eq. 17) and factorises it. Call after constraints change or bonds break.
   void prepare_static(LinearSolver solver = LinearSolver::cholmod);
@@ -147,6 +156,8 @@ class SolidModel {
   SparseMatrixD A_;
   SparseMatrixD matrix_override_;
   bool has_override_ = false;
+  SparseMatrixD d_op_, r_op_;       // set_divergence_rotation (empty: Eqs. 15-16 over the bonds)
+  std::vector<double> dr_offset_;
   SpringSolver solver_;
   double damping_ = 0.0;
   double assembly_seconds_ = 0.0;

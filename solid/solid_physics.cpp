@@ -207,6 +207,8 @@ void SolidPhysics::apply_loads(double t) {
     } else if (b.type == BoundaryType::traction) {
       if (q < ghost_traction_load_.size() && !ghost_traction_load_[q].empty()) {  // surface: ghost
         for (std::size_t d = 0; d < f.size(); ++d) f[d] += ghost_traction_load_[q][d];
+        std::span<double> dr = model_->dr_offset();
+        for (std::size_t d = 0; d < dr.size(); ++d) dr[d] += ghost_traction_dr_[q][d];
         continue;
       }
       std::vector<Vec2> xs;

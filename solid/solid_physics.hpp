@@ -59,6 +59,7 @@ class SolidPhysics : public Physics {
   std::vector<std::optional<TractionSpread>> spread_;        // per boundary: consistent traction shares (if asked)
   LinearSolver solver_ = LinearSolver::cholmod;  // cfg_.solver; UMFPACK for surface: ghost
   std::vector<std::vector<double>> ghost_traction_load_;  // surface: ghost: per boundary, its traction's load
+  std::vector<std::vector<double>> ghost_traction_dr_;    // ... and its part of D and R (2N)
   double l0_ = 0.0;
   ParticleStore* store_ = nullptr;  // the run's store (external_force), set at setup
   Vec2 body_force_{};

@@ -79,9 +79,12 @@ void SolidPhysics::setup_ghost_surface() {
     }
   }
   // The matrix (the kinds alone decide it; the free sides put no load).
-  model_->set_matrix(gs->assemble(kinds).A);
+  GhostSurface::System base = gs->assemble(kinds);
+  model_->set_matrix(std::move(base.A));
+  model_->set_divergence_rotation(std::move(base.D), std::move(base.R));
   // Each traction's load on its own (a load with `until` can then be removed).
   ghost_traction_load_.assign(cfg_.boundaries.size(), {});
+  ghost_traction_dr_.assign(cfg_.boundaries.size(), {});
   for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q) {
     if (traction_side[q] < 0) continue;
     const BoundarySpec& b = cfg_.boundaries[q];
@@ -89,7 +92,9 @@ void SolidPhysics::setup_ghost_surface() {
     for (auto k : sel_[q]) xs.push_back(x0[k]);
     GhostSides one = kinds;
     one[static_cast<std::size_t>(traction_side[q])].traction = traction_profile(b.value, b.parabolic, xs, true);
-    ghost_traction_load_[q] = gs->assemble(one).load;
+    GhostSurface::System sys = gs->assemble(one);
+    ghost_traction_load_[q] = std::move(sys.load);
+    ghost_traction_dr_[q] = std::move(sys.dr_offset);
   }
   solver_ = LinearSolver::umfpack;  // A is not symmetric
 }

@@ -63,10 +63,15 @@ TEST(Cases, CantileverTipIsExactWithGhostSurfaces) {
     finest = std::move(r);
   }
   // σx and τxy on x = 2, >= 2 l0 from the edges, within the 5 % at the finest
-  // resolution (measured 0.33 % and 0.079 %; their recovery, Eq. 19 over the real bonds,
-  // still sees the literal D and R of the surface rows).
-  EXPECT_LT(check_error(*finest, "solid.cantilever_sigma_xx"), 0.05);
-  EXPECT_LT(check_error(*finest, "solid.cantilever_tau_xy"), 0.05);
+  // resolution. With the ghosts' D and R in the recovery (Eq. 19 over the real bonds), σx
+  // (linear in y) is exact too (measured 9e-11) and τxy (quadratic) converges at second
+  // order (3.1e-4 / 1.7e-4 / 4.3e-5 / 1.1e-5 at 175 / 297 / 1105 / 4257): the tighter
+  // bounds below keep 10x room over those.
+  const double sx = check_error(*finest, "solid.cantilever_sigma_xx"), tx = check_error(*finest, "solid.cantilever_tau_xy");
+  EXPECT_LT(sx, 0.05);
+  EXPECT_LT(tx, 0.05);
+  EXPECT_LT(sx, 1e-8);
+  EXPECT_LT(tx, 1e-4);
 }
 
 TEST(Cases, CantileverTrapezoidConvergesSecondOrder) {
