@@ -156,7 +156,7 @@ std::vector<std::size_t> GhostSurface::side_particles(GhostSide s) const {
   return out;
 }
 
-GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
+GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_matrices) const {
   using Kind = GhostSideCondition::Kind;
   const int it = static_cast<int>(nx_) - 1, jt = static_cast<int>(ny_) - 1;
   const double l0 = l0_, lam = lame_.lambda, mu = lame_.mu, ratio = lam / (lam + 2.0 * mu);
@@ -404,11 +404,12 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(2 * N), 0);
   std::vector<int> touched;
   const auto put = [&](const Affine& a, double f, double& cst) {
+    cst += f * a.c;
+    if (!with_matrices) return;
     for (const auto& [col, v] : a.terms) {
       if (!seen[static_cast<std::size_t>(col)]) { seen[static_cast<std::size_t>(col)] = 1; touched.push_back(col); }
       acc[static_cast<std::size_t>(col)] += f * v;
     }
-    cst += f * a.c;
   };
   // X_q (D or R) of a neighbour site as an affine function of the dofs.
   const auto dr_of = [&](int i, int j, int q, double f, double& cst) {
@@ -452,16 +453,19 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides) const {
       sys.load[static_cast<std::size_t>(2 * k + c)] = cst;  // −K u − c = f  =>  A u = f + c
     }
   }
+  // D and R of the real particles with their ghosts (for the recovered stresses).
+  sys.dr_offset.assign(static_cast<std::size_t>(2 * N), 0.0);
+  for (int k = 0; k < N; ++k) {
+    sys.dr_offset[static_cast<std::size_t>(k)] = D[static_cast<std::size_t>(k)].c;
+    sys.dr_offset[static_cast<std::size_t>(N + k)] = R[static_cast<std::size_t>(k)].c;
+  }
+  if (!with_matrices) return sys;
   sys.A.resize(2 * N, 2 * N);
   sys.A.setFromTriplets(trip.begin(), trip.end());
-  // D and R of the real particles with their ghosts (for the recovered stresses).
   std::vector<Eigen::Triplet<double, int>> td, tr;
-  sys.dr_offset.assign(static_cast<std::size_t>(2 * N), 0.0);
   for (int k = 0; k < N; ++k) {
     for (const auto& [col, v] : D[static_cast<std::size_t>(k)].terms) td.emplace_back(k, col, v);
     for (const auto& [col, v] : R[static_cast<std::size_t>(k)].terms) tr.emplace_back(k, col, v);
-    sys.dr_offset[static_cast<std::size_t>(k)] = D[static_cast<std::size_t>(k)].c;
-    sys.dr_offset[static_cast<std::size_t>(N + k)] = R[static_cast<std::size_t>(k)].c;
   }
   sys.D.resize(N, 2 * N);
   sys.D.setFromTriplets(td.begin(), td.end());

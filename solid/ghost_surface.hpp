@@ -96,7 +96,9 @@ class GhostSurface {
     SparseMatrixD D, R;            // N x 2N
     std::vector<double> dr_offset;  // 2N
   };
-  System assemble(const GhostSides& sides) const;
+  // with_matrices = false: the load and dr_offset only (A, D, R left empty), for a
+  // further traction on the same kinds of sides.
+  System assemble(const GhostSides& sides, bool with_matrices = true) const;
 
  private:
   double l0_ = 0.0, re_ = 0.0, n0_ = 0.0;

@@ -92,7 +92,7 @@ void SolidPhysics::setup_ghost_surface() {
     for (auto k : sel_[q]) xs.push_back(x0[k]);
     GhostSides one = kinds;
     one[static_cast<std::size_t>(traction_side[q])].traction = traction_profile(b.value, b.parabolic, xs, true);
-    GhostSurface::System sys = gs->assemble(one);
+    GhostSurface::System sys = gs->assemble(one, false);
     ghost_traction_load_[q] = std::move(sys.load);
     ghost_traction_dr_[q] = std::move(sys.dr_offset);
   }

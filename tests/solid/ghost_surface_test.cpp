@@ -211,6 +211,11 @@ TEST(GhostSurface, MatrixDependsOnKindsAndLoadIsLinearInTheData) {
   }
   EXPECT_GT(big, 0.0);
   EXPECT_LT(diff, 1e-12 * big);
+  // The load-only assembly gives the same load and D/R offsets, and no matrices.
+  const auto l1 = b.ghost->assemble(t1, false);
+  EXPECT_EQ(l1.load, s1.load);
+  EXPECT_EQ(l1.dr_offset, s1.dr_offset);
+  EXPECT_EQ(l1.A.nonZeros(), 0);
   // The matrix is not symmetric (the ghosts couple surface rows one way only).
   const SparseMatrixD At = s1.A.transpose();
   EXPECT_GT((s1.A - At).norm(), 1e-6 * s1.A.norm());
