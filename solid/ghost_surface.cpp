@@ -275,7 +275,7 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     const bool ox = i < 0 || i > it, oy = j < 0 || j > jt;
     const int xs = i < 0 ? 0 : 1, ys = j < 0 ? 2 : 3;                              // the sides beyond which it lies
     const int si = ox ? (i < 0 ? 0 : it) : i, sj = oy ? (j < 0 ? 0 : jt) : j;  // surface (or corner) particle
-    std::array<int, 2> step{}, base{si, sj};  // the D, R line: base − t·step, t = 0, 1, 2
+    std::array<int, 2> step{}, base{si, sj};  // the D, R line: base + q·step, q = 0, 1, 2 inward
     int t_ghost = 1;
     const bool alongx = ox && dirichlet(xs), alongy = !alongx && oy && dirichlet(ys);
     if (alongx || alongy) {
