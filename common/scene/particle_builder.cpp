@@ -28,11 +28,15 @@ std::string point_text(const Vec2& p) {
   return "(" + format_number(p.x) + ", " + format_number(p.y) + ")";
 }
 
-// Lattice index range [lo_i, hi_i] of the points x0 + i*h inside [lo, hi] (with tolerance).
-void index_range(double lo, double hi, double x0, double h, long long& lo_i, long long& hi_i) {
-  lo_i = static_cast<long long>(std::ceil((lo - x0) / h - kLatticeTol));
-  hi_i = static_cast<long long>(std::floor((hi - x0) / h + kLatticeTol));
+// Lattice index range [lo_i, hi_i] of the points x0 + i*h inside [lo, hi] (with tolerance),
+// as doubles: the caller checks them against kMaxLatticeIndex before it converts them.
+void index_range(double lo, double hi, double x0, double h, double& lo_i, double& hi_i) {
+  lo_i = std::ceil((lo - x0) / h - kLatticeTol);
+  hi_i = std::floor((hi - x0) / h + kLatticeTol);
 }
+// Lattice indices beyond this (2^53) are not exact in a double, and converting a larger one
+// to an integer is undefined (the fuzz run found a region 1e34 spacings across).
+constexpr double kMaxLatticeIndex = 9007199254740992.0;
 
 double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
@@ -122,15 +126,23 @@ void fill_region(const SceneSpec& s, std::size_t r, Built& out) {
   const SourceLoc loc{s.file, g.loc.line, g.loc.column};
   Vec2 lo, hi;
   region_box(g, h, lo, hi);
-  long long a0, a1, b0, b1;
-  index_range(lo.x, hi.x, s.lattice_origin.x, h, a0, a1);
-  index_range(lo.y, hi.y, s.lattice_origin.y, h, b0, b1);
-  const double n_box = (a1 >= a0 && b1 >= b0) ? double(a1 - a0 + 1) * double(b1 - b0 + 1) : 0.0;
-  if (n_box > kMaxRegionPoints)
+  double da0, da1, db0, db1;
+  index_range(lo.x, hi.x, s.lattice_origin.x, h, da0, da1);
+  index_range(lo.y, hi.y, s.lattice_origin.y, h, db0, db1);
+  const double n_box = (da1 >= da0 && db1 >= db0) ? (da1 - da0 + 1) * (db1 - db0 + 1) : 0.0;
+  if (!(n_box <= kMaxRegionPoints))
     throw SceneError(loc, g.key_path,
                      "region '" + g.name + "' would hold up to " + format_number(n_box) +
                          " particles at spacing " + format_number(h) +
                          " m; check 'spacing' and the region's size");
+  for (double v : {da0, da1, db0, db1})
+    if (!(std::abs(v) <= kMaxLatticeIndex))
+      throw SceneError(loc, g.key_path,
+                       "region '" + g.name + "' lies " + format_number(std::abs(v)) +
+                           " spacings from the lattice origin, too far to place particles exactly; "
+                           "check 'spacing' and the region's coordinates");
+  const auto a0 = static_cast<long long>(da0), a1 = static_cast<long long>(da1);
+  const auto b0 = static_cast<long long>(db0), b1 = static_cast<long long>(db1);
   const std::size_t first = out.pos.size();
   if (g.shape != Shape::wall) {  // the box bounds the count (fewer page faults for 10^6 points)
     const auto n = static_cast<std::size_t>(n_box);

@@ -176,6 +176,21 @@ TEST(SceneBuild, OutsideDomainAndTooSmall) {
       << small;
 }
 
+TEST(SceneBuild, HugeOrFarRegionsAreSceneErrorsNotOverflows) {
+  // A region 1e34 spacings across (found by the fuzz run: its lattice indices overflowed a
+  // long long before the count was checked) and one 1e20 spacings from the lattice origin.
+  const std::string huge = error_of([] {
+    count_built("  - {name: sea, kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [1e33, 1]}\n");
+  });
+  EXPECT_NE(huge.find("region 'sea' would hold up to"), std::string::npos) << huge;
+  const std::string far = error_of([] {
+    count_built("  - {name: moon, kind: fluid, material: water, shape: rectangle, min: [1e19, 0], max: [1e19, 0.5]}\n",
+                "");
+  });
+  EXPECT_NE(far.find("region 'moon' lies"), std::string::npos) << far;
+  EXPECT_NE(far.find("too far"), std::string::npos) << far;
+}
+
 TEST(SceneBuild, ParticleProbeMustExist) {
   const std::string m = error_of([] {
     count_built("  - {kind: fluid, material: water, shape: rectangle, min: [0, 0], max: [0.1, 0.1]}\n",
