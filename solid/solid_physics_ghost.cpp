@@ -1,8 +1,11 @@
 // SolidPhysics with `surface: ghost` (solid/ghost_surface.hpp): which sides of the
 // rectangle are Dirichlet (fixed or prescribed) or loaded, the ghost matrix, and the
 // load that each traction puts on the particles.
+#include <array>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "solid/ghost_surface.hpp"
 #include "solid/loads.hpp"
