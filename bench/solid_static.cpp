@@ -124,9 +124,9 @@ void run_ghost(const char* label, double L, double h, double l0) {
   const std::size_t nnz = static_cast<std::size_t>(sys.A.nonZeros());
   c.model->set_matrix(std::move(sys.A));
   for (std::size_t d = 0; d < sys.load.size(); ++d) c.model->force()[d] += sys.load[d];
-  const double ta = now(), ca = cpu();
+  const double ta = now();
   c.model->prepare_static(LinearSolver::umfpack);
-  const double t1 = now(), c1 = cpu();
+  const double t1 = now();
   c.model->solve_static();
   const double t2 = now(), c2 = cpu();
   const double tip = c.model->displacement()[c.edge[c.edge.size() / 2]].y;
@@ -143,8 +143,6 @@ void run_ghost(const char* label, double L, double h, double l0) {
   std::printf("  assembly + factorisation + solve = %.4f s (CPU %.4f s)\n", t2 - t0, c2 - c0);
   std::printf("  back-substitution (new load) %.5f s = %.3f of the factorisation\n", back, back / factor);
   std::printf("  tip deflection error %.4f %% (Timoshenko)\n", 100.0 * (tip / beam.tip_deflection() - 1.0));
-  (void)ca;
-  (void)c1;
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ void SolidModel::assemble() {
     drz.assign(size(), 0);
     for (std::size_t k = 0; k < size(); ++k) drz[k] = fixed_[2 * k] && fixed_[2 * k + 1];
   }
-  A_ = has_override_ ? matrix_override_ : assemble_spring_matrix(bonds_, lame_, drz);
+  A_ = matrix_override_.rows() > 0 ? matrix_override_ : assemble_spring_matrix(bonds_, lame_, drz);
   assembled_ = true;
   assembly_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -68,7 +68,7 @@ class SolidModel {
 
   // Uses `A` instead of the matrix of Eq. (17) over the bonds from now on (surface: ghost,
   // solid/ghost_surface.hpp; not symmetric, so factorise it with UMFPACK).
-  void set_matrix(SparseMatrixD A) { matrix_override_ = std::move(A); has_override_ = true; }
+  void set_matrix(SparseMatrixD A) { matrix_override_ = std::move(A); }
   // And D = Dop u + offset[0, N), R = Rop u + offset[N, 2N) in place of Eqs. (15)-(16) over
   // the bonds, for the recovered stresses (surface: ghost). The offset is the load's part
   // (dr_offset(), zeroed by clear_force()).
@@ -154,8 +154,7 @@ class SolidModel {
   std::vector<Sym2> stress_, eig_;
   std::vector<std::uint8_t> plastic_;
   SparseMatrixD A_;
-  SparseMatrixD matrix_override_;
-  bool has_override_ = false;
+  SparseMatrixD matrix_override_;  // set_matrix (empty: Eq. 17 over the bonds)
   SparseMatrixD d_op_, r_op_;       // set_divergence_rotation (empty: Eqs. 15-16 over the bonds)
   std::vector<double> dr_offset_;
   SpringSolver solver_;

@@ -59,7 +59,6 @@ void SolidPhysics::setup(RunContext& ctx) {
   ParticleStore& p = ctx.particles;
   l0_ = scene.spacing;
   body_force_ = scene.body_force;
-  solver_ = cfg_.solver;
   const auto kind = p.kind();
   const auto mat = p.field<std::int32_t>("material");
   std::vector<std::uint32_t> members;
@@ -162,12 +161,12 @@ void SolidPhysics::setup(RunContext& ctx) {
   try {
     if (cfg_.scheme == SolidScheme::static_) {
       apply_loads(0.0);
-      model_->prepare_static(solver_);
+      model_->prepare_static(linear_solver());
       model_->solve_static();  // the elastic state at t = 0
     } else {
       if (cfg_.initial_static) {
         apply_loads(-std::numeric_limits<double>::infinity());
-        model_->prepare_static(solver_);
+        model_->prepare_static(linear_solver());
         model_->solve_static();
       }
       apply_loads(0.0);
@@ -253,7 +252,7 @@ void SolidPhysics::static_solve_with_fracture(double t, double dt) {
   for (int it = 0; it < 10000; ++it) {
     if (model_->break_bonds(cfg_.fracture_strain) == 0) return;
     try {
-      model_->prepare_static(solver_);
+      model_->prepare_static(linear_solver());
     } catch (const std::runtime_error&) {
       fracture_time_ = t;
       return;
@@ -284,7 +283,7 @@ void SolidPhysics::step(RunContext& ctx, double dt) {
     case SolidScheme::newmark:
       if (!newmark_ready_ || std::abs(dt - newmark_dt_) > 1e-12 * dt) {
         try {
-          model_->prepare_newmark(dt, cfg_.beta, cfg_.gamma, solver_);
+          model_->prepare_newmark(dt, cfg_.beta, cfg_.gamma, linear_solver());
         } catch (const std::runtime_error& e) {
           fail(e.what());
         }

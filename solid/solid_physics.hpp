@@ -49,6 +49,10 @@ class SolidPhysics : public Physics {
   void record(double t);
   void static_solve_with_fracture(double t, double dt);
   void setup_ghost_surface();  // surface: ghost (solid_physics_ghost.cpp)
+  // The scene's solver, but UMFPACK for surface: ghost (its matrix is not symmetric).
+  LinearSolver linear_solver() const {
+    return cfg_.surface == SurfaceModel::ghost ? LinearSolver::umfpack : cfg_.solver;
+  }
 
   SolidConfig cfg_;
   PhysicsSection section_;
@@ -57,7 +61,6 @@ class SolidPhysics : public Physics {
   std::vector<double> phi_;                    // volume fraction per local particle (surface: trapezoid)
   std::vector<std::vector<std::size_t>> sel_;  // per boundary: local indices
   std::vector<std::optional<TractionSpread>> spread_;        // per boundary: consistent traction shares (if asked)
-  LinearSolver solver_ = LinearSolver::cholmod;  // cfg_.solver; UMFPACK for surface: ghost
   std::vector<std::vector<double>> ghost_traction_load_;  // surface: ghost: per boundary, its traction's load
   std::vector<std::vector<double>> ghost_traction_dr_;    // ... and its part of D and R (2N)
   double l0_ = 0.0;

@@ -99,7 +99,6 @@ void SolidPhysics::setup_ghost_surface() {
     ghost_traction_load_[q] = std::move(sys.load);
     ghost_traction_dr_[q] = std::move(sys.dr_offset);
   }
-  solver_ = LinearSolver::umfpack;  // A is not symmetric
 }
 
 }  // namespace mpsfsi

@@ -247,8 +247,8 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // No iterative refinement in the solves (UMFPACK's default is up to 2 steps, each a
     // product and another solve): the LU with partial pivoting of these well-conditioned
     // matrices gives the same digits without it (cantilever, 4257 particles, surface:
-    // ghost: tip deflection identical to 3 significant digits of its 0.164 % error), and a
-    // back-substitution then costs 0.0074 s instead of 0.036 s.
+    // ghost, first-order ghosts of session 12: the tip error 0.164 % the same to all
+    // printed digits with and without), and a back-substitution costs 0.0074 s, not 0.036 s.
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
     impl_->lu.compute(Aff);
     ok = impl_->lu.info() == Eigen::Success;

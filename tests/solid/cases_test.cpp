@@ -4,6 +4,7 @@
 // convergence under refinement.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 
 #include "solid_case_runner.hpp"
@@ -24,6 +25,21 @@ double check_error(const test::CaseRun& r, const std::string& name) {
   const Check* c = r.check(name);
   EXPECT_NE(c, nullptr) << name;
   return c ? c->error : 1e300;
+}
+
+// The cantilever's tip error at spacings 1/4, 1/8, 1/16 (85, 297, 1105 particles) with
+// the surface model and traction distribution given.
+std::array<double, 3> cantilever_tip_errors(const std::string& surface, const std::string& distribution) {
+  std::array<double, 3> e{};
+  int q = 0;
+  for (const char* s : {"0.25", "0.125", "0.0625"}) {
+    auto r = test::run_case(kCases + "cantilever/scene.yaml",
+                            {std::string("spacing=") + s, "physics.0.solid.surface=" + surface,
+                             "physics.0.solid.boundaries.1.distribution=" + distribution});
+    print(*r);
+    e[static_cast<std::size_t>(q++)] = check_error(*r, "solid.cantilever_tip_deflection");
+  }
+  return e;
 }
 
 TEST(Cases, TensilePlateConvergesToFeReference) {
@@ -78,15 +94,7 @@ TEST(Cases, CantileverTrapezoidConvergesSecondOrder) {
   // surface: trapezoid with distribution: consistent (the cases' model until session 12)
   // at 85, 297 and 1105 particles: measured 23.5 / 7.3 / 1.7 %, ratios 3.2 and 4.3 per
   // halving of l0 (second order; first order would give 2).
-  double e[3];
-  int q = 0;
-  for (const char* s : {"0.25", "0.125", "0.0625"}) {
-    auto r = test::run_case(kCases + "cantilever/scene.yaml",
-                            {std::string("spacing=") + s, "physics.0.solid.surface=trapezoid",
-                             "physics.0.solid.boundaries.1.distribution=consistent"});
-    print(*r);
-    e[q++] = check_error(*r, "solid.cantilever_tip_deflection");
-  }
+  const auto e = cantilever_tip_errors("trapezoid", "consistent");
   EXPECT_GT(e[0] / e[1], 2.8);
   EXPECT_GT(e[1] / e[2], 2.8);
   EXPECT_NEAR(e[0], 0.235, 0.01);  // regression of the option's values
@@ -96,15 +104,7 @@ TEST(Cases, CantileverLiteralModelConvergesFirstOrder) {
   // The paper's model as printed (surface: literal, distribution: edge) at 85, 297, 1105
   // particles: the surface rows keep full cells and full bonds, so the beam acts about one
   // spacing thicker and the error halves with the spacing (docs/solid.md).
-  double e[3];
-  int q = 0;
-  for (const char* s : {"0.25", "0.125", "0.0625"}) {
-    auto r = test::run_case(kCases + "cantilever/scene.yaml",
-                            {std::string("spacing=") + s, "physics.0.solid.surface=literal",
-                             "physics.0.solid.boundaries.1.distribution=edge"});
-    print(*r);
-    e[q++] = check_error(*r, "solid.cantilever_tip_deflection");
-  }
+  const auto e = cantilever_tip_errors("literal", "edge");
   // Ratio window [1.7, 2.3]: measured 1.83 and 1.98; a second-order model would give 4.
   EXPECT_GT(e[0] / e[1], 1.7);
   EXPECT_LT(e[0] / e[1], 2.3);
