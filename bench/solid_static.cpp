@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstring>
 #include <numeric>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "common/allocator_tuning.hpp"
@@ -77,6 +79,23 @@ Case make_beam(double L, double h, double l0) {
   return c;
 }
 
+// The factorisation again with the solid's choice of ordering (solid/fill_ordering.hpp)
+// and with the solver's own, alternated, best of `reps` each: their ratio in one run.
+void compare_orderings(const SolidModel& m, LinearSolver solver, int reps) {
+  double best[2] = {1e300, 1e300};
+  std::string chosen;
+  for (int r = 0; r < reps; ++r)
+    for (int own = 0; own < 2; ++own) {
+      SpringSolver s;
+      const double t0 = now();
+      s.factorize(m.matrix(), m.fixed(), {}, solver, own ? std::span<const Vec2>{} : std::span<const Vec2>(m.bonds().x0));
+      best[own] = std::min(best[own], now() - t0);
+      if (!own) chosen = s.ordering();
+    }
+  std::printf("  factorisation again (best of %d): the solid's ordering (%s) %.4f s | the solver's own %.4f s | ratio %.2f\n",
+              reps, chosen.c_str(), best[0], best[1], best[1] / best[0]);
+}
+
 void run(const char* label, double L, double h, double l0) {
   Case c = make_beam(L, h, l0);
   for (std::size_t q = 0; q < c.edge.size(); ++q) c.model->add_point_force(c.edge[q], c.edge_f[q]);
@@ -102,12 +121,14 @@ void run(const char* label, double L, double h, double l0) {
               static_cast<long long>(c.model->matrix().nonZeros()));
   std::printf("  bonds build %.3f s | assembly %.4f s | factorisation %.4f s | first solve %.4f s\n", c.build_s,
               assembly, factor, t2 - t1);
-  std::printf("  assembly + factorisation + solve = %.4f s\n", (t1 - t0) + (t2 - t1));
+  std::printf("  assembly + factorisation + solve = %.4f s (ordering: %s)\n", (t1 - t0) + (t2 - t1), c.model->solver().ordering());
   std::printf("  back-substitution (new load) %.5f s = %.3f of the factorisation\n", back, back / factor);
   std::printf("  CPU: assembly %.4f s | factorisation %.4f s | solve %.4f s | total %.4f s | back-substitution %.5f s\n",
               cpu_assembly, (c1 - c0) - cpu_assembly, c2 - c1, c2 - c0, (c3 - c2) / reps);
   std::printf("  CPU time of all the above %.4f s (wall %.4f s; the machine is shared)\n", c3 - c0, t3 - t0);
   std::printf("  max RSS so far %.3f GiB\n", max_rss_gib());
+  // After the RSS line: the comparison holds a second factor besides the model's.
+  compare_orderings(*c.model, LinearSolver::cholmod, c.model->size() > 20000 ? 1 : 3);
 }
 
 // The same beam with surface: ghost (solid/ghost_surface.hpp): the ghost-extended matrix
@@ -140,9 +161,10 @@ void run_ghost(const char* label, double L, double h, double l0) {
   std::printf("%s: particles %zu, dofs %zu, nnz(A) %zu\n", label, c.model->size(), c.model->solver().free_dofs(), nnz);
   std::printf("  ghost assembly (matrix + load) %.4f s | factorisation (UMFPACK) %.4f s | first solve %.4f s\n",
               ta - t0, factor, t2 - t1);
-  std::printf("  assembly + factorisation + solve = %.4f s (CPU %.4f s)\n", t2 - t0, c2 - c0);
+  std::printf("  assembly + factorisation + solve = %.4f s (CPU %.4f s; ordering: %s)\n", t2 - t0, c2 - c0, c.model->solver().ordering());
   std::printf("  back-substitution (new load) %.5f s = %.3f of the factorisation\n", back, back / factor);
   std::printf("  tip deflection error %.4f %% (Timoshenko)\n", 100.0 * (tip / beam.tip_deflection() - 1.0));
+  compare_orderings(*c.model, LinearSolver::umfpack, 3);
 }
 
 }  // namespace

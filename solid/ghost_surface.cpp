@@ -7,38 +7,12 @@
 #include <unordered_map>
 #include <utility>
 
+#include "solid/affine_terms.hpp"
+#include "solid/csr_rows.hpp"
+
 namespace mpsfsi {
 
 namespace {
-
-// An affine function Σ coef · x[index] + c of the unknowns (dofs, or particles for D/R).
-struct Affine {
-  std::vector<std::pair<int, double>> terms;
-  double c = 0.0;
-  void add(const Affine& a, double f) {
-    for (const auto& [i, v] : a.terms) terms.emplace_back(i, f * v);
-    c += f * a.c;
-  }
-  static Affine unit(int i) {
-    Affine a;
-    a.terms.emplace_back(i, 1.0);
-    return a;
-  }
-  static Affine constant(double c) {
-    Affine a;
-    a.c = c;
-    return a;
-  }
-  void compact() {
-    std::sort(terms.begin(), terms.end());
-    std::size_t out = 0;
-    for (std::size_t k = 0; k < terms.size(); ++k) {
-      if (out > 0 && terms[out - 1].first == terms[k].first) terms[out - 1].second += terms[k].second;
-      else terms[out++] = terms[k];
-    }
-    terms.resize(out);
-  }
-};
 
 struct Ghost {
   Affine u[2];   // displacement components, over dofs
@@ -378,12 +352,34 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     return memo.emplace(key, std::move(g)).first->second;
   };
 
-  // D and R of the real particles (Eqs. 15-16 over the full neighbourhood, n_i = n0).
+  // D and R of the real particles (Eqs. 15-16 over the full neighbourhood, n_i = n0). A
+  // particle whose bonds reach no ghost has the same stencil as every other such particle:
+  // the first one is kept as lattice offsets and stamped on the others.
+  int hop = 0;
+  for (const Offset& o : offs) hop = std::max({hop, std::abs(o.a), std::abs(o.b)});
+  const auto deep = [&](int i, int j, int reach) { return i >= reach && j >= reach && i + reach <= it && j + reach <= jt; };
+  struct Tap {
+    int di, dj, comp;
+    double v;
+  };
+  const auto tap_of = [&](int col, int i, int j, double v) {
+    const auto& q = ij_[static_cast<std::size_t>(col / 2)];
+    return Tap{q[0] - i, q[1] - j, col % 2, v};
+  };
+  const auto col_of = [&](const Tap& t, int i, int j) { return 2 * real(i + t.di, j + t.dj) + t.comp; };
   std::vector<Affine> D(static_cast<std::size_t>(N)), R(static_cast<std::size_t>(N));
+  std::array<std::vector<Tap>, 2> dr_stencil;  // D, R
+  bool have_dr_stencil = false;
   for (int k = 0; k < N; ++k) {
     const auto [i, j] = ij_[static_cast<std::size_t>(k)];
     Affine& Dk = D[static_cast<std::size_t>(k)];
     Affine& Rk = R[static_cast<std::size_t>(k)];
+    const bool inner = deep(i, j, hop);
+    if (inner && have_dr_stencil) {
+      for (const Tap& t : dr_stencil[0]) Dk.terms.emplace_back(col_of(t, i, j), t.v);
+      for (const Tap& t : dr_stencil[1]) Rk.terms.emplace_back(col_of(t, i, j), t.v);
+      continue;
+    }
     for (const Offset& o : offs) {
       const double f = d * o.w / (n0_ * o.r);
       const Vec2 s{-o.t.y, o.t.x};
@@ -398,6 +394,11 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     }
     Dk.compact();
     Rk.compact();
+    if (inner) {
+      for (const auto& [col, v] : Dk.terms) dr_stencil[0].push_back(tap_of(col, i, j, v));
+      for (const auto& [col, v] : Rk.terms) dr_stencil[1].push_back(tap_of(col, i, j, v));
+      have_dr_stencil = true;
+    }
   }
   // Eq. (17) row by row: K u + c, accumulated densely per row.
   std::vector<double> acc(static_cast<std::size_t>(2 * N), 0.0);
@@ -420,11 +421,25 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     for (const auto& [p, v] : a.terms) put(X[static_cast<std::size_t>(p)], f * v, cst);
     cst += f * a.c;
   };
-  std::vector<Eigen::Triplet<double, int>> trip;
   System sys;
   sys.load.assign(static_cast<std::size_t>(2 * N), 0.0);
+  // Likewise a row whose stencil (two bond hops: D and R of the neighbours) holds no ghost
+  // is the interior operator of Eq. (17), with no constant (at 4257 particles, 71 % of the
+  // rows). A is written row by row (CSR; columns sorted in the generic rows, not needed
+  // in the stamped ones: the conversion to CSC below sorts them).
+  std::array<std::vector<Tap>, 2> stencil;  // per row component
+  bool have_stencil = false;
+  CsrRows rows(2 * N, with_matrices ? static_cast<std::size_t>(2 * N) * 4 * offs.size() * 3 : 0);
   for (int k = 0; k < N; ++k) {
     const auto [i, j] = ij_[static_cast<std::size_t>(k)];
+    const bool interior = deep(i, j, 2 * hop);
+    if (interior && (have_stencil || !with_matrices)) {
+      for (int c = 0; c < 2 && with_matrices; ++c) {
+        for (const Tap& t : stencil[static_cast<std::size_t>(c)]) rows.put(col_of(t, i, j), t.v);
+        rows.end_row();
+      }
+      continue;
+    }
     for (int c = 0; c < 2; ++c) {
       double cst = 0.0, cd_self = 0.0, cr_self = 0.0;
       touched.clear();
@@ -446,12 +461,17 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
       std::sort(touched.begin(), touched.end());
       for (int col : touched) {
         const double v = acc[static_cast<std::size_t>(col)];
-        if (v != 0.0) trip.emplace_back(2 * k + c, col, -v);  // A = −K
+        if (v != 0.0 && with_matrices) {
+          rows.put(col, -v);  // A = −K
+          if (interior) stencil[static_cast<std::size_t>(c)].push_back(tap_of(col, i, j, -v));
+        }
         acc[static_cast<std::size_t>(col)] = 0.0;
         seen[static_cast<std::size_t>(col)] = 0;
       }
+      if (with_matrices) rows.end_row();
       sys.load[static_cast<std::size_t>(2 * k + c)] = cst;  // −K u − c = f  =>  A u = f + c
     }
+    have_stencil = have_stencil || interior;
   }
   // D and R of the real particles with their ghosts (for the recovered stresses).
   sys.dr_offset.assign(static_cast<std::size_t>(2 * N), 0.0);
@@ -460,17 +480,16 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     sys.dr_offset[static_cast<std::size_t>(N + k)] = R[static_cast<std::size_t>(k)].c;
   }
   if (!with_matrices) return sys;
-  sys.A.resize(2 * N, 2 * N);
-  sys.A.setFromTriplets(trip.begin(), trip.end());
-  std::vector<Eigen::Triplet<double, int>> td, tr;
-  for (int k = 0; k < N; ++k) {
-    for (const auto& [col, v] : D[static_cast<std::size_t>(k)].terms) td.emplace_back(k, col, v);
-    for (const auto& [col, v] : R[static_cast<std::size_t>(k)].terms) tr.emplace_back(k, col, v);
-  }
-  sys.D.resize(N, 2 * N);
-  sys.D.setFromTriplets(td.begin(), td.end());
-  sys.R.resize(N, 2 * N);
-  sys.R.setFromTriplets(tr.begin(), tr.end());
+  sys.A = rows.to_csc(2 * N);
+  const std::size_t dr_hint = static_cast<std::size_t>(N) * (2 * offs.size() + 2);
+  CsrRows dr[2] = {CsrRows(N, dr_hint), CsrRows(N, dr_hint)};
+  for (int k = 0; k < N; ++k)
+    for (int q = 0; q < 2; ++q) {
+      for (const auto& [col, v] : (q == 0 ? D : R)[static_cast<std::size_t>(k)].terms) dr[q].put(col, v);
+      dr[q].end_row();
+    }
+  sys.D = dr[0].to_csc(2 * N);
+  sys.R = dr[1].to_csc(2 * N);
   return sys;
 }
 

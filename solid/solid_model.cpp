@@ -83,7 +83,7 @@ void SolidModel::eigen_load(std::vector<double>& b) const {
 void SolidModel::prepare_static(LinearSolver solver) {
   assemble();
   factor_ = Factor::none;  // stays so if the factorisation throws (a failed solid)
-  solver_.factorize(A_, fixed_, {}, solver);
+  solver_.factorize(A_, fixed_, {}, solver, bonds().x0);
   factor_ = Factor::static_;
   factor_solver_ = solver;
 }
@@ -167,7 +167,7 @@ void SolidModel::factorize_newmark(LinearSolver solver) {
   for (std::size_t d = 0; d < shift.size(); ++d)
     shift[d] = rho_[d / 2] * (1.0 / (beta * dt * dt) + damping_ * gamma / (beta * dt));
   factor_ = Factor::none;
-  solver_.factorize(A_, fixed_, shift, solver);
+  solver_.factorize(A_, fixed_, shift, solver, bonds().x0);
   factor_ = Factor::newmark;
   factor_solver_ = solver;
 }
@@ -367,7 +367,7 @@ void SolidModel::load_state(StateReader& r) {
   factor_ = Factor::none;
   if (assembled || factor != Factor::none) assemble();
   if (factor == Factor::static_) {
-    solver_.factorize(A_, fixed_, {}, solver);
+    solver_.factorize(A_, fixed_, {}, solver, bonds().x0);
     factor_ = Factor::static_;
     factor_solver_ = solver;
   } else if (factor == Factor::newmark) {

@@ -8,6 +8,8 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 
+#include "solid/fill_ordering.hpp"
+
 namespace mpsfsi {
 
 SparseMatrixD assemble_spring_matrix(const Bonds& b, std::span<const Lame> lame,
@@ -138,16 +140,50 @@ SparseMatrixD assemble_spring_matrix(const Bonds& b, std::span<const Lame> lame,
 }
 
 namespace {
-// Gives access to CHOLMOD's factor for the reciprocal condition estimate.
+// Gives access to CHOLMOD's factor for the reciprocal condition estimate, and an analysis
+// with a given ordering (Eigen's analyzePattern lets CHOLMOD choose).
 struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrixD> {
   double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : 0.0; }
+  void analyze_given(const SparseMatrixD& lower, std::vector<int>& perm) {
+    cholmod_common& c = cholmod();
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &c);
+    cholmod_sparse A = Eigen::viewAsCholmod(lower.selfadjointView<Eigen::Lower>());
+    const int nmethods = c.nmethods, ordering = c.method[0].ordering;
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_GIVEN;
+    m_cholmodFactor = cholmod_analyze_p(&A, perm.data(), nullptr, 0, &c);
+    c.nmethods = nmethods;
+    c.method[0].ordering = ordering;
+    m_isInitialized = true;
+    m_info = m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
+    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_factorizationIsOk = false;
+  }
+};
+// The same for UMFPACK: its symbolic analysis with a given column ordering, the
+// symmetric strategy (pivots preferred on the diagonal, as for the sweep's band).
+struct UmfpackLU : Eigen::UmfPackLU<SparseMatrixD> {
+  void analyze_given(const SparseMatrixD& A, std::vector<int>& perm) {
+    if (m_symbolic) umfpack_di_free_symbolic(&m_symbolic);
+    if (m_numeric) umfpack_di_free_numeric(&m_numeric);
+    grab(A);
+    m_control(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_SYMMETRIC;
+    m_fact_errorCode = umfpack_di_qsymbolic(static_cast<int>(A.rows()), static_cast<int>(A.cols()), A.outerIndexPtr(),
+                                            A.innerIndexPtr(), A.valuePtr(), perm.data(), &m_symbolic,
+                                            m_control.data(), m_umfpackInfo.data());
+    m_isInitialized = true;
+    m_info = m_fact_errorCode ? Eigen::InvalidInput : Eigen::Success;
+    m_analysisIsOk = true;
+    m_factorizationIsOk = false;
+    m_extractedDataAreDirty = true;
+  }
 };
 }  // namespace
 
 struct SpringSolver::Impl {
   SparseMatrixD Aff, Afc;
   CholmodLLT llt;
-  Eigen::UmfPackLU<SparseMatrixD> lu;
+  UmfpackLU lu;
 };
 
 SpringSolver::SpringSolver() : impl_(std::make_unique<Impl>()) {
@@ -165,7 +201,7 @@ SpringSolver::SpringSolver(SpringSolver&&) noexcept = default;
 SpringSolver& SpringSolver::operator=(SpringSolver&&) noexcept = default;
 
 void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_t> fixed,
-                             std::span<const double> shift, LinearSolver solver) {
+                             std::span<const double> shift, LinearSolver solver, std::span<const Vec2> x) {
   const auto t0 = std::chrono::steady_clock::now();
   const int nd = static_cast<int>(A.rows());
   free_.clear();
@@ -225,9 +261,27 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     }
   }
   used_ = solver;
+  // The fill-reducing ordering: a sweep along a slender body, or the solver's own.
+  FillOrdering order;
+  if (!x.empty() && nf > 0) {
+    std::vector<int> group(static_cast<std::size_t>(nf)), particle_group(x.size(), -1);
+    std::vector<Vec2> gx;
+    for (int k = 0; k < nf; ++k) {
+      int& g = particle_group[static_cast<std::size_t>(free_[k] / 2)];
+      if (g < 0) { g = static_cast<int>(gx.size()); gx.push_back(x[static_cast<std::size_t>(free_[k] / 2)]); }
+      group[static_cast<std::size_t>(k)] = g;
+    }
+    order = choose_fill_ordering(Aff, group, gx);
+  }
+  ordering_ = order.sweep ? "sweep" : "auto";
   bool ok = false;
   if (solver == LinearSolver::cholmod) {
-    impl_->llt.compute(Aff);
+    if (order.sweep) {
+      impl_->llt.analyze_given(Aff, order.perm);
+      if (impl_->llt.info() == Eigen::Success) impl_->llt.factorize(Aff);
+    } else {
+      impl_->llt.compute(Aff);
+    }
     ok = impl_->llt.info() == Eigen::Success;
     if (ok) {
       // A singular positive semi-definite matrix (a free rigid-body mode) may factorise
@@ -250,7 +304,13 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // ghost, first-order ghosts of session 12: the tip error 0.164 % the same to all
     // printed digits with and without), and a back-substitution costs 0.0074 s, not 0.036 s.
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
-    impl_->lu.compute(Aff);
+    if (order.sweep) {
+      impl_->lu.analyze_given(Aff, order.perm);
+      if (impl_->lu.info() == Eigen::Success) impl_->lu.factorize(Aff);
+    } else {
+      impl_->lu.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_AUTO;
+      impl_->lu.compute(Aff);
+    }
     ok = impl_->lu.info() == Eigen::Success;
     if (ok && nf > 0) {
       // Condition estimate: κ >= |x| |A| / |b| for A x = b; a rigid-body mode makes it huge.

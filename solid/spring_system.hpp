@@ -43,16 +43,20 @@ class SpringSolver {
   SpringSolver& operator=(SpringSolver&&) noexcept;
 
   // Factorises (A + diag(shift))_ff, the rows and columns of the dofs with fixed[d] == 0
-  // (shift: one entry per dof, or empty for none). Throws std::runtime_error if the
+  // (shift: one entry per dof, or empty for none). x: the particles' positions (dofs 2k,
+  // 2k+1 belong to particle k), for the choice of the fill-reducing ordering
+  // (solid/fill_ordering.hpp); empty: the solver's own. Throws std::runtime_error if the
   // matrix is singular (a free rigid-body mode).
   void factorize(const SparseMatrixD& A, std::span<const std::uint8_t> fixed,
-                 std::span<const double> shift, LinearSolver solver);
+                 std::span<const double> shift, LinearSolver solver, std::span<const Vec2> x = {});
   // Solves (A + diag(shift)) u = b for the free dofs, with u[d] = u_fixed[d] on fixed dofs.
   // b and u_fixed have 2N entries; u is written in full.
   void solve(std::span<const double> b, std::span<const double> u_fixed, std::span<double> u) const;
   LinearSolver used() const { return used_; }
   std::size_t free_dofs() const { return free_.size(); }
   double factor_seconds() const { return factor_seconds_; }
+  // The ordering of the last factorisation: "sweep" or the solver's own ("amd", "auto").
+  const char* ordering() const { return ordering_; }
 
  private:
   struct Impl;
@@ -61,6 +65,7 @@ class SpringSolver {
   std::vector<int> fixed_;  // fixed dof list
   LinearSolver used_ = LinearSolver::cholmod;
   double factor_seconds_ = 0.0;
+  const char* ordering_ = "auto";
 };
 
 }  // namespace mpsfsi

@@ -193,6 +193,33 @@ TEST(GhostSurface, TimoshenkoCantileverIsReproducedExactly) {
   EXPECT_LT(err, 1e-9 * beam.tip_deflection());
 }
 
+TEST(GhostSurface, InteriorRowsAreThoseOfTheLiteralOperator) {
+  // A row whose stencil (two bond hops, 4 spacings at re = 3 l0) reaches no ghost is the
+  // interior operator of Eq. (17), which the ghost assembly stamps from its first such
+  // row: on a 13 x 11 block (15 such particles) those rows equal the literal model's,
+  // whose particles there all have full neighbourhoods (n_i = n0), to rounding.
+  const int nx = 13, ny = 11;
+  const auto p = test::lattice(nx, ny, kL0);
+  Bonds bonds = test::lattice_bonds(p, kL0, 3.0);
+  const std::vector<Lame> lame(bonds.size(), lame_constants(kE, 0.3, Plane::stress));
+  const SparseMatrixD lit = assemble_spring_matrix(bonds, lame, {});
+  GhostSurface gs(bonds, lame);
+  GhostSides free_sides;
+  const SparseMatrixD g = gs.assemble(free_sides).A;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor, int> gr = g, lr = lit;
+  const double scale = lr.coeffs().cwiseAbs().maxCoeff();
+  int rows = 0;
+  for (int b = 4; b + 4 < ny; ++b)
+    for (int a = 4; a + 4 < nx; ++a)
+      for (int c = 0; c < 2; ++c) {
+        const int r = 2 * (b * nx + a) + c;
+        EXPECT_EQ(gr.row(r).nonZeros(), lr.row(r).nonZeros()) << "row " << r;
+        EXPECT_LT((gr.row(r) - lr.row(r)).norm(), 1e-12 * scale) << "row " << r;
+        ++rows;
+      }
+  EXPECT_EQ(rows, 2 * 5 * 3);
+}
+
 TEST(GhostSurface, MatrixDependsOnKindsAndLoadIsLinearInTheData) {
   // A u = f + c: A from the kinds of the sides alone, c linear in the tractions (so
   // SolidPhysics can keep one load per traction boundary).

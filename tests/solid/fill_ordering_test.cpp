@@ -1,0 +1,113 @@
+// Unit tests of the choice of fill-reducing ordering (solid/fill_ordering.hpp): a known
+// answer (a chain swept in order has no fill), the choice on a slender and on a compact
+// body, and the same solution with either ordering.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "solid/fill_ordering.hpp"
+#include "solid/spring_system.hpp"
+#include "solid_test_util.hpp"
+
+namespace mpsfsi {
+namespace {
+
+SparseMatrixD literal_matrix(const Bonds& b, double E = 1e7, double nu = 0.3) {
+  return assemble_spring_matrix(b, std::vector<Lame>(b.size(), lame_constants(E, nu, Plane::stress)), {});
+}
+
+TEST(FillOrdering, SweepOfAShuffledChainHasNoFill) {
+  // n particles on a line, numbered at random, each coupled to its two neighbours (2x2
+  // blocks): the sweep along the line is the chain's order, whose Cholesky has no fill,
+  // so its flop count on the particle graph is CHOLMOD's Σ_k c_k², c_k = 2 (diagonal and
+  // the next particle) for all but the last column (1): 4 (n − 1) + 1.
+  const int n = 40;
+  std::vector<int> slot(n);  // particle -> place on the line
+  std::iota(slot.begin(), slot.end(), 0);
+  std::shuffle(slot.begin(), slot.end(), std::mt19937(7));
+  std::vector<int> at(n);
+  for (int k = 0; k < n; ++k) at[static_cast<std::size_t>(slot[static_cast<std::size_t>(k)])] = k;
+  std::vector<Eigen::Triplet<double, int>> t;
+  std::vector<Vec2> x(n);
+  for (int k = 0; k < n; ++k) {
+    x[static_cast<std::size_t>(k)] = {1.0 * slot[static_cast<std::size_t>(k)], 0.0};
+    for (int m : {slot[static_cast<std::size_t>(k)] - 1, slot[static_cast<std::size_t>(k)], slot[static_cast<std::size_t>(k)] + 1}) {
+      if (m < 0 || m >= n) continue;
+      const int j = at[static_cast<std::size_t>(m)];
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) t.emplace_back(2 * k + a, 2 * j + b, j == k && a == b ? 4.0 : -1.0);
+    }
+  }
+  SparseMatrixD A(2 * n, 2 * n);
+  A.setFromTriplets(t.begin(), t.end());
+  std::vector<int> group(2 * n);
+  for (int d = 0; d < 2 * n; ++d) group[static_cast<std::size_t>(d)] = d / 2;
+  const FillOrdering f = choose_fill_ordering(A, group, x);
+  EXPECT_DOUBLE_EQ(f.sweep_flops, 4.0 * (n - 1) + 1.0);
+  EXPECT_GE(f.amd_flops, f.sweep_flops);  // no ordering beats no fill
+  // Taken only when strictly cheaper: here AMD finds the chain too, so the solver orders.
+  EXPECT_EQ(f.sweep, f.sweep_flops < f.amd_flops);
+}
+
+TEST(FillOrdering, SlenderBeamTakesTheSweepCompactPlateDoesNot) {
+  // A 97 x 9 strip (a beam) and a 31 x 31 plate, re = 3 l0: the band of the sweep is a
+  // cross-section wide, cheap for the beam and dear for the plate.
+  for (const auto& [nx, ny, sweep] : {std::tuple{97, 9, true}, std::tuple{31, 31, false}}) {
+    const auto p = test::lattice(nx, ny, 0.1);
+    const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
+    const SparseMatrixD A = literal_matrix(b);
+    std::vector<int> group(A.cols());
+    for (int d = 0; d < A.cols(); ++d) group[static_cast<std::size_t>(d)] = d / 2;
+    const FillOrdering f = choose_fill_ordering(A, group, p);
+    EXPECT_EQ(f.sweep, sweep) << nx << " x " << ny << ": sweep " << f.sweep_flops << " amd " << f.amd_flops;
+    if (sweep) {
+      EXPECT_LT(f.sweep_flops, 0.8 * f.amd_flops);
+      ASSERT_EQ(f.perm.size(), static_cast<std::size_t>(A.cols()));
+      std::vector<int> sorted = f.perm;
+      std::sort(sorted.begin(), sorted.end());
+      for (int d = 0; d < A.cols(); ++d) EXPECT_EQ(sorted[static_cast<std::size_t>(d)], d);
+      for (std::size_t q = 0; q + 1 < f.perm.size(); q += 2) EXPECT_EQ(f.perm[q] / 2, f.perm[q + 1] / 2);
+      // Along x: the first particle eliminated is on the column x = 0.
+      EXPECT_NEAR(p[static_cast<std::size_t>(f.perm[0] / 2)].x, 0.0, 1e-12);
+    }
+  }
+}
+
+TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
+  // The strip clamped at x = 0 under a load: the sweep (positions given) and the solver's
+  // own ordering solve the same system, with CHOLMOD and with UMFPACK (to rounding).
+  const auto p = test::lattice(97, 9, 0.1);
+  const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
+  const SparseMatrixD A = literal_matrix(b);
+  const std::size_t nd = static_cast<std::size_t>(A.cols());
+  std::vector<std::uint8_t> fixed(nd, 0);
+  std::vector<double> rhs(nd, 0.0), u0(nd, 0.0);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p[k].x < 1e-9) fixed[2 * k] = fixed[2 * k + 1] = 1;
+    rhs[2 * k + 1] = -1e3 * (1.0 + p[k].x);
+  }
+  for (LinearSolver s : {LinearSolver::cholmod, LinearSolver::umfpack}) {
+    SpringSolver own, swept;
+    own.factorize(A, fixed, {}, s);
+    swept.factorize(A, fixed, {}, s, p);
+    EXPECT_STREQ(own.ordering(), "auto");
+    EXPECT_STREQ(swept.ordering(), "sweep");
+    std::vector<double> u1(nd), u2(nd);
+    own.solve(rhs, u0, u1);
+    swept.solve(rhs, u0, u2);
+    double big = 0.0, diff = 0.0;
+    for (std::size_t d = 0; d < nd; ++d) {
+      big = std::max(big, std::abs(u1[d]));
+      diff = std::max(diff, std::abs(u1[d] - u2[d]));
+    }
+    EXPECT_GT(big, 0.0);
+    EXPECT_LT(diff, 1e-10 * big) << (s == LinearSolver::cholmod ? "cholmod" : "umfpack");
+  }
+}
+
+}  // namespace
+}  // namespace mpsfsi
