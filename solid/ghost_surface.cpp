@@ -385,9 +385,14 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
       const Vec2 s{-o.t.y, o.t.x};
       for (int c = 0; c < 2; ++c) {
         const double tc = c == 0 ? o.t.x : o.t.y, sc = c == 0 ? s.x : s.y;
-        const Affine v = value(i + o.a, j + o.b, c);
-        Dk.add(v, tc * f);
-        Rk.add(v, sc * f);
+        if (const int q = real(i + o.a, j + o.b); q >= 0) {
+          Dk.terms.emplace_back(2 * q + c, tc * f);
+          Rk.terms.emplace_back(2 * q + c, sc * f);
+        } else {
+          const Affine& v = ghost(i + o.a, j + o.b).u[c];
+          Dk.add(v, tc * f);
+          Rk.add(v, sc * f);
+        }
         Dk.terms.emplace_back(2 * k + c, -tc * f);
         Rk.terms.emplace_back(2 * k + c, -sc * f);
       }
@@ -411,6 +416,17 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
       if (!seen[static_cast<std::size_t>(col)]) { seen[static_cast<std::size_t>(col)] = 1; touched.push_back(col); }
       acc[static_cast<std::size_t>(col)] += f * v;
     }
+  };
+  const auto put_dof = [&](int col, double f) {
+    if (!with_matrices) return;
+    if (!seen[static_cast<std::size_t>(col)]) { seen[static_cast<std::size_t>(col)] = 1; touched.push_back(col); }
+    acc[static_cast<std::size_t>(col)] += f;
+  };
+  // Component c of the displacement at a site (a real dof, or a ghost's affine function).
+  const auto put_value = [&](int i, int j, int c, double f, double& cst) {
+    const int k = real(i, j);
+    if (k >= 0) put_dof(2 * k + c, f);
+    else put(ghost(i, j).u[c], f, cst);
   };
   // X_q (D or R) of a neighbour site as an affine function of the dofs.
   const auto dr_of = [&](int i, int j, int q, double f, double& cst) {
@@ -441,21 +457,22 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
       continue;
     }
     for (int c = 0; c < 2; ++c) {
-      double cst = 0.0, cd_self = 0.0, cr_self = 0.0;
+      double cst = 0.0, cd_self = 0.0, cr_self = 0.0, spring_self = 0.0;
       touched.clear();
       for (const Offset& o : offs) {
         const double f2 = 2.0 * d / n0_ * o.w;
         const Vec2 s{-o.t.y, o.t.x};
         const double tc = c == 0 ? o.t.x : o.t.y, sc = c == 0 ? s.x : s.y;
         const double spring = 2.0 * mu / (o.r * o.r) * f2;  // Eq. (14) term
-        put(value(i + o.a, j + o.b, c), spring, cst);
-        put(Affine::unit(2 * k + c), -spring, cst);
+        put_value(i + o.a, j + o.b, c, spring, cst);
+        spring_self -= spring;
         const double cd = lam * 0.5 / o.r * tc * f2, cr = -mu * 0.5 / o.r * sc * f2;  // D and R terms
         cd_self += cd;  // the particle's own D_i and R_i: once per row, below
         cr_self += cr;
         dr_of(i + o.a, j + o.b, 0, cd, cst);
         dr_of(i + o.a, j + o.b, 1, cr, cst);
       }
+      put_dof(2 * k + c, spring_self);
       dr_of(i, j, 0, cd_self, cst);
       dr_of(i, j, 1, cr_self, cst);
       std::sort(touched.begin(), touched.end());

@@ -263,6 +263,8 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
   used_ = solver;
   // The fill-reducing ordering: a sweep along a slender body, or the solver's own.
   FillOrdering order;
+  if (!x.empty() && 2 * x.size() != static_cast<std::size_t>(nd))
+    throw std::logic_error("SpringSolver::factorize: one position per particle (two dofs each) expected");
   if (!x.empty() && nf > 0) {
     std::vector<int> group(static_cast<std::size_t>(nf)), particle_group(x.size(), -1);
     std::vector<Vec2> gx;
