@@ -275,13 +275,14 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     }
     order = choose_fill_ordering(Aff, group, gx);
   }
-  ordering_ = order.sweep ? "sweep" : "auto";
+  ordering_ = "auto";
   bool ok = false;
   if (solver == LinearSolver::cholmod) {
-    if (order.sweep) {
-      impl_->llt.analyze_given(Aff, order.perm);
-      if (impl_->llt.info() == Eigen::Success) impl_->llt.factorize(Aff);
-    } else {
+    if (order.sweep) impl_->llt.analyze_given(Aff, order.perm);
+    if (order.sweep && impl_->llt.info() == Eigen::Success) {
+      impl_->llt.factorize(Aff);
+      ordering_ = "sweep";
+    } else {  // the solver's own ordering (also if the sweep's analysis failed)
       impl_->llt.compute(Aff);
     }
     ok = impl_->llt.info() == Eigen::Success;
@@ -306,10 +307,11 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // ghost, first-order ghosts of session 12: the tip error 0.164 % the same to all
     // printed digits with and without), and a back-substitution costs 0.0074 s, not 0.036 s.
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
-    if (order.sweep) {
-      impl_->lu.analyze_given(Aff, order.perm);
-      if (impl_->lu.info() == Eigen::Success) impl_->lu.factorize(Aff);
-    } else {
+    if (order.sweep) impl_->lu.analyze_given(Aff, order.perm);
+    if (order.sweep && impl_->lu.info() == Eigen::Success) {
+      impl_->lu.factorize(Aff);
+      ordering_ = "sweep";
+    } else {  // the solver's own ordering (also if the sweep's analysis failed)
       impl_->lu.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_AUTO;
       impl_->lu.compute(Aff);
     }

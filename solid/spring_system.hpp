@@ -55,7 +55,7 @@ class SpringSolver {
   LinearSolver used() const { return used_; }
   std::size_t free_dofs() const { return free_.size(); }
   double factor_seconds() const { return factor_seconds_; }
-  // The ordering of the last factorisation: "sweep" or the solver's own ("amd", "auto").
+  // The ordering of the last factorisation: "sweep", or "auto" (the solver's own).
   const char* ordering() const { return ordering_; }
 
  private:
