@@ -1,9 +1,7 @@
 #include "solid/fill_ordering.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <numeric>
-#include <stdexcept>
 
 #include <cholmod.h>
 
@@ -11,18 +9,22 @@ namespace mpsfsi {
 
 namespace {
 
-// The particle graph of A's pattern, symmetrised (A may hold one triangle, or not be
-// symmetric), without self loops: CSR with sorted, distinct neighbours.
-void particle_graph(const SparseMatrixD& A, std::span<const int> group, int groups, std::vector<int>& start,
-                    std::vector<int>& adj) {
-  const int n = static_cast<int>(A.cols());
-  std::vector<int> dstart(static_cast<std::size_t>(groups) + 1, 0), dofs(static_cast<std::size_t>(n));
+// The dofs of each particle as CSR (dstart, dofs), in increasing order.
+void dofs_of_groups(std::span<const int> group, int groups, std::vector<int>& dstart, std::vector<int>& dofs) {
+  const int n = static_cast<int>(group.size());
+  dstart.assign(static_cast<std::size_t>(groups) + 1, 0);
+  dofs.resize(static_cast<std::size_t>(n));
   for (int d = 0; d < n; ++d) ++dstart[static_cast<std::size_t>(group[static_cast<std::size_t>(d)]) + 1];
   std::partial_sum(dstart.begin(), dstart.end(), dstart.begin());
-  {
-    std::vector<int> put(dstart.begin(), dstart.end() - 1);
-    for (int d = 0; d < n; ++d) dofs[static_cast<std::size_t>(put[static_cast<std::size_t>(group[static_cast<std::size_t>(d)])]++)] = d;
-  }
+  std::vector<int> put(dstart.begin(), dstart.end() - 1);
+  for (int d = 0; d < n; ++d) dofs[static_cast<std::size_t>(put[static_cast<std::size_t>(group[static_cast<std::size_t>(d)])]++)] = d;
+}
+
+// The particle graph of A's pattern, symmetrised (A may hold one triangle, or not be
+// symmetric), without self loops: CSR with sorted, distinct neighbours.
+void particle_graph(const SparseMatrixD& A, std::span<const int> group, std::span<const int> dstart,
+                    std::span<const int> dofs, std::vector<int>& start, std::vector<int>& adj) {
+  const int groups = static_cast<int>(dstart.size()) - 1;
   // One direction (the columns of each particle's dofs), then both.
   std::vector<int> s1(static_cast<std::size_t>(groups) + 1, 0), a1, mark(static_cast<std::size_t>(groups), -1);
   a1.reserve(static_cast<std::size_t>(A.nonZeros()) / 3);
@@ -79,8 +81,9 @@ FillOrdering choose_fill_ordering(const SparseMatrixD& A, std::span<const int> g
     const Vec2 &p = x[static_cast<std::size_t>(a)], &q = x[static_cast<std::size_t>(b)];
     return along_x ? (p.x < q.x || (p.x == q.x && p.y < q.y)) : (p.y < q.y || (p.y == q.y && p.x < q.x));
   });
-  std::vector<int> start, adj;
-  particle_graph(A, group, groups, start, adj);
+  std::vector<int> dstart, dofs, start, adj;
+  dofs_of_groups(group, groups, dstart, dofs);
+  particle_graph(A, group, dstart, dofs, start, adj);
   // Flops of the two from CHOLMOD's (simplicial) symbolic analysis of the graph, without
   // the postordering (the sweep is then taken as it is).
   cholmod_common cc;
@@ -114,18 +117,10 @@ FillOrdering choose_fill_ordering(const SparseMatrixD& A, std::span<const int> g
   out.sweep = out.sweep_flops >= 0.0 && out.amd_flops >= 0.0 && out.sweep_flops < out.amd_flops;
   if (!out.sweep) return out;
   // Expand to the dofs: a particle's dofs consecutively, in increasing order.
-  std::vector<int> first(static_cast<std::size_t>(groups), -1), second(static_cast<std::size_t>(groups), -1);
-  for (int d = 0; d < n; ++d) {
-    const auto g = static_cast<std::size_t>(group[static_cast<std::size_t>(d)]);
-    (first[g] < 0 ? first[g] : second[g]) = d;
-  }
   out.perm.reserve(static_cast<std::size_t>(n));
-  for (int u : sweep) {
-    if (first[static_cast<std::size_t>(u)] >= 0) out.perm.push_back(first[static_cast<std::size_t>(u)]);
-    if (second[static_cast<std::size_t>(u)] >= 0) out.perm.push_back(second[static_cast<std::size_t>(u)]);
-  }
-  if (static_cast<int>(out.perm.size()) != n)
-    throw std::logic_error("choose_fill_ordering: a particle with more than two dofs");
+  for (int u : sweep)
+    for (int q = dstart[static_cast<std::size_t>(u)]; q < dstart[static_cast<std::size_t>(u) + 1]; ++q)
+      out.perm.push_back(dofs[static_cast<std::size_t>(q)]);
   return out;
 }
 

@@ -48,9 +48,11 @@ TEST(FillOrdering, SweepOfAShuffledChainHasNoFill) {
   for (int d = 0; d < 2 * n; ++d) group[static_cast<std::size_t>(d)] = d / 2;
   const FillOrdering f = choose_fill_ordering(A, group, x);
   EXPECT_DOUBLE_EQ(f.sweep_flops, 4.0 * (n - 1) + 1.0);
-  EXPECT_GE(f.amd_flops, f.sweep_flops);  // no ordering beats no fill
-  // Taken only when strictly cheaper: here AMD finds the chain too, so the solver orders.
-  EXPECT_EQ(f.sweep, f.sweep_flops < f.amd_flops);
+  // Minimum degree eliminates the chain from its ends, with no fill either: the same count,
+  // so the sweep (taken only when strictly cheaper) is not taken and the solver orders.
+  EXPECT_DOUBLE_EQ(f.amd_flops, 4.0 * (n - 1) + 1.0);
+  EXPECT_FALSE(f.sweep);
+  EXPECT_TRUE(f.perm.empty());
 }
 
 TEST(FillOrdering, SlenderBeamTakesTheSweepCompactPlateDoesNot) {
