@@ -64,6 +64,12 @@ add_subdirectory(common)
 mpsfsi_optional_module(fluid mpsfsi_common)
 mpsfsi_link_hypre(mpsfsi_fluid)
 mpsfsi_optional_module(solid mpsfsi_common)
+if(TARGET mpsfsi_solid)
+  # LAPACK's dgbtrf: the dense band LU of solid/band_lu.cpp (OpenBLAS's under Debian's
+  # alternatives when libopenblas0-pthread is installed).
+  find_package(LAPACK REQUIRED)
+  target_link_libraries(mpsfsi_solid PRIVATE LAPACK::LAPACK)
+endif()
 set(_coupling_deps mpsfsi_common)
 foreach(_m fluid solid)
   if(TARGET mpsfsi_${_m})

@@ -80,20 +80,25 @@ Case make_beam(double L, double h, double l0) {
 }
 
 // The factorisation again with the solid's choice of ordering (solid/fill_ordering.hpp)
-// and with the solver's own, alternated, best of `reps` each: their ratio in one run.
+// and with the solver's own, alternated, best of `reps` each: their ratio in one run. For
+// the LU also the sweep through UMFPACK, without the dense band (solid/band_lu.hpp).
 void compare_orderings(const SolidModel& m, LinearSolver solver, int reps) {
-  double best[2] = {1e300, 1e300};
+  const bool lu = solver == LinearSolver::umfpack;
+  double best[3] = {1e300, 1e300, 1e300};
   std::string chosen;
   for (int r = 0; r < reps; ++r)
-    for (int own = 0; own < 2; ++own) {
+    for (int v = 0; v < (lu ? 3 : 2); ++v) {  // 0 the solid's, 1 the solver's own, 2 sweep without band
       SpringSolver s;
+      s.allow_band_lu(v != 2);
       const double t0 = now();
-      s.factorize(m.matrix(), m.fixed(), {}, solver, own ? std::span<const Vec2>{} : std::span<const Vec2>(m.bonds().x0));
-      best[own] = std::min(best[own], now() - t0);
-      if (!own) chosen = s.ordering();
+      s.factorize(m.matrix(), m.fixed(), {}, solver, v == 1 ? std::span<const Vec2>{} : std::span<const Vec2>(m.bonds().x0));
+      best[v] = std::min(best[v], now() - t0);
+      if (v == 0) chosen = s.ordering();
     }
   std::printf("  factorisation again (best of %d): the solid's ordering (%s) %.4f s | the solver's own %.4f s | ratio %.2f\n",
               reps, chosen.c_str(), best[0], best[1], best[1] / best[0]);
+  if (lu)
+    std::printf("  the sweep through UMFPACK (no band) %.4f s | ratio to the solid's %.2f\n", best[2], best[2] / best[0]);
 }
 
 void run(const char* label, double L, double h, double l0) {
@@ -132,7 +137,7 @@ void run(const char* label, double L, double h, double l0) {
 }
 
 // The same beam with surface: ghost (solid/ghost_surface.hpp): the ghost-extended matrix
-// (not symmetric) and its load, UMFPACK LU.
+// (not symmetric) and its load, LU (UMFPACK, or the sweep's dense band).
 void run_ghost(const char* label, double L, double h, double l0) {
   Case c = make_beam(L, h, l0);
   const TimoshenkoBeam beam{1000.0, L, h, 1e7, 0.3, Plane::stress};
@@ -159,7 +164,7 @@ void run_ghost(const char* label, double L, double h, double l0) {
   const double t3 = now();
   const double factor = c.model->solver().factor_seconds(), back = (t3 - t2) / reps;
   std::printf("%s: particles %zu, dofs %zu, nnz(A) %zu\n", label, c.model->size(), c.model->solver().free_dofs(), nnz);
-  std::printf("  ghost assembly (matrix + load) %.4f s | factorisation (UMFPACK) %.4f s | first solve %.4f s\n",
+  std::printf("  ghost assembly (matrix + load) %.4f s | factorisation (LU) %.4f s | first solve %.4f s\n",
               ta - t0, factor, t2 - t1);
   std::printf("  assembly + factorisation + solve = %.4f s (CPU %.4f s; ordering: %s)\n", t2 - t0, c2 - c0, c.model->solver().ordering());
   std::printf("  back-substitution (new load) %.5f s = %.3f of the factorisation\n", back, back / factor);

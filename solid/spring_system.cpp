@@ -8,6 +8,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 
+#include "solid/band_lu.hpp"
 #include "solid/fill_ordering.hpp"
 
 namespace mpsfsi {
@@ -184,7 +185,24 @@ struct SpringSolver::Impl {
   SparseMatrixD Aff, Afc;
   CholmodLLT llt;
   UmfpackLU lu;
+  BandLU band;
+  bool banded = false;  // the LU is `band`, not `lu`
 };
+
+namespace {
+// When the LU takes the sweep as a dense band (solid/band_lu.hpp): its flops (2 n kl ku)
+// at most kBandFlopRatio times those of the sparse LU of the same ordering, and the band
+// at most kBandBytes. The dense band kernels run about 3x faster per flop than UMFPACK's
+// fronts here (cantilever 4257, ghost: 2.8e9 flops in 0.12-0.15 s against 1.4e9 in
+// 0.29-0.38 s). The sparse LU's flops are estimated from the particle graph's Cholesky
+// (FillOrdering::sweep_flops): 2x2 blocks (x 8) and an LU (x 2).
+constexpr double kBandFlopRatio = 2.5;
+constexpr std::size_t kBandBytes = std::size_t{512} << 20;
+bool band_pays(int n, Bandwidth bw, double graph_cholesky_flops) {
+  return band_entries(n, bw) * sizeof(double) <= kBandBytes &&
+         band_flops(n, bw) <= kBandFlopRatio * 16.0 * graph_cholesky_flops;
+}
+}  // namespace
 
 SpringSolver::SpringSolver() : impl_(std::make_unique<Impl>()) {
   cholmod_common& c = impl_->llt.cholmod();
@@ -261,6 +279,7 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     }
   }
   used_ = solver;
+  impl_->banded = false;
   // The fill-reducing ordering: a sweep along a slender body, or the solver's own.
   FillOrdering order;
   if (!x.empty() && 2 * x.size() != static_cast<std::size_t>(nd))
@@ -307,19 +326,29 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // ghost, first-order ghosts of session 12: the tip error 0.164 % the same to all
     // printed digits with and without), and a back-substitution costs 0.0074 s, not 0.036 s.
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
-    if (order.sweep) impl_->lu.analyze_given(Aff, order.perm);
-    if (order.sweep && impl_->lu.info() == Eigen::Success) {
-      impl_->lu.factorize(Aff);
-      ordering_ = "sweep";
-    } else {  // the solver's own ordering (also if the sweep's analysis failed)
-      impl_->lu.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_AUTO;
-      impl_->lu.compute(Aff);
+    const Bandwidth bw = order.sweep && band_lu_ ? band_of(Aff, order.perm) : Bandwidth{};
+    if (order.sweep && band_lu_ && band_pays(nf, bw, order.sweep_flops)) {
+      impl_->banded = true;
+      ok = impl_->band.factorize(Aff, order.perm, bw);
+      ordering_ = "sweep, band LU";
+    } else {
+      if (order.sweep) impl_->lu.analyze_given(Aff, order.perm);
+      if (order.sweep && impl_->lu.info() == Eigen::Success) {
+        impl_->lu.factorize(Aff);
+        ordering_ = "sweep";
+      } else {  // the solver's own ordering (also if the sweep's analysis failed)
+        impl_->lu.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_AUTO;
+        impl_->lu.compute(Aff);
+      }
+      ok = impl_->lu.info() == Eigen::Success;
     }
-    ok = impl_->lu.info() == Eigen::Success;
     if (ok && nf > 0) {
       // Condition estimate: κ >= |x| |A| / |b| for A x = b; a rigid-body mode makes it huge.
-      const Eigen::VectorXd bb = Eigen::VectorXd::Ones(nf);
-      const Eigen::VectorXd x = impl_->lu.solve(bb);
+      // (The band's pivots alone do not show it: min/max |u_jj| was 4.8e-14 for a free
+      // rotation against 1e-4 for the same strip held, too close to tell reliably.)
+      Eigen::VectorXd x = Eigen::VectorXd::Ones(nf);
+      if (impl_->banded) impl_->band.solve(std::span<double>(x.data(), static_cast<std::size_t>(nf)));
+      else x = impl_->lu.solve(Eigen::VectorXd(x));
       double anorm = 0.0;
       for (int c = 0; c < nf; ++c)
         for (SparseMatrixD::InnerIterator it(Aff, c); it; ++it) anorm = std::max(anorm, std::abs(it.value()));
@@ -341,8 +370,13 @@ void SpringSolver::solve(std::span<const double> b, std::span<const double> u_fi
   for (int k = 0; k < nf; ++k) rhs[k] = b[free_[k]];
   for (std::size_t k = 0; k < fixed_.size(); ++k) uc[static_cast<int>(k)] = u_fixed[fixed_[k]];
   if (uc.size() > 0) rhs -= impl_->Afc * uc;
-  Eigen::VectorXd x = used_ == LinearSolver::cholmod ? Eigen::VectorXd(impl_->llt.solve(rhs))
-                                                     : Eigen::VectorXd(impl_->lu.solve(rhs));
+  Eigen::VectorXd x;
+  if (impl_->banded) {
+    impl_->band.solve(std::span<double>(rhs.data(), static_cast<std::size_t>(nf)));
+    x = std::move(rhs);
+  } else {
+    x = used_ == LinearSolver::cholmod ? Eigen::VectorXd(impl_->llt.solve(rhs)) : Eigen::VectorXd(impl_->lu.solve(rhs));
+  }
   for (int k = 0; k < nf; ++k) u[free_[k]] = x[k];
   for (std::size_t k = 0; k < fixed_.size(); ++k) u[fixed_[k]] = u_fixed[fixed_[k]];
 }

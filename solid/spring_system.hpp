@@ -55,8 +55,11 @@ class SpringSolver {
   LinearSolver used() const { return used_; }
   std::size_t free_dofs() const { return free_.size(); }
   double factor_seconds() const { return factor_seconds_; }
-  // The ordering of the last factorisation: "sweep", or "auto" (the solver's own).
+  // The ordering of the last factorisation: "sweep", "sweep, band LU" (the LU of the sweep
+  // as a dense band, solid/band_lu.hpp, in place of UMFPACK), or "auto" (the solver's own).
   const char* ordering() const { return ordering_; }
+  // Whether the LU may take a narrow sweep's band densely (default true); false keeps UMFPACK.
+  void allow_band_lu(bool on) { band_lu_ = on; }
 
  private:
   struct Impl;
@@ -66,6 +69,7 @@ class SpringSolver {
   LinearSolver used_ = LinearSolver::cholmod;
   double factor_seconds_ = 0.0;
   const char* ordering_ = "auto";
+  bool band_lu_ = true;
 };
 
 }  // namespace mpsfsi

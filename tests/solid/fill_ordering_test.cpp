@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "solid/fill_ordering.hpp"
@@ -81,7 +83,8 @@ TEST(FillOrdering, SlenderBeamTakesTheSweepCompactPlateDoesNot) {
 
 TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
   // The strip clamped at x = 0 under a load: the sweep (positions given) and the solver's
-  // own ordering solve the same system, with CHOLMOD and with UMFPACK (to rounding).
+  // own ordering solve the same system, with CHOLMOD and with UMFPACK, and the LU of the
+  // sweep as a dense band (solid/band_lu.hpp) too (to rounding).
   const auto p = test::lattice(97, 9, 0.1);
   const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
   const SparseMatrixD A = literal_matrix(b);
@@ -92,12 +95,15 @@ TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
     if (p[k].x < 1e-9) fixed[2 * k] = fixed[2 * k + 1] = 1;
     rhs[2 * k + 1] = -1e3 * (1.0 + p[k].x);
   }
-  for (LinearSolver s : {LinearSolver::cholmod, LinearSolver::umfpack}) {
+  struct Variant { LinearSolver solver; bool band; const char* ordering; };
+  for (const Variant& v : {Variant{LinearSolver::cholmod, true, "sweep"}, Variant{LinearSolver::umfpack, false, "sweep"},
+                           Variant{LinearSolver::umfpack, true, "sweep, band LU"}}) {
     SpringSolver own, swept;
-    own.factorize(A, fixed, {}, s);
-    swept.factorize(A, fixed, {}, s, p);
+    swept.allow_band_lu(v.band);
+    own.factorize(A, fixed, {}, v.solver);
+    swept.factorize(A, fixed, {}, v.solver, p);
     EXPECT_STREQ(own.ordering(), "auto");
-    EXPECT_STREQ(swept.ordering(), "sweep");
+    EXPECT_STREQ(swept.ordering(), v.ordering);
     std::vector<double> u1(nd), u2(nd);
     own.solve(rhs, u0, u1);
     swept.solve(rhs, u0, u2);
@@ -107,8 +113,26 @@ TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
       diff = std::max(diff, std::abs(u1[d] - u2[d]));
     }
     EXPECT_GT(big, 0.0);
-    EXPECT_LT(diff, 1e-10 * big) << (s == LinearSolver::cholmod ? "cholmod" : "umfpack");
+    EXPECT_LT(diff, 1e-10 * big) << v.ordering;
   }
+}
+
+TEST(FillOrdering, BandLUReportsAFreeRotation) {
+  // The strip held at one particle only: the rigid rotation about it is free. The band LU
+  // of the sweep leaves a pivot at rounding level, and the factorisation says "singular".
+  const auto p = test::lattice(97, 9, 0.1);
+  const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
+  const SparseMatrixD A = literal_matrix(b);
+  std::vector<std::uint8_t> fixed(static_cast<std::size_t>(A.cols()), 0);
+  fixed[0] = fixed[1] = 1;
+  SpringSolver s;
+  try {
+    s.factorize(A, fixed, {}, LinearSolver::umfpack, p);
+    ADD_FAILURE() << "a free rotation factorised";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
+  }
+  EXPECT_STREQ(s.ordering(), "sweep, band LU");
 }
 
 }  // namespace

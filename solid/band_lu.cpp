@@ -1,0 +1,145 @@
+#include "solid/band_lu.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <stdexcept>
+
+#include <sys/mman.h>
+#include <chrono>
+#include <cstdio>
+
+extern "C" void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
+                        int* ipiv, int* info);
+
+namespace mpsfsi {
+
+namespace {
+std::vector<int> positions(std::span<const int> perm) {
+  std::vector<int> pos(perm.size(), -1);
+  for (std::size_t k = 0; k < perm.size(); ++k) {
+    const int r = perm[k];
+    if (r < 0 || static_cast<std::size_t>(r) >= perm.size() || pos[static_cast<std::size_t>(r)] >= 0)
+      throw std::logic_error("band LU: perm is not a permutation");
+    pos[static_cast<std::size_t>(r)] = static_cast<int>(k);
+  }
+  return pos;
+}
+}  // namespace
+
+Bandwidth band_of(const SparseMatrixD& A, std::span<const int> perm) {
+  const std::vector<int> pos = positions(perm);
+  Bandwidth bw;
+  for (int c = 0; c < A.outerSize(); ++c) {
+    const int pc = pos[static_cast<std::size_t>(c)];
+    for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
+      const int d = pos[static_cast<std::size_t>(it.row())] - pc;
+      bw.lower = std::max(bw.lower, d);
+      bw.upper = std::max(bw.upper, -d);
+    }
+  }
+  return bw;
+}
+
+std::size_t band_entries(int n, Bandwidth bw) {
+  return static_cast<std::size_t>(2 * bw.lower + bw.upper + 1) * static_cast<std::size_t>(n);
+}
+
+double band_flops(int n, Bandwidth bw) { return 2.0 * n * bw.lower * static_cast<double>(bw.upper); }
+
+BandLU::~BandLU() {
+  if (ab_) munmap(ab_, ab_capacity_ * sizeof(double));
+}
+
+bool BandLU::factorize(const SparseMatrixD& A, std::span<const int> perm, Bandwidth bw) {
+  if (A.rows() != A.cols() || static_cast<std::size_t>(A.rows()) != perm.size())
+    throw std::logic_error("band LU: A must be square with one perm entry per row");
+  n_ = static_cast<int>(A.rows());
+  bw_ = bw;
+  const int kl = bw.lower, ku = bw.upper, kv = kl + ku;
+  // dgbtrf's layout: A(i, j) at row kv + i − j of column j; rows 0 .. kl−1 take the fill
+  // of the row interchanges, rows kv + 1 .. kv + kl the multipliers of L.
+  ldab_ = 2 * kl + ku + 1;
+  const std::size_t entries = band_entries(n_, bw);
+  const auto total = static_cast<std::ptrdiff_t>(entries);
+  if (entries > ab_capacity_) {
+    if (ab_) munmap(ab_, ab_capacity_ * sizeof(double));
+    ab_ = nullptr;
+    ab_capacity_ = 0;
+    void* p = mmap(nullptr, entries * sizeof(double), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    ab_ = static_cast<double*>(p);
+    ab_capacity_ = entries;
+    // Fresh pages are zero: touch one entry per page, on two threads.
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t q = 0; q < total; q += 512) ab_[q] = 0.0;
+  } else {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t q = 0; q < total; ++q) ab_[q] = 0.0;
+  }
+  perm_.assign(perm.begin(), perm.end());
+  const std::vector<int> pos = positions(perm);
+  bool outside = false;
+#pragma omp parallel for schedule(static) reduction(|| : outside)
+  for (int c = 0; c < n_; ++c) {
+    const int pc = pos[static_cast<std::size_t>(c)];
+    double* col = ab_ + static_cast<std::size_t>(pc) * static_cast<std::size_t>(ldab_) + kv;
+    for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
+      const int d = pos[static_cast<std::size_t>(it.row())] - pc;
+      if (d > kl || -d > ku) { outside = true; continue; }
+      col[d] += it.value();
+    }
+  }
+  if (outside) throw std::logic_error("band LU: an entry lies outside the given band");
+  ipiv_.assign(static_cast<std::size_t>(n_), 0);
+  int info = 0;
+  if (n_ > 0) dgbtrf_(&n_, &n_, &kl, &ku, ab_, &ldab_, ipiv_.data(), &info);
+  if (info < 0) throw std::logic_error("band LU: dgbtrf rejected argument " + std::to_string(-info));
+  // Row j of U ends at column JU_j (dgbtrf's running bound: the pivot of column j came
+  // from row ipiv_j ≤ j + kl and brings that row's ku superdiagonals); JU is
+  // non-decreasing, so column j of U starts at the first row i with JU_i ≥ j.
+  top_.assign(static_cast<std::size_t>(n_), 0);
+  int ju = -1, i = 0;
+  std::vector<int> end(static_cast<std::size_t>(n_));
+  for (int j = 0; j < n_; ++j) {
+    ju = std::max(ju, std::min(ipiv_[static_cast<std::size_t>(j)] - 1 + ku, n_ - 1));
+    end[static_cast<std::size_t>(j)] = ju;
+  }
+  for (int j = 0; j < n_; ++j) {
+    while (end[static_cast<std::size_t>(i)] < j) ++i;
+    top_[static_cast<std::size_t>(j)] = std::max(i, j - kv);
+  }
+  y_.assign(static_cast<std::size_t>(n_), 0.0);
+  return info == 0;
+}
+
+void BandLU::solve(std::span<double> b) const {
+  const int kl = bw_.lower, kv = bw_.lower + bw_.upper;
+  const auto ld = static_cast<std::size_t>(ldab_);
+  double* y = y_.data();
+  for (int k = 0; k < n_; ++k) y[k] = b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])];
+  // L y = P b: the interchanges and multipliers column by column, as dgbtrs applies them.
+  for (int j = 0; j < n_; ++j) {
+    const int p = ipiv_[static_cast<std::size_t>(j)] - 1;
+    if (p != j) std::swap(y[j], y[p]);
+    const double yj = y[j];
+    if (yj == 0.0) continue;
+    const double* l = ab_ + static_cast<std::size_t>(j) * ld + kv + 1;
+    const int m = std::min(kl, n_ - 1 - j);
+    double* yy = y + j + 1;
+    for (int q = 0; q < m; ++q) yy[q] -= yj * l[q];
+  }
+  // U x = y, column by column from the last, over U's rows top_j .. j − 1 only.
+  for (int j = n_ - 1; j >= 0; --j) {
+    const double* u = ab_ + static_cast<std::size_t>(j) * ld + kv;  // u[0] = U(j, j)
+    const double xj = (y[j] /= u[0]);
+    if (xj == 0.0) continue;
+    const int t = top_[static_cast<std::size_t>(j)];
+    const double* uc = u - (j - t);
+    double* yy = y + t;
+    for (int q = 0; q < j - t; ++q) yy[q] -= xj * uc[q];
+  }
+  for (int k = 0; k < n_; ++k) b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])] = y[k];
+}
+
+}  // namespace mpsfsi

@@ -1,0 +1,115 @@
+// Unit tests of the dense band LU (solid/band_lu.hpp): the half-bandwidths of a permuted
+// pattern (known answers), solutions against Eigen's dense LU on matrices that force row
+// interchanges, and an exactly singular matrix.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "solid/band_lu.hpp"
+
+namespace mpsfsi {
+namespace {
+
+SparseMatrixD from_dense(const Eigen::MatrixXd& M) {
+  SparseMatrixD A = M.sparseView(0.0, 0.0);
+  A.makeCompressed();
+  return A;
+}
+
+TEST(BandLU, BandwidthOfAPermutedPattern) {
+  // Entries (0, 3) and (4, 1) of a 5 x 5 diagonal matrix: kl = 3, ku = 3 as numbered;
+  // reversed, (0, 3) sits at (4, 1) and (4, 1) at (0, 3): the same; the order
+  // 0 3 1 4 2 puts (0, 3) at (0, 1) and (4, 1) at (3, 2): kl = 1, ku = 1.
+  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(5, 5);
+  M(0, 3) = 2.0;
+  M(4, 1) = 3.0;
+  const SparseMatrixD A = from_dense(M);
+  const std::vector<int> id{0, 1, 2, 3, 4}, rev{4, 3, 2, 1, 0}, good{0, 3, 1, 4, 2};
+  const Bandwidth a = band_of(A, id), b = band_of(A, rev), c = band_of(A, good);
+  EXPECT_EQ(a.lower, 3);
+  EXPECT_EQ(a.upper, 3);
+  EXPECT_EQ(b.lower, 3);
+  EXPECT_EQ(b.upper, 3);
+  EXPECT_EQ(c.lower, 1);
+  EXPECT_EQ(c.upper, 1);
+  EXPECT_EQ(band_entries(5, c), std::size_t{4 * 5});
+  EXPECT_DOUBLE_EQ(band_flops(5, c), 10.0);
+}
+
+TEST(BandLU, SolvesLikeADenseLUWithRowInterchanges) {
+  // A band matrix (kl = 7, ku = 4, n = 300) under a random permutation: small random
+  // entries (|a| <= 0.3) and, in each triple of rows, the large ones (6) at (i + 1, i),
+  // (i, i + 1) and (i + 2, i + 2), so that partial pivoting interchanges rows i and i + 1
+  // (which gives U entries beyond ku) and each row is diagonally dominant after the
+  // interchange (κ about 3e2). Reference: Eigen's dense partial-pivoting LU. Tolerance
+  // 1e-12 relative: both are backward stable, so they agree to about κ times rounding.
+  const int n = 300, kl = 7, ku = 4;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);  // banded in the permuted numbering
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - kl); j <= std::min(n - 1, i + ku); ++j) B(i, j) = 0.3 * u(rng);
+  for (int i = 0; i + 2 < n; i += 3) {
+    B(i + 1, i) = 6.0;
+    B(i, i + 1) = -6.0;
+    B(i + 2, i + 2) = 6.0;
+  }
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  Eigen::MatrixXd M(n, n);  // A(perm[r], perm[c]) = B(r, c)
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) M(perm[static_cast<std::size_t>(r)], perm[static_cast<std::size_t>(c)]) = B(r, c);
+  const SparseMatrixD A = from_dense(M);
+  const Bandwidth bw = band_of(A, perm);
+  EXPECT_EQ(bw.lower, kl);
+  EXPECT_EQ(bw.upper, ku);
+  BandLU lu;
+  ASSERT_TRUE(lu.factorize(A, perm, bw));
+  for (int rep = 0; rep < 2; ++rep) {  // the second solve reuses the factor
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b[i] = u(rng);
+    const Eigen::VectorXd ref = M.partialPivLu().solve(b);
+    std::vector<double> x(b.data(), b.data() + n);
+    lu.solve(x);
+    double err = 0.0;
+    for (int i = 0; i < n; ++i) err = std::max(err, std::abs(x[static_cast<std::size_t>(i)] - ref[i]));
+    EXPECT_LT(err, 1e-12 * ref.lpNorm<Eigen::Infinity>());
+  }
+  // Refactorising a smaller matrix reuses the band's memory.
+  const SparseMatrixD I = from_dense(Eigen::MatrixXd::Identity(3, 3) * 2.0);
+  ASSERT_TRUE(lu.factorize(I, std::vector<int>{2, 0, 1}, band_of(I, std::vector<int>{2, 0, 1})));
+  std::vector<double> y{2.0, 4.0, 6.0};
+  lu.solve(y);
+  EXPECT_DOUBLE_EQ(y[0], 1.0);
+  EXPECT_DOUBLE_EQ(y[1], 2.0);
+  EXPECT_DOUBLE_EQ(y[2], 3.0);
+}
+
+TEST(BandLU, ExactlySingularIsReported) {
+  // Two equal rows: dgbtrf meets an exactly zero pivot.
+  Eigen::MatrixXd M(3, 3);
+  M << 1, 2, 0, 1, 2, 0, 0, 1, 1;
+  const SparseMatrixD A = from_dense(M);
+  const std::vector<int> id{0, 1, 2};
+  BandLU lu;
+  EXPECT_FALSE(lu.factorize(A, id, band_of(A, id)));
+}
+
+TEST(BandLU, RejectsAnEntryOutsideTheBand) {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(4, 4);
+  M(3, 0) = 1.0;
+  const SparseMatrixD A = from_dense(M);
+  const std::vector<int> id{0, 1, 2, 3};
+  BandLU lu;
+  EXPECT_THROW(lu.factorize(A, id, Bandwidth{1, 1}), std::logic_error);
+}
+
+}  // namespace
+}  // namespace mpsfsi
