@@ -142,4 +142,16 @@ void BandLU::solve(std::span<double> b) const {
   for (int k = 0; k < n_; ++k) b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])] = y[k];
 }
 
+double BandLU::pivot_ratio() const {
+  if (n_ == 0) return 1.0;
+  const auto ld = static_cast<std::size_t>(ldab_), kv = static_cast<std::size_t>(bw_.lower + bw_.upper);
+  double lo = std::abs(ab_[kv]), hi = lo;
+  for (std::size_t j = 1; j < static_cast<std::size_t>(n_); ++j) {
+    const double d = std::abs(ab_[j * ld + kv]);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  return hi > 0.0 ? lo / hi : 0.0;
+}
+
 }  // namespace mpsfsi

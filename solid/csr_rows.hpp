@@ -20,6 +20,13 @@ class CsrRows {
   }
   void put(int col, double v) { inner_.push_back(col); value_.push_back(v); }
   void end_row() { outer_.push_back(static_cast<int>(inner_.size())); }
+  // The rows of `b` after these.
+  void append(const CsrRows& b) {
+    const int base = outer_.back();
+    for (std::size_t r = 1; r < b.outer_.size(); ++r) outer_.push_back(base + b.outer_[r]);
+    inner_.insert(inner_.end(), b.inner_.begin(), b.inner_.end());
+    value_.insert(value_.end(), b.value_.begin(), b.value_.end());
+  }
   // Rows need not have sorted columns: the CSC built here (a counting sort by column)
   // has sorted rows in every column.
   SparseMatrixD to_csc(int cols) const {

@@ -3,11 +3,14 @@
 #include "solid/ghost_surface.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <unordered_map>
 #include <utility>
+
+#include <omp.h>
 
 #include "solid/affine_terms.hpp"
 #include "solid/csr_rows.hpp"
@@ -79,6 +82,9 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
   };
   std::unordered_map<std::int64_t, Ghost> memo;
   std::function<const Ghost&(int, int)> ghost;
+  bool frozen = false;                      // the memo complete (see the rows below)
+  std::atomic<bool> missing_ghost{false};   // a read of a ghost not in the memo once frozen
+  const Ghost no_ghost{};
   const auto value = [&](int i, int j, int c) -> Affine {
     const int k = real(i, j);
     if (k >= 0) return Affine::unit(2 * k + c);
@@ -144,6 +150,10 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
   ghost = [&](int i, int j) -> const Ghost& {
     const std::int64_t key = (static_cast<std::int64_t>(i) + 1000000) * 4000000 + (j + 1000000);
     if (auto f = memo.find(key); f != memo.end()) return f->second;
+    if (frozen) {  // read-only from the rows on (they run in parallel): report, do not insert
+      missing_ghost = true;
+      return no_ghost;
+    }
     Ghost g;
     const bool ox = i < 0 || i > it, oy = j < 0 || j > jt;
     const int xs = i < 0 ? 0 : 1, ys = j < 0 ? 2 : 3;                              // the sides beyond which it lies
@@ -304,69 +314,60 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
       have_dr_stencil = true;
     }
   }
-  // Eq. (17) row by row: K u + c, accumulated densely per row.
-  std::vector<double> acc(static_cast<std::size_t>(2 * N), 0.0);
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(2 * N), 0);
-  std::vector<int> touched;
-  const auto put = [&](const Affine& a, double f, double& cst) {
-    cst += f * a.c;
-    if (!with_matrices) return;
-    for (const auto& [col, v] : a.terms) {
-      if (!seen[static_cast<std::size_t>(col)]) { seen[static_cast<std::size_t>(col)] = 1; touched.push_back(col); }
-      acc[static_cast<std::size_t>(col)] += f * v;
-    }
-  };
-  const auto put_dof = [&](int col, double f) {
-    if (!with_matrices) return;
-    if (!seen[static_cast<std::size_t>(col)]) { seen[static_cast<std::size_t>(col)] = 1; touched.push_back(col); }
-    acc[static_cast<std::size_t>(col)] += f;
-  };
-  // Component c of the displacement at a site (a real dof, or a ghost's affine function).
-  const auto put_value = [&](int i, int j, int c, double f, double& cst) {
-    const int k = real(i, j);
-    if (k >= 0) put_dof(2 * k + c, f);
-    else put(ghost(i, j).u[c], f, cst);
-  };
-  // X_q (D or R) of a neighbour site as an affine function of the dofs.
-  const auto dr_of = [&](int i, int j, int q, double f, double& cst) {
-    const std::vector<Affine>& X = q == 0 ? D : R;
-    const int k = real(i, j);
-    if (k >= 0) { put(X[static_cast<std::size_t>(k)], f, cst); return; }
-    const Affine& a = ghost(i, j).dr[q];
-    for (const auto& [p, v] : a.terms) put(X[static_cast<std::size_t>(p)], f * v, cst);
-    cst += f * a.c;
+  // Eq. (17) row by row: K u + c, accumulated densely per row (per thread). The ghosts the
+  // rows read are those of the D/R loop above (a row reads its particle's 1-hop sites), so
+  // the memo is only read from here on: the rows are computed in parallel.
+  frozen = true;
+  struct Scratch {
+    std::vector<double> acc;
+    std::vector<std::uint8_t> seen;
+    std::vector<int> touched;
   };
   System sys;
   sys.load.assign(static_cast<std::size_t>(2 * N), 0.0);
-  // Likewise a row whose stencil (two bond hops: D and R of the neighbours) holds no ghost
-  // is the interior operator of Eq. (17), with no constant (at 4257 particles, 71 % of the
-  // rows). A is written row by row (CSR; columns sorted in the generic rows, not needed
-  // in the stamped ones: the conversion to CSC below sorts them).
-  std::array<std::vector<Tap>, 2> stencil;  // per row component
-  bool have_stencil = false;
-  const auto span2 = static_cast<std::size_t>(4 * hop + 1);  // a row's stencil fits a (4 hop + 1)^2 block
-  CsrRows rows(2 * N, with_matrices ? static_cast<std::size_t>(2 * N) * 2 * span2 * span2 : 0);
-  for (int k = 0; k < N; ++k) {
-    const auto [i, j] = ij_[static_cast<std::size_t>(k)];
-    const bool interior = deep(i, j, 2 * hop);
-    if (interior && (have_stencil || !with_matrices)) {
-      for (int c = 0; c < 2 && with_matrices; ++c) {
-        for (const Tap& t : stencil[static_cast<std::size_t>(c)]) rows.put(col_of(t, i, j), t.v);
-        rows.end_row();
+  // The two rows of particle k (generic: any ghost within reach) into `out`, their
+  // constants into sys.load; with `rec`, the rows as lattice taps as well.
+  const auto generic_rows = [&](int k, Scratch& sc, CsrRows& out, std::array<std::vector<Tap>, 2>* rec) {
+    const auto put = [&](const Affine& a, double f, double& cst) {
+      cst += f * a.c;
+      if (!with_matrices) return;
+      for (const auto& [col, v] : a.terms) {
+        if (!sc.seen[static_cast<std::size_t>(col)]) { sc.seen[static_cast<std::size_t>(col)] = 1; sc.touched.push_back(col); }
+        sc.acc[static_cast<std::size_t>(col)] += f * v;
       }
-      continue;
-    }
+    };
+    const auto put_dof = [&](int col, double f) {
+      if (!with_matrices) return;
+      if (!sc.seen[static_cast<std::size_t>(col)]) { sc.seen[static_cast<std::size_t>(col)] = 1; sc.touched.push_back(col); }
+      sc.acc[static_cast<std::size_t>(col)] += f;
+    };
+    // Component c of the displacement at a site (a real dof, or a ghost's affine function).
+    const auto put_value = [&](int i, int j, int c, double f, double& cst) {
+      const int q = real(i, j);
+      if (q >= 0) put_dof(2 * q + c, f);
+      else put(ghost(i, j).u[c], f, cst);
+    };
+    // X_q (D or R) of a neighbour site as an affine function of the dofs.
+    const auto dr_of = [&](int i, int j, int q, double f, double& cst) {
+      const std::vector<Affine>& X = q == 0 ? D : R;
+      const int p = real(i, j);
+      if (p >= 0) { put(X[static_cast<std::size_t>(p)], f, cst); return; }
+      const Affine& a = ghost(i, j).dr[q];
+      for (const auto& [pp, v] : a.terms) put(X[static_cast<std::size_t>(pp)], f * v, cst);
+      cst += f * a.c;
+    };
+    const auto [i, j] = ij_[static_cast<std::size_t>(k)];
     for (int c = 0; c < 2; ++c) {
       double cst = 0.0, cd_self = 0.0, cr_self = 0.0, spring_self = 0.0;
-      touched.clear();
+      sc.touched.clear();
       for (const Offset& o : offs) {
         const double f2 = 2.0 * d / n0_ * o.w;
         const Vec2 s{-o.t.y, o.t.x};
-        const double tc = c == 0 ? o.t.x : o.t.y, sc = c == 0 ? s.x : s.y;
+        const double tc = c == 0 ? o.t.x : o.t.y, sc_ = c == 0 ? s.x : s.y;
         const double spring = 2.0 * mu / (o.r * o.r) * f2;  // Eq. (14) term
         put_value(i + o.a, j + o.b, c, spring, cst);
         spring_self -= spring;
-        const double cd = lam * 0.5 / o.r * tc * f2, cr = -mu * 0.5 / o.r * sc * f2;  // D and R terms
+        const double cd = lam * 0.5 / o.r * tc * f2, cr = -mu * 0.5 / o.r * sc_ * f2;  // D and R terms
         cd_self += cd;  // the particle's own D_i and R_i: once per row, below
         cr_self += cr;
         dr_of(i + o.a, j + o.b, 0, cd, cst);
@@ -375,21 +376,65 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
       put_dof(2 * k + c, spring_self);
       dr_of(i, j, 0, cd_self, cst);
       dr_of(i, j, 1, cr_self, cst);
-      std::sort(touched.begin(), touched.end());
-      for (int col : touched) {
-        const double v = acc[static_cast<std::size_t>(col)];
+      std::sort(sc.touched.begin(), sc.touched.end());
+      for (int col : sc.touched) {
+        const double v = sc.acc[static_cast<std::size_t>(col)];
         if (v != 0.0 && with_matrices) {
-          rows.put(col, -v);  // A = −K
-          if (interior) stencil[static_cast<std::size_t>(c)].push_back(tap_of(col, i, j, -v));
+          out.put(col, -v);  // A = −K
+          if (rec) (*rec)[static_cast<std::size_t>(c)].push_back(tap_of(col, i, j, -v));
         }
-        acc[static_cast<std::size_t>(col)] = 0.0;
-        seen[static_cast<std::size_t>(col)] = 0;
+        sc.acc[static_cast<std::size_t>(col)] = 0.0;
+        sc.seen[static_cast<std::size_t>(col)] = 0;
       }
-      if (with_matrices) rows.end_row();
+      if (with_matrices) out.end_row();
       sys.load[static_cast<std::size_t>(2 * k + c)] = cst;  // −K u − c = f  =>  A u = f + c
     }
-    have_stencil = have_stencil || interior;
+  };
+  const auto scratch = [&] {
+    return Scratch{std::vector<double>(static_cast<std::size_t>(2 * N), 0.0),
+                   std::vector<std::uint8_t>(static_cast<std::size_t>(2 * N), 0), {}};
+  };
+  // Likewise a row whose stencil (two bond hops: D and R of the neighbours) holds no ghost
+  // is the interior operator of Eq. (17), with no constant (at 4257 particles, 71 % of the
+  // rows): the first such row is kept as lattice taps and stamped on the others. A is
+  // written row by row (CSR; columns sorted in the generic rows, not needed in the stamped
+  // ones: the conversion to CSC below sorts them), a block of particles per thread.
+  std::array<std::vector<Tap>, 2> stencil;  // per row component
+  if (with_matrices)
+    for (int k = 0; k < N; ++k)
+      if (deep(ij_[static_cast<std::size_t>(k)][0], ij_[static_cast<std::size_t>(k)][1], 2 * hop)) {
+        Scratch sc = scratch();
+        CsrRows first(2, 0);
+        generic_rows(k, sc, first, &stencil);
+        break;
+      }
+  const auto span2 = static_cast<std::size_t>(4 * hop + 1);  // a row's stencil fits a (4 hop + 1)^2 block
+  const int nblocks = std::max(1, std::min(omp_get_max_threads(), N / 512));
+  std::vector<CsrRows> blocks;
+  for (int t = 0; t < nblocks; ++t) {
+    const int k0 = static_cast<int>(static_cast<std::int64_t>(N) * t / nblocks);
+    const int k1 = static_cast<int>(static_cast<std::int64_t>(N) * (t + 1) / nblocks);
+    blocks.emplace_back(2 * (k1 - k0), with_matrices ? static_cast<std::size_t>(2 * (k1 - k0)) * 2 * span2 * span2 : 0);
   }
+#pragma omp parallel for num_threads(nblocks) schedule(static, 1)
+  for (int t = 0; t < nblocks; ++t) {
+    Scratch sc = scratch();
+    CsrRows& rows = blocks[static_cast<std::size_t>(t)];
+    const int k0 = static_cast<int>(static_cast<std::int64_t>(N) * t / nblocks);
+    const int k1 = static_cast<int>(static_cast<std::int64_t>(N) * (t + 1) / nblocks);
+    for (int k = k0; k < k1; ++k) {
+      const auto [i, j] = ij_[static_cast<std::size_t>(k)];
+      if (!deep(i, j, 2 * hop)) {
+        generic_rows(k, sc, rows, nullptr);
+        continue;
+      }
+      for (int c = 0; c < 2 && with_matrices; ++c) {
+        for (const Tap& tp : stencil[static_cast<std::size_t>(c)]) rows.put(col_of(tp, i, j), tp.v);
+        rows.end_row();
+      }
+    }
+  }
+  if (missing_ghost) throw std::logic_error("GhostSurface: a row read a ghost that the D/R loop did not build");
   // D and R of the real particles with their ghosts (for the recovered stresses).
   sys.dr_offset.assign(static_cast<std::size_t>(2 * N), 0.0);
   for (int k = 0; k < N; ++k) {
@@ -397,7 +442,8 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     sys.dr_offset[static_cast<std::size_t>(N + k)] = R[static_cast<std::size_t>(k)].c;
   }
   if (!with_matrices) return sys;
-  sys.A = rows.to_csc(2 * N);
+  for (std::size_t t = 1; t < blocks.size(); ++t) blocks[0].append(blocks[t]);
+  sys.A = blocks[0].to_csc(2 * N);
   const std::size_t dr_hint = static_cast<std::size_t>(N) * (2 * offs.size() + 2);
   CsrRows dr[2] = {CsrRows(N, dr_hint), CsrRows(N, dr_hint)};
   for (int k = 0; k < N; ++k)

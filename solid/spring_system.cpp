@@ -342,10 +342,12 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
       }
       ok = impl_->lu.info() == Eigen::Success;
     }
-    if (ok && nf > 0) {
+    // The band's pivots clear a well-posed solid at once: min/max |u_jj| was 1e-4 to 0.15
+    // in the tests and cases, against 4.8e-14 for a free rotation; below 1e-8 (too close
+    // to that to tell by pivots) the condition estimate decides, as for UMFPACK.
+    const bool clear = impl_->banded && ok && impl_->band.pivot_ratio() > 1e-8;
+    if (ok && nf > 0 && !clear) {
       // Condition estimate: κ >= |x| |A| / |b| for A x = b; a rigid-body mode makes it huge.
-      // (The band's pivots alone do not show it: min/max |u_jj| was 4.8e-14 for a free
-      // rotation against 1e-4 for the same strip held, too close to tell reliably.)
       Eigen::VectorXd x = Eigen::VectorXd::Ones(nf);
       if (impl_->banded) impl_->band.solve(std::span<double>(x.data(), static_cast<std::size_t>(nf)));
       else x = impl_->lu.solve(Eigen::VectorXd(x));

@@ -72,6 +72,10 @@ TEST(BandLU, SolvesLikeADenseLUWithRowInterchanges) {
   EXPECT_EQ(bw.upper, ku);
   BandLU lu;
   ASSERT_TRUE(lu.factorize(A, perm, bw));
+  // After the interchanges the pivots are the large entries plus small corrections: 6
+  // within a factor ~2 (the rows' small entries sum to at most 12 x 0.3).
+  EXPECT_GT(lu.pivot_ratio(), 0.1);
+  EXPECT_LT(lu.pivot_ratio(), 1.0);
   for (int rep = 0; rep < 2; ++rep) {  // the second solve reuses the factor
     Eigen::VectorXd b(n);
     for (int i = 0; i < n; ++i) b[i] = u(rng);
