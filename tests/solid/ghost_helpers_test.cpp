@@ -46,5 +46,22 @@ TEST(CsrRows, RowsInAnyColumnOrderGiveTheSortedCsc) {
       EXPECT_LT(m.innerIndexPtr()[p - 1], m.innerIndexPtr()[p]);
 }
 
+TEST(CsrRows, AppendedBlocksAreTheRowsInOrder) {
+  // The ghost assembly writes a block of rows per thread and appends them: rows 0-1 and
+  // rows 2-3 of [[1 0] [0 2] [3 0] [0 4]], the second block with an empty row first.
+  CsrRows a(2, 2), b(3, 2);
+  a.put(0, 1.0); a.end_row();
+  a.put(1, 2.0); a.end_row();
+  b.end_row();
+  b.put(0, 3.0); b.end_row();
+  b.put(1, 4.0); b.end_row();
+  a.append(b);
+  const SparseMatrixD m = a.to_csc(2);
+  ASSERT_EQ(m.rows(), 5);
+  const double want[5][2] = {{1, 0}, {0, 2}, {0, 0}, {3, 0}, {0, 4}};
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 2; ++j) EXPECT_EQ(m.coeff(i, j), want[i][j]) << i << ", " << j;
+}
+
 }  // namespace
 }  // namespace mpsfsi

@@ -3,6 +3,7 @@
 // for fields quadratic across a side), the split of the load by data, and the
 // geometry errors a user can cause.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <array>
 #include <cmath>
@@ -218,6 +219,29 @@ TEST(GhostSurface, InteriorRowsAreThoseOfTheLiteralOperator) {
         ++rows;
       }
   EXPECT_EQ(rows, 2 * 5 * 3);
+}
+
+TEST(GhostSurface, RowsDoNotDependOnTheNumberOfThreads) {
+  // The rows are assembled a block of particles per thread (from 1024 particles on) and
+  // the blocks appended: on a 65 x 17 block with a traction side, one thread and two give
+  // the same A and load, bit for bit.
+  const auto p = test::lattice(65, 17, kL0);
+  Bonds bonds = test::lattice_bonds(p, kL0, 3.0);
+  const std::vector<Lame> lame(bonds.size(), lame_constants(kE, 0.3, Plane::stress));
+  GhostSurface gs(bonds, lame);
+  GhostSides sides;
+  sides[0].kind = GhostSideCondition::Kind::dirichlet;
+  sides[1].traction = [](const Vec2& x) { return Vec2{10.0 * x.y, 3.0}; };
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const GhostSurface::System one = gs.assemble(sides);
+  omp_set_num_threads(2);
+  const GhostSurface::System two = gs.assemble(sides);
+  omp_set_num_threads(threads);
+  ASSERT_EQ(one.A.nonZeros(), two.A.nonZeros());
+  EXPECT_EQ((one.A - two.A).norm(), 0.0);
+  EXPECT_EQ(one.load, two.load);
+  EXPECT_GT(one.A.nonZeros(), 0);
 }
 
 TEST(GhostSurface, MatrixDependsOnKindsAndLoadIsLinearInTheData) {
