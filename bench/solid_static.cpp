@@ -80,16 +80,16 @@ Case make_beam(double L, double h, double l0) {
 }
 
 // The factorisation again with the solid's choice of ordering (solid/fill_ordering.hpp)
-// and with the solver's own, alternated, best of `reps` each: their ratio in one run. For
-// the LU also the sweep through UMFPACK, without the dense band (solid/band_lu.hpp).
+// and with the solver's own, alternated, best of `reps` each: their ratio in one run. Also
+// the sweep through the sparse solver itself, without the dense band (solid/band_factor.hpp).
 void compare_orderings(const SolidModel& m, LinearSolver solver, int reps) {
-  const bool lu = solver == LinearSolver::umfpack;
+  const char* name = solver == LinearSolver::umfpack ? "UMFPACK" : "CHOLMOD";
   double best[3] = {1e300, 1e300, 1e300};
   std::string chosen;
   for (int r = 0; r < reps; ++r)
-    for (int v = 0; v < (lu ? 3 : 2); ++v) {  // 0 the solid's, 1 the solver's own, 2 sweep without band
+    for (int v = 0; v < 3; ++v) {  // 0 the solid's, 1 the solver's own, 2 sweep without band
       SpringSolver s;
-      s.allow_band_lu(v != 2);
+      s.allow_band(v != 2);
       const double t0 = now();
       s.factorize(m.matrix(), m.fixed(), {}, solver, v == 1 ? std::span<const Vec2>{} : std::span<const Vec2>(m.bonds().x0));
       best[v] = std::min(best[v], now() - t0);
@@ -97,8 +97,7 @@ void compare_orderings(const SolidModel& m, LinearSolver solver, int reps) {
     }
   std::printf("  factorisation again (best of %d): the solid's ordering (%s) %.4f s | the solver's own %.4f s | ratio %.2f\n",
               reps, chosen.c_str(), best[0], best[1], best[1] / best[0]);
-  if (lu)
-    std::printf("  the sweep through UMFPACK (no band) %.4f s | ratio to the solid's %.2f\n", best[2], best[2] / best[0]);
+  std::printf("  the sweep through %s (no band) %.4f s | ratio to the solid's %.2f\n", name, best[2], best[2] / best[0]);
 }
 
 void run(const char* label, double L, double h, double l0) {

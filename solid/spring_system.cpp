@@ -8,7 +8,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 
-#include "solid/band_lu.hpp"
+#include "solid/band_factor.hpp"
 #include "solid/fill_ordering.hpp"
 
 namespace mpsfsi {
@@ -186,21 +186,28 @@ struct SpringSolver::Impl {
   CholmodLLT llt;
   UmfpackLU lu;
   BandLU band;
-  bool banded = false;  // the LU is `band`, not `lu`
+  BandCholesky band_llt;
+  bool banded = false;  // the factor is `band` (LU) or `band_llt` (Cholesky)
 };
 
 namespace {
-// When the LU takes the sweep as a dense band (solid/band_lu.hpp): its flops (2 n kl ku)
-// at most kBandFlopRatio times those of the sparse LU of the same ordering, and the band
-// at most kBandBytes. The dense band kernels run about 3x faster per flop than UMFPACK's
-// fronts here (cantilever 4257, ghost: 2.8e9 flops in 0.12-0.15 s against 1.4e9 in
-// 0.29-0.38 s). The sparse LU's flops are estimated from the particle graph's Cholesky
-// (FillOrdering::sweep_flops): 2x2 blocks (x 8) and an LU (x 2).
+// When a factorisation takes the sweep as a dense band (solid/band_factor.hpp): the band's
+// flops at most kBandFlopRatio times those of the sparse factorisation of the same
+// ordering, and the band at most kBandBytes. On these matrices the dense band kernels run
+// 2.5-3x faster per flop than CHOLMOD's supernodes and UMFPACK's fronts (cantilever 4257:
+// the ghost LU's 2.8e9 band flops in 0.11-0.15 s against UMFPACK's 1.4e9 in 0.20-0.29 s;
+// the literal Cholesky's 6.3e8 in 0.054-0.057 s against CHOLMOD's 6.1e8 in 0.15 s). The
+// sparse flops are estimated from the particle graph's Cholesky (FillOrdering::sweep_flops):
+// 2x2 blocks (x 8), and for an LU x 2.
 constexpr double kBandFlopRatio = 2.5;
-constexpr std::size_t kBandBytes = std::size_t{512} << 20;
-bool band_pays(int n, Bandwidth bw, double graph_cholesky_flops) {
+constexpr std::size_t kBandBytes = std::size_t{2} << 30;
+bool lu_band_pays(int n, Bandwidth bw, double graph_cholesky_flops) {
   return band_entries(n, bw) * sizeof(double) <= kBandBytes &&
          band_flops(n, bw) <= kBandFlopRatio * 16.0 * graph_cholesky_flops;
+}
+bool cholesky_band_pays(int n, int kd, double graph_cholesky_flops) {
+  return band_cholesky_entries(n, kd) * sizeof(double) <= kBandBytes &&
+         band_cholesky_flops(n, kd) <= kBandFlopRatio * 8.0 * graph_cholesky_flops;
 }
 }  // namespace
 
@@ -297,19 +304,28 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
   ordering_ = "auto";
   bool ok = false;
   if (solver == LinearSolver::cholmod) {
-    if (order.sweep) impl_->llt.analyze_given(Aff, order.perm);
-    if (order.sweep && impl_->llt.info() == Eigen::Success) {
-      impl_->llt.factorize(Aff);
-      ordering_ = "sweep";
-    } else {  // the solver's own ordering (also if the sweep's analysis failed)
-      impl_->llt.compute(Aff);
+    const Bandwidth bw = order.sweep && band_ ? band_of(Aff, order.perm) : Bandwidth{};
+    const int kd = std::max(bw.lower, bw.upper);
+    if (order.sweep && band_ && cholesky_band_pays(nf, kd, order.sweep_flops)) {
+      impl_->banded = true;
+      ok = impl_->band_llt.factorize(Aff, order.perm, kd);
+      ordering_ = "sweep, band Cholesky";
+    } else {
+      if (order.sweep) impl_->llt.analyze_given(Aff, order.perm);
+      if (order.sweep && impl_->llt.info() == Eigen::Success) {
+        impl_->llt.factorize(Aff);
+        ordering_ = "sweep";
+      } else {  // the solver's own ordering (also if the sweep's analysis failed)
+        impl_->llt.compute(Aff);
+      }
+      ok = impl_->llt.info() == Eigen::Success;
     }
-    ok = impl_->llt.info() == Eigen::Success;
     if (ok) {
       // A singular positive semi-definite matrix (a free rigid-body mode) may factorise
-      // with tiny pivots: CHOLMOD's estimate (min/max diagonal of L)² exposes it. A well
-      // posed 1e5-particle solid stays far above 1e-14.
-      if (!(impl_->llt.rcond() > 1e-14)) {
+      // with tiny pivots: CHOLMOD's estimate (min/max diagonal of L)² exposes it (the band
+      // Cholesky's the same). A well posed 1e5-particle solid stays far above 1e-14.
+      const double rc = impl_->banded ? impl_->band_llt.rcond() : impl_->llt.rcond();
+      if (!(rc > 1e-14)) {
         factor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         throw std::runtime_error(
             "the solid's stiffness matrix is singular: some part of the solid can move as a rigid "
@@ -326,8 +342,8 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // ghost, first-order ghosts of session 12: the tip error 0.164 % the same to all
     // printed digits with and without), and a back-substitution costs 0.0074 s, not 0.036 s.
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
-    const Bandwidth bw = order.sweep && band_lu_ ? band_of(Aff, order.perm) : Bandwidth{};
-    if (order.sweep && band_lu_ && band_pays(nf, bw, order.sweep_flops)) {
+    const Bandwidth bw = order.sweep && band_ ? band_of(Aff, order.perm) : Bandwidth{};
+    if (order.sweep && band_ && lu_band_pays(nf, bw, order.sweep_flops)) {
       impl_->banded = true;
       ok = impl_->band.factorize(Aff, order.perm, bw);
       ordering_ = "sweep, band LU";
@@ -374,7 +390,9 @@ void SpringSolver::solve(std::span<const double> b, std::span<const double> u_fi
   if (uc.size() > 0) rhs -= impl_->Afc * uc;
   Eigen::VectorXd x;
   if (impl_->banded) {
-    impl_->band.solve(std::span<double>(rhs.data(), static_cast<std::size_t>(nf)));
+    const std::span<double> r(rhs.data(), static_cast<std::size_t>(nf));
+    if (used_ == LinearSolver::cholmod) impl_->band_llt.solve(r);
+    else impl_->band.solve(r);
     x = std::move(rhs);
   } else {
     x = used_ == LinearSolver::cholmod ? Eigen::VectorXd(impl_->llt.solve(rhs)) : Eigen::VectorXd(impl_->lu.solve(rhs));

@@ -9,7 +9,8 @@
 // volume. A is symmetric (equal particle volumes): the paper's model is a symmetric
 // spring network. Unknowns: (u_x, u_y) per solid particle, interleaved (dof 2k, 2k+1).
 // Fixed dofs (Eq. 24 / prescribed functions such as Eq. 31) are eliminated; A_ff is
-// factorised once (CHOLMOD supernodal Cholesky, or UMFPACK LU as fallback or on request)
+// factorised once (CHOLMOD supernodal Cholesky, or UMFPACK LU as fallback or on request;
+// either as a dense band, solid/band_factor.hpp, when the sweep makes A_ff a narrow band)
 // and every new load costs one back-substitution.
 #pragma once
 
@@ -55,11 +56,13 @@ class SpringSolver {
   LinearSolver used() const { return used_; }
   std::size_t free_dofs() const { return free_.size(); }
   double factor_seconds() const { return factor_seconds_; }
-  // The ordering of the last factorisation: "sweep", "sweep, band LU" (the LU of the sweep
-  // as a dense band, solid/band_lu.hpp, in place of UMFPACK), or "auto" (the solver's own).
+  // The ordering of the last factorisation: "sweep", "sweep, band Cholesky" or "sweep, band
+  // LU" (the sweep's band factorised densely, solid/band_factor.hpp, in place of CHOLMOD or
+  // UMFPACK), or "auto" (the solver's own).
   const char* ordering() const { return ordering_; }
-  // Whether the LU may take a narrow sweep's band densely (default true); false keeps UMFPACK.
-  void allow_band_lu(bool on) { band_lu_ = on; }
+  // Whether a narrow sweep's band may be factorised densely (default true); false keeps
+  // CHOLMOD and UMFPACK.
+  void allow_band(bool on) { band_ = on; }
 
  private:
   struct Impl;
@@ -69,7 +72,7 @@ class SpringSolver {
   LinearSolver used_ = LinearSolver::cholmod;
   double factor_seconds_ = 0.0;
   const char* ordering_ = "auto";
-  bool band_lu_ = true;
+  bool band_ = true;
 };
 
 }  // namespace mpsfsi

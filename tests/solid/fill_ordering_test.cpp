@@ -84,7 +84,7 @@ TEST(FillOrdering, SlenderBeamTakesTheSweepCompactPlateDoesNot) {
 TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
   // The strip clamped at x = 0 under a load: the sweep (positions given) and the solver's
   // own ordering solve the same system, with CHOLMOD and with UMFPACK, and the LU of the
-  // sweep as a dense band (solid/band_lu.hpp) too (to rounding).
+  // sweep as a dense band (solid/band_factor.hpp) too (to rounding).
   const auto p = test::lattice(97, 9, 0.1);
   const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
   const SparseMatrixD A = literal_matrix(b);
@@ -96,10 +96,10 @@ TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
     rhs[2 * k + 1] = -1e3 * (1.0 + p[k].x);
   }
   struct Variant { LinearSolver solver; bool band; const char* ordering; };
-  for (const Variant& v : {Variant{LinearSolver::cholmod, true, "sweep"}, Variant{LinearSolver::umfpack, false, "sweep"},
-                           Variant{LinearSolver::umfpack, true, "sweep, band LU"}}) {
+  for (const Variant& v : {Variant{LinearSolver::cholmod, false, "sweep"}, Variant{LinearSolver::cholmod, true, "sweep, band Cholesky"},
+                           Variant{LinearSolver::umfpack, false, "sweep"}, Variant{LinearSolver::umfpack, true, "sweep, band LU"}}) {
     SpringSolver own, swept;
-    swept.allow_band_lu(v.band);
+    swept.allow_band(v.band);
     own.factorize(A, fixed, {}, v.solver);
     swept.factorize(A, fixed, {}, v.solver, p);
     EXPECT_STREQ(own.ordering(), "auto");
@@ -117,22 +117,25 @@ TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
   }
 }
 
-TEST(FillOrdering, BandLUReportsAFreeRotation) {
+TEST(FillOrdering, BandFactorisationsReportAFreeRotation) {
   // The strip held at one particle only: the rigid rotation about it is free. The band LU
-  // of the sweep leaves a pivot at rounding level, and the factorisation says "singular".
+  // and the band Cholesky of the sweep leave a pivot at rounding level, and the
+  // factorisation says "singular".
   const auto p = test::lattice(97, 9, 0.1);
   const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
   const SparseMatrixD A = literal_matrix(b);
   std::vector<std::uint8_t> fixed(static_cast<std::size_t>(A.cols()), 0);
   fixed[0] = fixed[1] = 1;
-  SpringSolver s;
-  try {
-    s.factorize(A, fixed, {}, LinearSolver::umfpack, p);
-    ADD_FAILURE() << "a free rotation factorised";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
+  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::cholmod}) {
+    SpringSolver s;
+    try {
+      s.factorize(A, fixed, {}, solver, p);
+      ADD_FAILURE() << "a free rotation factorised";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
+    }
+    EXPECT_STREQ(s.ordering(), solver == LinearSolver::umfpack ? "sweep, band LU" : "sweep, band Cholesky");
   }
-  EXPECT_STREQ(s.ordering(), "sweep, band LU");
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Unit tests of the dense band LU (solid/band_lu.hpp): the half-bandwidths of a permuted
+// Unit tests of the dense band LU (solid/band_factor.hpp): the half-bandwidths of a permuted
 // pattern (known answers), solutions against Eigen's dense LU on matrices that force row
 // interchanges, and an exactly singular matrix.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-#include "solid/band_lu.hpp"
+#include "solid/band_factor.hpp"
 
 namespace mpsfsi {
 namespace {
@@ -113,6 +113,53 @@ TEST(BandLU, RejectsAnEntryOutsideTheBand) {
   const std::vector<int> id{0, 1, 2, 3};
   BandLU lu;
   EXPECT_THROW(lu.factorize(A, id, Bandwidth{1, 1}), std::logic_error);
+}
+
+TEST(BandCholesky, SolvesLikeADenseCholeskyFromTheLowerTriangle) {
+  // An SPD band matrix (kd = 6, n = 200: random off-diagonal entries |a| <= 0.3, diagonal
+  // 4 + |row sum|, so diagonally dominant, κ ~ 10) under a random permutation; only the
+  // lower triangle of A is given, so the permutation puts half of it above the diagonal.
+  // Reference: Eigen's dense LLT; tolerance 1e-13 relative (κ times rounding).
+  const int n = 200, kd = 6;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - kd); j < i; ++j) B(i, j) = B(j, i) = u(rng);
+  for (int i = 0; i < n; ++i) B(i, i) = 4.0 + B.row(i).cwiseAbs().sum();
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  Eigen::MatrixXd M(n, n);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) M(perm[static_cast<std::size_t>(r)], perm[static_cast<std::size_t>(c)]) = B(r, c);
+  const Eigen::MatrixXd lowerM = M.triangularView<Eigen::Lower>();
+  const SparseMatrixD lower = from_dense(lowerM);
+  const Bandwidth bw = band_of(lower, perm);
+  EXPECT_EQ(std::max(bw.lower, bw.upper), kd);
+  BandCholesky llt;
+  ASSERT_TRUE(llt.factorize(lower, perm, kd));
+  EXPECT_GT(llt.rcond(), 0.1);  // the diagonal of L within a factor ~2 for this dominance
+  for (int rep = 0; rep < 2; ++rep) {
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b[i] = u(rng);
+    const Eigen::VectorXd ref = M.llt().solve(b);
+    std::vector<double> x(b.data(), b.data() + n);
+    llt.solve(x);
+    double err = 0.0;
+    for (int i = 0; i < n; ++i) err = std::max(err, std::abs(x[static_cast<std::size_t>(i)] - ref[i]));
+    EXPECT_LT(err, 1e-13 * ref.lpNorm<Eigen::Infinity>());
+  }
+}
+
+TEST(BandCholesky, IndefiniteIsReported) {
+  Eigen::MatrixXd M(3, 3);
+  M << 2, 1, 0, 1, -1, 1, 0, 1, 3;
+  const Eigen::MatrixXd lowerM = M.triangularView<Eigen::Lower>();
+  const SparseMatrixD lower = from_dense(lowerM);
+  const std::vector<int> id{0, 1, 2};
+  BandCholesky llt;
+  EXPECT_FALSE(llt.factorize(lower, id, 1));
 }
 
 }  // namespace

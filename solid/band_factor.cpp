@@ -1,4 +1,4 @@
-#include "solid/band_lu.hpp"
+#include "solid/band_factor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,11 @@
 #include <chrono>
 #include <cstdio>
 
-extern "C" void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
-                        int* ipiv, int* info);
+extern "C" {
+void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab, int* ipiv,
+             int* info);
+void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info, std::size_t);
+}
 
 namespace mpsfsi {
 
@@ -47,8 +50,35 @@ std::size_t band_entries(int n, Bandwidth bw) {
 
 double band_flops(int n, Bandwidth bw) { return 2.0 * n * bw.lower * static_cast<double>(bw.upper); }
 
-BandLU::~BandLU() {
-  if (ab_) munmap(ab_, ab_capacity_ * sizeof(double));
+std::size_t band_cholesky_entries(int n, int kd) {
+  return static_cast<std::size_t>(kd + 1) * static_cast<std::size_t>(n);
+}
+
+double band_cholesky_flops(int n, int kd) { return static_cast<double>(n) * kd * static_cast<double>(kd); }
+
+BandStorage::~BandStorage() {
+  if (p_) munmap(p_, capacity_ * sizeof(double));
+}
+
+double* BandStorage::zeroed(std::size_t entries) {
+  const auto total = static_cast<std::ptrdiff_t>(entries);
+  if (entries > capacity_) {
+    if (p_) munmap(p_, capacity_ * sizeof(double));
+    p_ = nullptr;
+    capacity_ = 0;
+    void* p = mmap(nullptr, std::max<std::size_t>(entries, 1) * sizeof(double), PROT_READ | PROT_WRITE,
+                   MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    p_ = static_cast<double*>(p);
+    capacity_ = std::max<std::size_t>(entries, 1);
+    // Fresh pages are zero: touch one entry per page, on two threads.
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t q = 0; q < total; q += 512) p_[q] = 0.0;
+  } else {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t q = 0; q < total; ++q) p_[q] = 0.0;
+  }
+  return p_;
 }
 
 bool BandLU::factorize(const SparseMatrixD& A, std::span<const int> perm, Bandwidth bw) {
@@ -60,23 +90,7 @@ bool BandLU::factorize(const SparseMatrixD& A, std::span<const int> perm, Bandwi
   // dgbtrf's layout: A(i, j) at row kv + i − j of column j; rows 0 .. kl−1 take the fill
   // of the row interchanges, rows kv + 1 .. kv + kl the multipliers of L.
   ldab_ = 2 * kl + ku + 1;
-  const std::size_t entries = band_entries(n_, bw);
-  const auto total = static_cast<std::ptrdiff_t>(entries);
-  if (entries > ab_capacity_) {
-    if (ab_) munmap(ab_, ab_capacity_ * sizeof(double));
-    ab_ = nullptr;
-    ab_capacity_ = 0;
-    void* p = mmap(nullptr, entries * sizeof(double), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (p == MAP_FAILED) throw std::bad_alloc();
-    ab_ = static_cast<double*>(p);
-    ab_capacity_ = entries;
-    // Fresh pages are zero: touch one entry per page, on two threads.
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t q = 0; q < total; q += 512) ab_[q] = 0.0;
-  } else {
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t q = 0; q < total; ++q) ab_[q] = 0.0;
-  }
+  ab_ = storage_.zeroed(band_entries(n_, bw));
   perm_.assign(perm.begin(), perm.end());
   const std::vector<int> pos = positions(perm);
   bool outside = false;
@@ -152,6 +166,73 @@ double BandLU::pivot_ratio() const {
     hi = std::max(hi, d);
   }
   return hi > 0.0 ? lo / hi : 0.0;
+}
+
+bool BandCholesky::factorize(const SparseMatrixD& lower, std::span<const int> perm, int kd) {
+  if (lower.rows() != lower.cols() || static_cast<std::size_t>(lower.rows()) != perm.size())
+    throw std::logic_error("band Cholesky: A must be square with one perm entry per row");
+  n_ = static_cast<int>(lower.rows());
+  kd_ = kd;
+  const auto ld = static_cast<std::size_t>(kd + 1);
+  ab_ = storage_.zeroed(band_cholesky_entries(n_, kd));
+  perm_.assign(perm.begin(), perm.end());
+  const std::vector<int> pos = positions(perm);
+  bool outside = false;
+  // Each stored entry lands on its own place of the band (one triangle is stored), so the
+  // columns can be scattered in parallel.
+#pragma omp parallel for schedule(static) reduction(|| : outside)
+  for (int c = 0; c < n_; ++c) {
+    const int pc = pos[static_cast<std::size_t>(c)];
+    for (SparseMatrixD::InnerIterator it(lower, c); it; ++it) {
+      if (it.row() < c) continue;  // the upper triangle, if stored, is not read
+      const int pr = pos[static_cast<std::size_t>(it.row())];
+      const int i = std::max(pr, pc), j = std::min(pr, pc);
+      if (i - j > kd) { outside = true; continue; }
+      ab_[static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(i - j)] = it.value();
+    }
+  }
+  if (outside) throw std::logic_error("band Cholesky: an entry lies outside the given band");
+  int info = 0;
+  const int ldab = kd + 1;
+  if (n_ > 0) dpbtrf_("L", &n_, &kd_, ab_, &ldab, &info, 1);
+  if (info < 0) throw std::logic_error("band Cholesky: dpbtrf rejected argument " + std::to_string(-info));
+  y_.assign(static_cast<std::size_t>(n_), 0.0);
+  return info == 0;
+}
+
+void BandCholesky::solve(std::span<double> b) const {
+  // L y = P b by columns (an axpy down each), then Lᵀ x = y by columns (a dot product up
+  // each): both stream through the band once, contiguously (dpbtrs's dtbsv took 1.3x as long).
+  const auto ld = static_cast<std::size_t>(kd_ + 1);
+  double* y = y_.data();
+  for (int k = 0; k < n_; ++k) y[k] = b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])];
+  for (int j = 0; j < n_; ++j) {
+    const double* l = ab_ + static_cast<std::size_t>(j) * ld;  // l[0] = L(j, j), l[q] = L(j + q, j)
+    const double yj = (y[j] /= l[0]);
+    const int m = std::min(kd_, n_ - 1 - j);
+    double* yy = y + j + 1;
+    for (int q = 0; q < m; ++q) yy[q] -= yj * l[q + 1];
+  }
+  for (int j = n_ - 1; j >= 0; --j) {
+    const double* l = ab_ + static_cast<std::size_t>(j) * ld;
+    const int m = std::min(kd_, n_ - 1 - j);
+    const double* yy = y + j + 1;
+    double sum = 0.0;
+    for (int q = 0; q < m; ++q) sum += l[q + 1] * yy[q];
+    y[j] = (y[j] - sum) / l[0];
+  }
+  for (int k = 0; k < n_; ++k) b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])] = y[k];
+}
+
+double BandCholesky::rcond() const {
+  if (n_ == 0) return 1.0;
+  const auto ld = static_cast<std::size_t>(kd_ + 1);
+  double lo = ab_[0], hi = lo;
+  for (std::size_t j = 1; j < static_cast<std::size_t>(n_); ++j) {
+    lo = std::min(lo, ab_[j * ld]);
+    hi = std::max(hi, ab_[j * ld]);
+  }
+  return hi > 0.0 ? (lo / hi) * (lo / hi) : 0.0;
 }
 
 }  // namespace mpsfsi
