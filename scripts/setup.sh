@@ -22,7 +22,7 @@ esac
 packages=(cmake ninja-build g++ pkg-config
   libeigen3-dev libsuitesparse-dev libvtk9-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  liblapack-dev  # dgbtrf: the solid's dense band LU (solid/band_lu.hpp)
+  liblapack-dev  # dgbtrf, dpbtrf: the solid's dense band factorisations (solid/band_factor.hpp)
   libopenblas0-pthread  # optimised BLAS under CHOLMOD: the solid's factorisation is 2.4x faster (docs/solid.md)
   libhypre-dev libopenmpi-dev  # optional PPE solver amg_hypre (BoomerAMG, MPI); the build works without
   clang-14 libclang-rt-14-dev)  # clang: the libFuzzer target (scripts/fuzz.sh)

@@ -4,10 +4,9 @@
 #include <cmath>
 #include <new>
 #include <stdexcept>
+#include <string>
 
 #include <sys/mman.h>
-#include <chrono>
-#include <cstdio>
 
 extern "C" {
 void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab, int* ipiv,
@@ -23,7 +22,7 @@ std::vector<int> positions(std::span<const int> perm) {
   for (std::size_t k = 0; k < perm.size(); ++k) {
     const int r = perm[k];
     if (r < 0 || static_cast<std::size_t>(r) >= perm.size() || pos[static_cast<std::size_t>(r)] >= 0)
-      throw std::logic_error("band LU: perm is not a permutation");
+      throw std::logic_error("band factorisation: perm is not a permutation");
     pos[static_cast<std::size_t>(r)] = static_cast<int>(k);
   }
   return pos;

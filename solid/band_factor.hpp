@@ -3,13 +3,16 @@
 // and Cholesky (dpbtrf) when the sweep of solid/fill_ordering.hpp makes A_ff a narrow band.
 //
 // Within the band the factors are nearly dense (the sparse factorisations of the same
-// ordering need 45-100 % of the band's flops), and the band's blocked dense kernels run
-// much faster per flop than CHOLMOD's supernodes or UMFPACK's fronts on these matrices.
-// Cantilever at 4257 particles (8448 dofs, docs/solid.md "Session 14"):
-//   * ghost LU: half-bandwidths 405 / 403, 2 n kl ku = 2.8e9 flops in 0.11-0.15 s, against
-//     UMFPACK's 1.4e9 in 0.20-0.29 s;
-//   * literal Cholesky: kd = 273, n kd² = 6.3e8 flops in 0.054-0.057 s, against CHOLMOD's
-//     6.1e8 in 0.15 s.
+// ordering need 50-97 % of the band's flops), and the band's blocked dense kernels run
+// faster per flop than CHOLMOD's supernodes or UMFPACK's fronts on these matrices.
+// Cantilever at 4257 particles (8448 dofs; whole factorisation, best of 3, 5 runs of
+// bench_solid_static on the 2-core VM, docs/solid.md "Session 14"):
+//   * literal Cholesky: kd = 273, n kd² = 6.3e8 flops (CHOLMOD's count 6.1e8);
+//     0.090-0.113 s against 0.110-0.148 s through CHOLMOD with the same sweep;
+//   * ghost LU: half-bandwidths 405 / 403, 2 n kl ku = 2.8e9 flops (UMFPACK's 1.4e9);
+//     0.169-0.196 s against 0.238-0.270 s through UMFPACK with the same sweep.
+// The static solid of 1e5 particles (kd = 657): 7.2 s and 2.0 GiB in all, against 9.8 s
+// and 2.8 GiB through CHOLMOD.
 //
 // The LU's back-substitution is written here rather than taken from dgbtrs: it skips the
 // part of each column of U that pivoting left empty (with few row interchanges, U keeps

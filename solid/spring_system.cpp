@@ -193,12 +193,12 @@ struct SpringSolver::Impl {
 namespace {
 // When a factorisation takes the sweep as a dense band (solid/band_factor.hpp): the band's
 // flops at most kBandFlopRatio times those of the sparse factorisation of the same
-// ordering, and the band at most kBandBytes. On these matrices the dense band kernels run
-// 2.5-3x faster per flop than CHOLMOD's supernodes and UMFPACK's fronts (cantilever 4257:
-// the ghost LU's 2.8e9 band flops in 0.11-0.15 s against UMFPACK's 1.4e9 in 0.20-0.29 s;
-// the literal Cholesky's 6.3e8 in 0.054-0.057 s against CHOLMOD's 6.1e8 in 0.15 s). The
-// sparse flops are estimated from the particle graph's Cholesky (FillOrdering::sweep_flops):
-// 2x2 blocks (x 8), and for an LU x 2.
+// ordering, and the band at most kBandBytes. Per flop the dense band kernels ran 1.3-3x
+// faster than CHOLMOD's supernodes and UMFPACK's fronts: cantilever 4257, ghost LU 2.8e9
+// band flops against UMFPACK's 1.4e9, 1.25-1.45x faster in all; literal Cholesky 6.3e8
+// against CHOLMOD's 6.1e8, 1.1-1.4x faster; 1e5 beam, 8.95e10 band flops, 6.5 s against
+// CHOLMOD's 8.6 s. The sparse flops are estimated from the particle graph's Cholesky
+// (FillOrdering::sweep_flops): 2x2 blocks (x 8), and for an LU x 2.
 constexpr double kBandFlopRatio = 2.5;
 constexpr std::size_t kBandBytes = std::size_t{2} << 30;
 bool lu_band_pays(int n, Bandwidth bw, double graph_cholesky_flops) {
