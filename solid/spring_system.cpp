@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <new>
 #include <stdexcept>
 
 #include <Eigen/CholmodSupport>
@@ -307,10 +308,14 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     const Bandwidth bw = order.sweep && band_ ? band_of(Aff, order.perm) : Bandwidth{};
     const int kd = std::max(bw.lower, bw.upper);
     if (order.sweep && band_ && cholesky_band_pays(nf, kd, order.sweep_flops)) {
-      impl_->banded = true;
-      ok = impl_->band_llt.factorize(Aff, order.perm, kd);
-      ordering_ = "sweep, band Cholesky";
-    } else {
+      try {
+        ok = impl_->band_llt.factorize(Aff, order.perm, kd);
+        impl_->banded = true;
+        ordering_ = "sweep, band Cholesky";
+      } catch (const std::bad_alloc&) {  // no room for the band: CHOLMOD below
+      }
+    }
+    if (!impl_->banded) {
       if (order.sweep) impl_->llt.analyze_given(Aff, order.perm);
       if (order.sweep && impl_->llt.info() == Eigen::Success) {
         impl_->llt.factorize(Aff);
@@ -344,10 +349,14 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
     const Bandwidth bw = order.sweep && band_ ? band_of(Aff, order.perm) : Bandwidth{};
     if (order.sweep && band_ && lu_band_pays(nf, bw, order.sweep_flops)) {
-      impl_->banded = true;
-      ok = impl_->band.factorize(Aff, order.perm, bw);
-      ordering_ = "sweep, band LU";
-    } else {
+      try {
+        ok = impl_->band.factorize(Aff, order.perm, bw);
+        impl_->banded = true;
+        ordering_ = "sweep, band LU";
+      } catch (const std::bad_alloc&) {  // no room for the band: UMFPACK below
+      }
+    }
+    if (!impl_->banded) {
       if (order.sweep) impl_->lu.analyze_given(Aff, order.perm);
       if (order.sweep && impl_->lu.info() == Eigen::Success) {
         impl_->lu.factorize(Aff);
