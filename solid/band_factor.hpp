@@ -11,8 +11,8 @@
 //     0.090-0.113 s against 0.110-0.148 s through CHOLMOD with the same sweep;
 //   * ghost LU: half-bandwidths 405 / 403, 2 n kl ku = 2.8e9 flops (UMFPACK's 1.4e9);
 //     0.169-0.196 s against 0.238-0.270 s through UMFPACK with the same sweep.
-// The static solid of 1e5 particles (kd = 657): 7.2 s and 2.0 GiB in all, against 9.8 s
-// and 2.8 GiB through CHOLMOD.
+// The static solid of 1e5 particles (kd = 657): 6.4-7.2 s and 2.0 GiB in all; its
+// factorisation 5.1 s against 9.4 s through CHOLMOD with the same sweep (one run).
 //
 // The LU's back-substitution is written here rather than taken from dgbtrs: it skips the
 // part of each column of U that pivoting left empty (with few row interchanges, U keeps

@@ -197,8 +197,8 @@ namespace {
 // ordering, and the band at most kBandBytes. Per flop the dense band kernels ran 1.3-3x
 // faster than CHOLMOD's supernodes and UMFPACK's fronts: cantilever 4257, ghost LU 2.8e9
 // band flops against UMFPACK's 1.4e9, 1.25-1.45x faster in all; literal Cholesky 6.3e8
-// against CHOLMOD's 6.1e8, 1.1-1.4x faster; 1e5 beam, 8.95e10 band flops, 6.5 s against
-// CHOLMOD's 8.6 s. The sparse flops are estimated from the particle graph's Cholesky
+// against CHOLMOD's 6.1e8, 1.1-1.4x faster; 1e5 beam, 8.95e10 band flops, 5.1 s against
+// 9.4 s through CHOLMOD (same sweep, same run). The sparse flops are estimated from the particle graph's Cholesky
 // (FillOrdering::sweep_flops): 2x2 blocks (x 8), and for an LU x 2.
 constexpr double kBandFlopRatio = 2.5;
 constexpr std::size_t kBandBytes = std::size_t{2} << 30;
