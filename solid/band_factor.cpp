@@ -27,6 +27,24 @@ std::vector<int> positions(std::span<const int> perm) {
   }
   return pos;
 }
+// Calls put(r, c, pr, pc, v) for every stored entry v = A(r, c), with pr = pos[r] and
+// pc = pos[c], the columns of A on parallel threads (put may write only to places that
+// no other entry maps to). put returns false for an entry outside the band; so does this.
+template <class Put>
+bool scatter_permuted(const SparseMatrixD& A, const std::vector<int>& pos, Put put) {
+  bool outside = false;
+  const int n = static_cast<int>(A.outerSize());
+#pragma omp parallel for schedule(static) reduction(|| : outside)
+  for (int c = 0; c < n; ++c) {
+    const int pc = pos[static_cast<std::size_t>(c)];
+    for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
+      const int r = static_cast<int>(it.row());
+      if (!put(r, c, pos[static_cast<std::size_t>(r)], pc, it.value())) outside = true;
+    }
+  }
+  return !outside;
+}
+
 }  // namespace
 
 Bandwidth band_of(const SparseMatrixD& A, std::span<const int> perm) {
@@ -92,18 +110,14 @@ bool BandLU::factorize(const SparseMatrixD& A, std::span<const int> perm, Bandwi
   ab_ = storage_.zeroed(band_entries(n_, bw));
   perm_.assign(perm.begin(), perm.end());
   const std::vector<int> pos = positions(perm);
-  bool outside = false;
-#pragma omp parallel for schedule(static) reduction(|| : outside)
-  for (int c = 0; c < n_; ++c) {
-    const int pc = pos[static_cast<std::size_t>(c)];
-    double* col = ab_ + static_cast<std::size_t>(pc) * static_cast<std::size_t>(ldab_) + kv;
-    for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
-      const int d = pos[static_cast<std::size_t>(it.row())] - pc;
-      if (d > kl || -d > ku) { outside = true; continue; }
-      col[d] += it.value();
-    }
-  }
-  if (outside) throw std::logic_error("band LU: an entry lies outside the given band");
+  const auto ld = static_cast<std::size_t>(ldab_);
+  const bool inside = scatter_permuted(A, pos, [&](int, int, int pr, int pc, double v) {
+    const int d = pr - pc;
+    if (d > kl || -d > ku) return false;
+    ab_[static_cast<std::size_t>(pc) * ld + static_cast<std::size_t>(kv + d)] += v;
+    return true;
+  });
+  if (!inside) throw std::logic_error("band LU: an entry lies outside the given band");
   ipiv_.assign(static_cast<std::size_t>(n_), 0);
   int info = 0;
   if (n_ > 0) dgbtrf_(&n_, &n_, &kl, &ku, ab_, &ldab_, ipiv_.data(), &info);
@@ -176,21 +190,15 @@ bool BandCholesky::factorize(const SparseMatrixD& lower, std::span<const int> pe
   ab_ = storage_.zeroed(band_cholesky_entries(n_, kd));
   perm_.assign(perm.begin(), perm.end());
   const std::vector<int> pos = positions(perm);
-  bool outside = false;
-  // Each stored entry lands on its own place of the band (one triangle is stored), so the
-  // columns can be scattered in parallel.
-#pragma omp parallel for schedule(static) reduction(|| : outside)
-  for (int c = 0; c < n_; ++c) {
-    const int pc = pos[static_cast<std::size_t>(c)];
-    for (SparseMatrixD::InnerIterator it(lower, c); it; ++it) {
-      if (it.row() < c) continue;  // the upper triangle, if stored, is not read
-      const int pr = pos[static_cast<std::size_t>(it.row())];
-      const int i = std::max(pr, pc), j = std::min(pr, pc);
-      if (i - j > kd) { outside = true; continue; }
-      ab_[static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(i - j)] = it.value();
-    }
-  }
-  if (outside) throw std::logic_error("band Cholesky: an entry lies outside the given band");
+  // One triangle is stored, so each entry has a place of its own in the band.
+  const bool inside = scatter_permuted(lower, pos, [&](int r, int c, int pr, int pc, double v) {
+    if (r < c) return true;  // the upper triangle, if stored, is not read
+    const int i = std::max(pr, pc), j = std::min(pr, pc);
+    if (i - j > kd) return false;
+    ab_[static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(i - j)] = v;
+    return true;
+  });
+  if (!inside) throw std::logic_error("band Cholesky: an entry lies outside the given band");
   int info = 0;
   const int ldab = kd + 1;
   if (n_ > 0) dpbtrf_("L", &n_, &kd_, ab_, &ldab, &info, 1);
