@@ -327,19 +327,19 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
   sys.load.assign(static_cast<std::size_t>(2 * N), 0.0);
   // The two rows of particle k (generic: any ghost within reach) into `out`, their
   // constants into sys.load; with `rec`, the rows as lattice taps as well.
-  const auto generic_rows = [&](int k, Scratch& sc, CsrRows& out, std::array<std::vector<Tap>, 2>* rec) {
+  const auto generic_rows = [&](int k, Scratch& ws, CsrRows& out, std::array<std::vector<Tap>, 2>* rec) {
     const auto put = [&](const Affine& a, double f, double& cst) {
       cst += f * a.c;
       if (!with_matrices) return;
       for (const auto& [col, v] : a.terms) {
-        if (!sc.seen[static_cast<std::size_t>(col)]) { sc.seen[static_cast<std::size_t>(col)] = 1; sc.touched.push_back(col); }
-        sc.acc[static_cast<std::size_t>(col)] += f * v;
+        if (!ws.seen[static_cast<std::size_t>(col)]) { ws.seen[static_cast<std::size_t>(col)] = 1; ws.touched.push_back(col); }
+        ws.acc[static_cast<std::size_t>(col)] += f * v;
       }
     };
     const auto put_dof = [&](int col, double f) {
       if (!with_matrices) return;
-      if (!sc.seen[static_cast<std::size_t>(col)]) { sc.seen[static_cast<std::size_t>(col)] = 1; sc.touched.push_back(col); }
-      sc.acc[static_cast<std::size_t>(col)] += f;
+      if (!ws.seen[static_cast<std::size_t>(col)]) { ws.seen[static_cast<std::size_t>(col)] = 1; ws.touched.push_back(col); }
+      ws.acc[static_cast<std::size_t>(col)] += f;
     };
     // Component c of the displacement at a site (a real dof, or a ghost's affine function).
     const auto put_value = [&](int i, int j, int c, double f, double& cst) {
@@ -359,15 +359,15 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     const auto [i, j] = ij_[static_cast<std::size_t>(k)];
     for (int c = 0; c < 2; ++c) {
       double cst = 0.0, cd_self = 0.0, cr_self = 0.0, spring_self = 0.0;
-      sc.touched.clear();
+      ws.touched.clear();
       for (const Offset& o : offs) {
         const double f2 = 2.0 * d / n0_ * o.w;
         const Vec2 s{-o.t.y, o.t.x};
-        const double tc = c == 0 ? o.t.x : o.t.y, sc_ = c == 0 ? s.x : s.y;
+        const double tc = c == 0 ? o.t.x : o.t.y, sc = c == 0 ? s.x : s.y;
         const double spring = 2.0 * mu / (o.r * o.r) * f2;  // Eq. (14) term
         put_value(i + o.a, j + o.b, c, spring, cst);
         spring_self -= spring;
-        const double cd = lam * 0.5 / o.r * tc * f2, cr = -mu * 0.5 / o.r * sc_ * f2;  // D and R terms
+        const double cd = lam * 0.5 / o.r * tc * f2, cr = -mu * 0.5 / o.r * sc * f2;  // D and R terms
         cd_self += cd;  // the particle's own D_i and R_i: once per row, below
         cr_self += cr;
         dr_of(i + o.a, j + o.b, 0, cd, cst);
@@ -376,15 +376,15 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
       put_dof(2 * k + c, spring_self);
       dr_of(i, j, 0, cd_self, cst);
       dr_of(i, j, 1, cr_self, cst);
-      std::sort(sc.touched.begin(), sc.touched.end());
-      for (int col : sc.touched) {
-        const double v = sc.acc[static_cast<std::size_t>(col)];
+      std::sort(ws.touched.begin(), ws.touched.end());
+      for (int col : ws.touched) {
+        const double v = ws.acc[static_cast<std::size_t>(col)];
         if (v != 0.0 && with_matrices) {
           out.put(col, -v);  // A = −K
           if (rec) (*rec)[static_cast<std::size_t>(c)].push_back(tap_of(col, i, j, -v));
         }
-        sc.acc[static_cast<std::size_t>(col)] = 0.0;
-        sc.seen[static_cast<std::size_t>(col)] = 0;
+        ws.acc[static_cast<std::size_t>(col)] = 0.0;
+        ws.seen[static_cast<std::size_t>(col)] = 0;
       }
       if (with_matrices) out.end_row();
       sys.load[static_cast<std::size_t>(2 * k + c)] = cst;  // −K u − c = f  =>  A u = f + c
@@ -403,9 +403,9 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
   if (with_matrices)
     for (int k = 0; k < N; ++k)
       if (deep(ij_[static_cast<std::size_t>(k)][0], ij_[static_cast<std::size_t>(k)][1], 2 * hop)) {
-        Scratch sc = scratch();
+        Scratch ws = scratch();
         CsrRows first(2, 0);
-        generic_rows(k, sc, first, &stencil);
+        generic_rows(k, ws, first, &stencil);
         break;
       }
   const auto span2 = static_cast<std::size_t>(4 * hop + 1);  // a row's stencil fits a (4 hop + 1)^2 block
@@ -418,14 +418,14 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
   }
 #pragma omp parallel for num_threads(nblocks) schedule(static, 1)
   for (int t = 0; t < nblocks; ++t) {
-    Scratch sc = scratch();
+    Scratch ws = scratch();
     CsrRows& rows = blocks[static_cast<std::size_t>(t)];
     const int k0 = static_cast<int>(static_cast<std::int64_t>(N) * t / nblocks);
     const int k1 = static_cast<int>(static_cast<std::int64_t>(N) * (t + 1) / nblocks);
     for (int k = k0; k < k1; ++k) {
       const auto [i, j] = ij_[static_cast<std::size_t>(k)];
       if (!deep(i, j, 2 * hop)) {
-        generic_rows(k, sc, rows, nullptr);
+        generic_rows(k, ws, rows, nullptr);
         continue;
       }
       for (int c = 0; c < 2 && with_matrices; ++c) {

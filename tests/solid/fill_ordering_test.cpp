@@ -83,8 +83,8 @@ TEST(FillOrdering, SlenderBeamTakesTheSweepCompactPlateDoesNot) {
 
 TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
   // The strip clamped at x = 0 under a load: the sweep (positions given) and the solver's
-  // own ordering solve the same system, with CHOLMOD and with UMFPACK, and the LU of the
-  // sweep as a dense band (solid/band_factor.hpp) too (to rounding).
+  // own ordering solve the same system, with CHOLMOD and with UMFPACK, each also with the
+  // sweep's band factorised densely (solid/band_factor.hpp), to rounding.
   const auto p = test::lattice(97, 9, 0.1);
   const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
   const SparseMatrixD A = literal_matrix(b);
