@@ -72,7 +72,6 @@ class BandLU {
   // min |u_jj| / max |u_jj| over U's diagonal. A rigid-body mode leaves a pivot at
   // rounding level (4.8e-14 for a free rotation of a 97 x 9 strip; 1e-4 with it held).
   double pivot_ratio() const;
-  int size() const { return n_; }
 
  private:
   int n_ = 0, ldab_ = 1;

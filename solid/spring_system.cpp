@@ -161,6 +161,7 @@ struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrixD> {
     m_analysisIsOk = m_cholmodFactor != nullptr;
     m_factorizationIsOk = false;
   }
+  void compute_own_ordering(const SparseMatrixD& lower) { compute(lower); }
 };
 // The same for UMFPACK: its symbolic analysis with a given column ordering, the
 // symmetric strategy (pivots preferred on the diagonal, as for the sweep's band).
@@ -179,7 +180,38 @@ struct UmfpackLU : Eigen::UmfPackLU<SparseMatrixD> {
     m_factorizationIsOk = false;
     m_extractedDataAreDirty = true;
   }
+  // UMFPACK's own ordering and strategy choice (analyze_given leaves the symmetric one set).
+  void compute_own_ordering(const SparseMatrixD& A) {
+    m_control(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_AUTO;
+    compute(A);
+  }
 };
+
+// The sweep through a sparse solver (a wrapper above), or the solver's own ordering if
+// there is no sweep or its analysis fails. Returns whether the factorisation succeeded.
+template <class Sparse>
+bool factorize_sparse(Sparse& s, const SparseMatrixD& Aff, FillOrdering& order, const char*& ordering) {
+  if (order.sweep) s.analyze_given(Aff, order.perm);
+  if (order.sweep && s.info() == Eigen::Success) {
+    s.factorize(Aff);
+    ordering = "sweep";
+  } else {
+    s.compute_own_ordering(Aff);
+  }
+  return s.info() == Eigen::Success;
+}
+
+// Runs a band factorisation (solid/band_factor.hpp) into `ok`; false if the band could not
+// get its memory, and the caller takes the sparse solver instead.
+template <class Factor>
+bool try_band(Factor&& factor, bool& ok) {
+  try {
+    ok = factor();
+    return true;
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
+}
 }  // namespace
 
 struct SpringSolver::Impl {
@@ -307,24 +339,10 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
   if (solver == LinearSolver::cholmod) {
     const Bandwidth bw = order.sweep && band_ ? band_of(Aff, order.perm) : Bandwidth{};
     const int kd = std::max(bw.lower, bw.upper);
-    if (order.sweep && band_ && cholesky_band_pays(nf, kd, order.sweep_flops)) {
-      try {
-        ok = impl_->band_llt.factorize(Aff, order.perm, kd);
-        impl_->banded = true;
-        ordering_ = "sweep, band Cholesky";
-      } catch (const std::bad_alloc&) {  // no room for the band: CHOLMOD below
-      }
-    }
-    if (!impl_->banded) {
-      if (order.sweep) impl_->llt.analyze_given(Aff, order.perm);
-      if (order.sweep && impl_->llt.info() == Eigen::Success) {
-        impl_->llt.factorize(Aff);
-        ordering_ = "sweep";
-      } else {  // the solver's own ordering (also if the sweep's analysis failed)
-        impl_->llt.compute(Aff);
-      }
-      ok = impl_->llt.info() == Eigen::Success;
-    }
+    if (order.sweep && band_ && cholesky_band_pays(nf, kd, order.sweep_flops))
+      impl_->banded = try_band([&] { return impl_->band_llt.factorize(Aff, order.perm, kd); }, ok);
+    if (impl_->banded) ordering_ = "sweep, band Cholesky";
+    else ok = factorize_sparse(impl_->llt, Aff, order, ordering_);
     if (ok) {
       // A singular positive semi-definite matrix (a free rigid-body mode) may factorise
       // with tiny pivots: CHOLMOD's estimate (min/max diagonal of L)² exposes it (the band
@@ -348,25 +366,10 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // printed digits with and without), and a back-substitution costs 0.0074 s, not 0.036 s.
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
     const Bandwidth bw = order.sweep && band_ ? band_of(Aff, order.perm) : Bandwidth{};
-    if (order.sweep && band_ && lu_band_pays(nf, bw, order.sweep_flops)) {
-      try {
-        ok = impl_->band.factorize(Aff, order.perm, bw);
-        impl_->banded = true;
-        ordering_ = "sweep, band LU";
-      } catch (const std::bad_alloc&) {  // no room for the band: UMFPACK below
-      }
-    }
-    if (!impl_->banded) {
-      if (order.sweep) impl_->lu.analyze_given(Aff, order.perm);
-      if (order.sweep && impl_->lu.info() == Eigen::Success) {
-        impl_->lu.factorize(Aff);
-        ordering_ = "sweep";
-      } else {  // the solver's own ordering (also if the sweep's analysis failed)
-        impl_->lu.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_AUTO;
-        impl_->lu.compute(Aff);
-      }
-      ok = impl_->lu.info() == Eigen::Success;
-    }
+    if (order.sweep && band_ && lu_band_pays(nf, bw, order.sweep_flops))
+      impl_->banded = try_band([&] { return impl_->band.factorize(Aff, order.perm, bw); }, ok);
+    if (impl_->banded) ordering_ = "sweep, band LU";
+    else ok = factorize_sparse(impl_->lu, Aff, order, ordering_);
     // The band's pivots clear a well-posed solid at once: min/max |u_jj| was 1e-4 to 0.15
     // in the tests and cases, against 4.8e-14 for a free rotation; below 1e-8 (too close
     // to that to tell by pivots) the condition estimate decides, as for UMFPACK.

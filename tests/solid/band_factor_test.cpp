@@ -22,6 +22,19 @@ SparseMatrixD from_dense(const Eigen::MatrixXd& M) {
   return A;
 }
 
+// B renumbered by a random permutation: returns A with A(perm[r], perm[c]) = B(r, c), so
+// that P A Pᵀ = B for that perm (written to `perm`).
+Eigen::MatrixXd scrambled(const Eigen::MatrixXd& B, std::mt19937& rng, std::vector<int>& perm) {
+  const auto n = static_cast<int>(B.rows());
+  perm.resize(static_cast<std::size_t>(n));
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  Eigen::MatrixXd M(n, n);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) M(perm[static_cast<std::size_t>(r)], perm[static_cast<std::size_t>(c)]) = B(r, c);
+  return M;
+}
+
 TEST(BandLU, BandwidthOfAPermutedPattern) {
   // Entries (0, 3) and (4, 1) of a 5 x 5 diagonal matrix: kl = 3, ku = 3 as numbered;
   // reversed, (0, 3) sits at (4, 1) and (4, 1) at (0, 3): the same; the order
@@ -60,12 +73,8 @@ TEST(BandLU, SolvesLikeADenseLUWithRowInterchanges) {
     B(i, i + 1) = -6.0;
     B(i + 2, i + 2) = 6.0;
   }
-  std::vector<int> perm(n);
-  std::iota(perm.begin(), perm.end(), 0);
-  std::shuffle(perm.begin(), perm.end(), rng);
-  Eigen::MatrixXd M(n, n);  // A(perm[r], perm[c]) = B(r, c)
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) M(perm[static_cast<std::size_t>(r)], perm[static_cast<std::size_t>(c)]) = B(r, c);
+  std::vector<int> perm;
+  const Eigen::MatrixXd M = scrambled(B, rng, perm);
   const SparseMatrixD A = from_dense(M);
   const Bandwidth bw = band_of(A, perm);
   EXPECT_EQ(bw.lower, kl);
@@ -127,12 +136,8 @@ TEST(BandCholesky, SolvesLikeADenseCholeskyFromTheLowerTriangle) {
   for (int i = 0; i < n; ++i)
     for (int j = std::max(0, i - kd); j < i; ++j) B(i, j) = B(j, i) = u(rng);
   for (int i = 0; i < n; ++i) B(i, i) = 4.0 + B.row(i).cwiseAbs().sum();
-  std::vector<int> perm(n);
-  std::iota(perm.begin(), perm.end(), 0);
-  std::shuffle(perm.begin(), perm.end(), rng);
-  Eigen::MatrixXd M(n, n);
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) M(perm[static_cast<std::size_t>(r)], perm[static_cast<std::size_t>(c)]) = B(r, c);
+  std::vector<int> perm;
+  const Eigen::MatrixXd M = scrambled(B, rng, perm);
   const Eigen::MatrixXd lowerM = M.triangularView<Eigen::Lower>();
   const SparseMatrixD lower = from_dense(lowerM);
   const Bandwidth bw = band_of(lower, perm);
