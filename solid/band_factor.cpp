@@ -8,6 +8,8 @@
 
 #include <sys/mman.h>
 
+#include "solid/permuted_entries.hpp"
+
 extern "C" {
 void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab, int* ipiv,
              int* info);
@@ -15,37 +17,6 @@ void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const in
 }
 
 namespace mpsfsi {
-
-namespace {
-std::vector<int> positions(std::span<const int> perm) {
-  std::vector<int> pos(perm.size(), -1);
-  for (std::size_t k = 0; k < perm.size(); ++k) {
-    const int r = perm[k];
-    if (r < 0 || static_cast<std::size_t>(r) >= perm.size() || pos[static_cast<std::size_t>(r)] >= 0)
-      throw std::logic_error("band factorisation: perm is not a permutation");
-    pos[static_cast<std::size_t>(r)] = static_cast<int>(k);
-  }
-  return pos;
-}
-// Calls put(r, c, pr, pc, v) for every stored entry v = A(r, c), with pr = pos[r] and
-// pc = pos[c], the columns of A on parallel threads (put may write only to places that
-// no other entry maps to). put returns false for an entry outside the band; so does this.
-template <class Put>
-bool scatter_permuted(const SparseMatrixD& A, const std::vector<int>& pos, Put put) {
-  bool outside = false;
-  const int n = static_cast<int>(A.outerSize());
-#pragma omp parallel for schedule(static) reduction(|| : outside)
-  for (int c = 0; c < n; ++c) {
-    const int pc = pos[static_cast<std::size_t>(c)];
-    for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (!put(r, c, pos[static_cast<std::size_t>(r)], pc, it.value())) outside = true;
-    }
-  }
-  return !outside;
-}
-
-}  // namespace
 
 Bandwidth band_of(const SparseMatrixD& A, std::span<const int> perm) {
   const std::vector<int> pos = positions(perm);

@@ -10,6 +10,7 @@
 #include <Eigen/UmfPackSupport>
 
 #include "solid/band_factor.hpp"
+#include "solid/envelope_lu.hpp"
 #include "solid/fill_ordering.hpp"
 
 namespace mpsfsi {
@@ -219,8 +220,15 @@ struct SpringSolver::Impl {
   CholmodLLT llt;
   UmfpackLU lu;
   BandLU band;
+  EnvelopeLU envelope;
   BandCholesky band_llt;
-  bool banded = false;  // the factor is `band` (LU) or `band_llt` (Cholesky)
+  bool banded = false;    // the factor is `band` or `envelope` (LU), or `band_llt` (Cholesky)
+  bool enveloped = false; // the LU is `envelope`
+  double pivot_ratio() const { return enveloped ? envelope.pivot_ratio() : band.pivot_ratio(); }
+  void band_solve(std::span<double> b) const {
+    if (enveloped) envelope.solve(b);
+    else band.solve(b);
+  }
 };
 
 namespace {
@@ -237,6 +245,13 @@ constexpr std::size_t kBandBytes = std::size_t{2} << 30;
 bool lu_band_pays(int n, Bandwidth bw, double graph_cholesky_flops) {
   return band_entries(n, bw) * sizeof(double) <= kBandBytes &&
          band_flops(n, bw) <= kBandFlopRatio * 16.0 * graph_cholesky_flops;
+}
+// The same for the LU without row interchanges on the envelope (solid/envelope_lu.hpp),
+// its flops counted within the envelope, its band kPanel diagonals wider each way.
+bool envelope_lu_pays(int n, const Envelope& env, double graph_cholesky_flops) {
+  const Bandwidth padded{env.bw.lower + EnvelopeLU::kPanel, env.bw.upper + EnvelopeLU::kPanel};
+  return band_entries(n, padded) * sizeof(double) <= kBandBytes &&
+         env.flops <= kBandFlopRatio * 16.0 * graph_cholesky_flops;
 }
 bool cholesky_band_pays(int n, int kd, double graph_cholesky_flops) {
   return band_cholesky_entries(n, kd) * sizeof(double) <= kBandBytes &&
@@ -320,6 +335,7 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
   }
   used_ = solver;
   impl_->banded = false;
+  impl_->enveloped = false;
   // The fill-reducing ordering: a sweep along a slender body, or the solver's own.
   FillOrdering order;
   if (!x.empty() && 2 * x.size() != static_cast<std::size_t>(nd))
@@ -365,19 +381,30 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // ghost, first-order ghosts of session 12: the tip error 0.164 % the same to all
     // printed digits with and without), and a back-substitution costs 0.0074 s, not 0.036 s.
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
-    const Bandwidth bw = order.sweep && band_ ? band_of(Aff, order.perm) : Bandwidth{};
-    if (order.sweep && band_ && lu_band_pays(nf, bw, order.sweep_flops))
-      impl_->banded = try_band([&] { return impl_->band.factorize(Aff, order.perm, bw); }, ok);
-    if (impl_->banded) ordering_ = "sweep, band LU";
-    else ok = factorize_sparse(impl_->lu, Aff, order, ordering_);
+    // First the LU without row interchanges on the envelope; if its factors grow (or a
+    // pivot vanishes), the band LU with partial pivoting; else UMFPACK.
+    impl_->enveloped = false;
+    const Envelope env = order.sweep && band_ ? envelope_of(Aff, order.perm) : Envelope{};
+    if (order.sweep && band_ && envelope_lu_pays(nf, env, order.sweep_flops)) {
+      impl_->banded = try_band([&] { return impl_->envelope.factorize(Aff, order.perm, env); }, ok);
+      impl_->enveloped = impl_->banded && ok;
+      if (impl_->enveloped) ordering_ = "sweep, envelope LU";
+    }
+    if (!impl_->enveloped) {
+      impl_->banded = false;
+      if (order.sweep && band_ && lu_band_pays(nf, env.bw, order.sweep_flops))
+        impl_->banded = try_band([&] { return impl_->band.factorize(Aff, order.perm, env.bw); }, ok);
+      if (impl_->banded) ordering_ = "sweep, band LU";
+      else ok = factorize_sparse(impl_->lu, Aff, order, ordering_);
+    }
     // The band's pivots clear a well-posed solid at once: min/max |u_jj| was 1e-4 to 0.15
     // in the tests and cases, against 4.8e-14 for a free rotation; below 1e-8 (too close
     // to that to tell by pivots) the condition estimate decides, as for UMFPACK.
-    const bool clear = impl_->banded && ok && impl_->band.pivot_ratio() > 1e-8;
+    const bool clear = impl_->banded && ok && impl_->pivot_ratio() > 1e-8;
     if (ok && nf > 0 && !clear) {
       // Condition estimate: κ >= |x| |A| / |b| for A x = b; a rigid-body mode makes it huge.
       Eigen::VectorXd x = Eigen::VectorXd::Ones(nf);
-      if (impl_->banded) impl_->band.solve(std::span<double>(x.data(), static_cast<std::size_t>(nf)));
+      if (impl_->banded) impl_->band_solve(std::span<double>(x.data(), static_cast<std::size_t>(nf)));
       else x = impl_->lu.solve(Eigen::VectorXd(x));
       double anorm = 0.0;
       for (int c = 0; c < nf; ++c)
@@ -404,7 +431,7 @@ void SpringSolver::solve(std::span<const double> b, std::span<const double> u_fi
   if (impl_->banded) {
     const std::span<double> r(rhs.data(), static_cast<std::size_t>(nf));
     if (used_ == LinearSolver::cholmod) impl_->band_llt.solve(r);
-    else impl_->band.solve(r);
+    else impl_->band_solve(r);
     x = std::move(rhs);
   } else {
     x = used_ == LinearSolver::cholmod ? Eigen::VectorXd(impl_->llt.solve(rhs)) : Eigen::VectorXd(impl_->lu.solve(rhs));

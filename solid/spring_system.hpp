@@ -10,7 +10,8 @@
 // spring network. Unknowns: (u_x, u_y) per solid particle, interleaved (dof 2k, 2k+1).
 // Fixed dofs (Eq. 24 / prescribed functions such as Eq. 31) are eliminated; A_ff is
 // factorised once (CHOLMOD supernodal Cholesky, or UMFPACK LU as fallback or on request;
-// either as a dense band, solid/band_factor.hpp, when the sweep makes A_ff a narrow band)
+// either as a dense band, solid/band_factor.hpp and solid/envelope_lu.hpp, when the sweep
+// makes A_ff a narrow band)
 // and every new load costs one back-substitution.
 #pragma once
 
@@ -56,12 +57,13 @@ class SpringSolver {
   LinearSolver used() const { return used_; }
   std::size_t free_dofs() const { return free_.size(); }
   double factor_seconds() const { return factor_seconds_; }
-  // The ordering of the last factorisation: "sweep", "sweep, band Cholesky" or "sweep, band
+  // The ordering of the last factorisation: "sweep", "sweep, band Cholesky", "sweep, band
   // LU" (the sweep's band factorised densely, solid/band_factor.hpp, in place of CHOLMOD or
-  // UMFPACK), or "auto" (the solver's own).
+  // UMFPACK), "sweep, envelope LU" (the same without row interchanges, on the envelope,
+  // solid/envelope_lu.hpp), or "auto" (the solver's own).
   const char* ordering() const { return ordering_; }
-  // Whether a narrow sweep's band may be factorised densely (default true); false keeps
-  // CHOLMOD and UMFPACK.
+  // Whether a narrow sweep's band or envelope may be factorised densely (default true);
+  // false keeps CHOLMOD and UMFPACK.
   void allow_band(bool on) { band_ = on; }
 
  private:

@@ -11,29 +11,14 @@
 
 #include <Eigen/Dense>
 
+#include "dense_test_util.hpp"
 #include "solid/band_factor.hpp"
 
 namespace mpsfsi {
 namespace {
 
-SparseMatrixD from_dense(const Eigen::MatrixXd& M) {
-  SparseMatrixD A = M.sparseView(0.0, 0.0);
-  A.makeCompressed();
-  return A;
-}
-
-// B renumbered by a random permutation: returns A with A(perm[r], perm[c]) = B(r, c), so
-// that P A Pᵀ = B for that perm (written to `perm`).
-Eigen::MatrixXd scrambled(const Eigen::MatrixXd& B, std::mt19937& rng, std::vector<int>& perm) {
-  const auto n = static_cast<int>(B.rows());
-  perm.resize(static_cast<std::size_t>(n));
-  std::iota(perm.begin(), perm.end(), 0);
-  std::shuffle(perm.begin(), perm.end(), rng);
-  Eigen::MatrixXd M(n, n);
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) M(perm[static_cast<std::size_t>(r)], perm[static_cast<std::size_t>(c)]) = B(r, c);
-  return M;
-}
+using test::from_dense;
+using test::scrambled;
 
 TEST(BandLU, BandwidthOfAPermutedPattern) {
   // Entries (0, 3) and (4, 1) of a 5 x 5 diagonal matrix: kl = 3, ku = 3 as numbered;

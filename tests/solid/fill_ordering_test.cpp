@@ -22,6 +22,19 @@ SparseMatrixD literal_matrix(const Bonds& b, double E = 1e7, double nu = 0.3) {
   return assemble_spring_matrix(b, std::vector<Lame>(b.size(), lame_constants(E, nu, Plane::stress)), {});
 }
 
+// P A with P swapping the rows of each particle's two dofs (2k <-> 2k + 1): the same
+// solutions for P b, but on the diagonal the x-y couplings of the particles' own blocks,
+// zero or nearly so in the lattice's interior. An LU without row interchanges cannot
+// take it (solid/envelope_lu.hpp), so the band LU with partial pivoting does.
+SparseMatrixD rows_swapped_in_pairs(const SparseMatrixD& A) {
+  std::vector<int> p(static_cast<std::size_t>(A.rows()));
+  for (std::size_t d = 0; d < p.size(); ++d) p[d] = static_cast<int>(d ^ 1U);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<Eigen::VectorXi>(p.data(), A.rows()));
+  SparseMatrixD B = P * A;
+  B.makeCompressed();
+  return B;
+}
+
 TEST(FillOrdering, SweepOfAShuffledChainHasNoFill) {
   // n particles on a line, numbered at random, each coupled to its two neighbours (2x2
   // blocks): the sweep along the line is the chain's order, whose Cholesky has no fill,
@@ -82,9 +95,11 @@ TEST(FillOrdering, SlenderBeamTakesTheSweepCompactPlateDoesNot) {
 }
 
 TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
-  // The strip clamped at x = 0 under a load: the sweep (positions given) and the solver's
-  // own ordering solve the same system, with CHOLMOD and with UMFPACK, each also with the
-  // sweep's band factorised densely (solid/band_factor.hpp), to rounding.
+  // The strip clamped at x = 0 under a load: the sweep (positions given) solves the system
+  // as the solvers' own orderings do, with CHOLMOD and with UMFPACK, each also with the
+  // sweep's band factorised densely (solid/band_factor.hpp; for the LU first without row
+  // interchanges on the envelope, solid/envelope_lu.hpp, and with them where that fails:
+  // the rows swapped in pairs), to rounding.
   const auto p = test::lattice(97, 9, 0.1);
   const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
   const SparseMatrixD A = literal_matrix(b);
@@ -95,46 +110,60 @@ TEST(FillOrdering, SolutionIsTheSameWithEitherOrdering) {
     if (p[k].x < 1e-9) fixed[2 * k] = fixed[2 * k + 1] = 1;
     rhs[2 * k + 1] = -1e3 * (1.0 + p[k].x);
   }
-  struct Variant { LinearSolver solver; bool band; const char* ordering; };
-  for (const Variant& v : {Variant{LinearSolver::cholmod, false, "sweep"}, Variant{LinearSolver::cholmod, true, "sweep, band Cholesky"},
-                           Variant{LinearSolver::umfpack, false, "sweep"}, Variant{LinearSolver::umfpack, true, "sweep, band LU"}}) {
+  // The reference: CHOLMOD with its own ordering. Tolerance 1e-10 relative (max norm):
+  // about κ times rounding; the variants measured 7e-12 to 6e-11 (the largest: the band
+  // LU of the swapped rows).
+  SpringSolver reference;
+  reference.factorize(A, fixed, {}, LinearSolver::cholmod);
+  std::vector<double> ref(nd);
+  reference.solve(rhs, u0, ref);
+  double big = 0.0;
+  for (double r : ref) big = std::max(big, std::abs(r));
+  ASSERT_GT(big, 0.0);
+  const SparseMatrixD PA = rows_swapped_in_pairs(A);
+  std::vector<double> Prhs(nd);
+  for (std::size_t d = 0; d < nd; ++d) Prhs[d] = rhs[d ^ 1U];
+  struct Variant { LinearSolver solver; bool band, swapped; const char* ordering; };
+  for (const Variant& v : {Variant{LinearSolver::cholmod, false, false, "sweep"},
+                           Variant{LinearSolver::cholmod, true, false, "sweep, band Cholesky"},
+                           Variant{LinearSolver::umfpack, false, false, "sweep"},
+                           Variant{LinearSolver::umfpack, true, false, "sweep, envelope LU"},
+                           Variant{LinearSolver::umfpack, true, true, "sweep, band LU"}}) {
     SpringSolver own, swept;
     swept.allow_band(v.band);
-    own.factorize(A, fixed, {}, v.solver);
-    swept.factorize(A, fixed, {}, v.solver, p);
+    own.factorize(v.swapped ? PA : A, fixed, {}, v.solver);
+    swept.factorize(v.swapped ? PA : A, fixed, {}, v.solver, p);
     EXPECT_STREQ(own.ordering(), "auto");
     EXPECT_STREQ(swept.ordering(), v.ordering);
-    std::vector<double> u1(nd), u2(nd);
-    own.solve(rhs, u0, u1);
-    swept.solve(rhs, u0, u2);
-    double big = 0.0, diff = 0.0;
-    for (std::size_t d = 0; d < nd; ++d) {
-      big = std::max(big, std::abs(u1[d]));
-      diff = std::max(diff, std::abs(u1[d] - u2[d]));
-    }
-    EXPECT_GT(big, 0.0);
+    std::vector<double> u(nd);
+    swept.solve(v.swapped ? Prhs : rhs, u0, u);
+    double diff = 0.0;
+    for (std::size_t d = 0; d < nd; ++d) diff = std::max(diff, std::abs(ref[d] - u[d]));
     EXPECT_LT(diff, 1e-10 * big) << v.ordering;
   }
 }
 
 TEST(FillOrdering, BandFactorisationsReportAFreeRotation) {
-  // The strip held at one particle only: the rigid rotation about it is free. The band LU
-  // and the band Cholesky of the sweep leave a pivot at rounding level, and the
-  // factorisation says "singular".
+  // The strip held at one particle only: the rigid rotation about it is free. The
+  // envelope LU, the band LU (for the rows swapped in pairs) and the band Cholesky of the
+  // sweep leave a pivot at rounding level, and the factorisation says "singular".
   const auto p = test::lattice(97, 9, 0.1);
   const Bonds b = test::lattice_bonds(p, 0.1, 3.0);
   const SparseMatrixD A = literal_matrix(b);
   std::vector<std::uint8_t> fixed(static_cast<std::size_t>(A.cols()), 0);
   fixed[0] = fixed[1] = 1;
-  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::cholmod}) {
+  const SparseMatrixD PA = rows_swapped_in_pairs(A);
+  struct Variant { LinearSolver solver; const SparseMatrixD& A; const char* ordering; };
+  for (const Variant& v : {Variant{LinearSolver::umfpack, A, "sweep, envelope LU"}, Variant{LinearSolver::umfpack, PA, "sweep, band LU"},
+                           Variant{LinearSolver::cholmod, A, "sweep, band Cholesky"}}) {
     SpringSolver s;
     try {
-      s.factorize(A, fixed, {}, solver, p);
-      ADD_FAILURE() << "a free rotation factorised";
+      s.factorize(v.A, fixed, {}, v.solver, p);
+      ADD_FAILURE() << "a free rotation factorised: " << v.ordering;
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
     }
-    EXPECT_STREQ(s.ordering(), solver == LinearSolver::umfpack ? "sweep, band LU" : "sweep, band Cholesky");
+    EXPECT_STREQ(s.ordering(), v.ordering);
   }
 }
 

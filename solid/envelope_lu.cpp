@@ -1,0 +1,223 @@
+#include "solid/envelope_lu.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "solid/permuted_entries.hpp"
+
+extern "C" {
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k, const double* alpha,
+            const double* a, const int* lda, const double* b, const int* ldb, const double* beta, double* c,
+            const int* ldc, std::size_t, std::size_t);
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m, const int* n,
+            const double* alpha, const double* a, const int* lda, double* b, const int* ldb, std::size_t, std::size_t,
+            std::size_t, std::size_t);
+}
+
+namespace mpsfsi {
+
+namespace {
+// C −= A B, C m x n, A m x k, B k x n, all column-major with leading dimension ld.
+void gemm_minus(int m, int n, int k, const double* a, const double* b, double* c, int ld) {
+  if (m <= 0 || n <= 0 || k <= 0) return;
+  const double minus_one = -1.0, one = 1.0;
+  dgemm_("N", "N", &m, &n, &k, &minus_one, a, &ld, b, &ld, &one, c, &ld, 1, 1);
+}
+// B := L⁻¹ B, L m x m unit lower triangular, B m x n, leading dimension ld.
+void trsm_unit_lower(int m, int n, const double* l, double* b, int ld) {
+  if (m <= 0 || n <= 0) return;
+  const double one = 1.0;
+  dtrsm_("L", "L", "N", "U", &m, &n, &one, l, &ld, b, &ld, 1, 1, 1, 1);
+}
+// The runs [begin, end) of indices k in [from, to) with in(k), runs less than kGap apart
+// joined (the entries between are zero; multiplying them costs less than a BLAS call).
+template <class In>
+void runs_of(int from, int to, In in, std::vector<std::pair<int, int>>& out) {
+  constexpr int kGap = 8;
+  out.clear();
+  for (int k = from; k < to; ++k) {
+    if (!in(k)) continue;
+    if (!out.empty() && k - out.back().second < kGap) out.back().second = k + 1;
+    else out.emplace_back(k, k + 1);
+  }
+}
+// Leaves of the panel's recursion: columns factorised one at a time.
+constexpr int kLeaf = 8;
+}  // namespace
+
+Envelope envelope_of(const SparseMatrixD& A, std::span<const int> perm) {
+  if (A.rows() != A.cols() || static_cast<std::size_t>(A.rows()) != perm.size())
+    throw std::logic_error("envelope: A must be square with one perm entry per row");
+  const std::vector<int> pos = positions(perm);
+  const int n = static_cast<int>(A.rows());
+  Envelope e;
+  e.first.resize(static_cast<std::size_t>(n));
+  e.top.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) e.first[static_cast<std::size_t>(k)] = e.top[static_cast<std::size_t>(k)] = k;
+  // Raw arrays: through references into the two vectors this loop took 5x as long.
+  int* first = e.first.data();
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  for (int c = 0; c < n; ++c) {
+    const int pc = pos[static_cast<std::size_t>(c)];
+    int t = pc;
+    const int end = A.isCompressed() ? outer[c + 1] : outer[c] + A.innerNonZeroPtr()[c];
+    for (int q = outer[c]; q < end; ++q) {
+      const int pr = pos[static_cast<std::size_t>(inner[q])];
+      if (pc < first[pr]) first[pr] = pc;
+      t = std::min(t, pr);
+    }
+    e.top[static_cast<std::size_t>(pc)] = t;
+  }
+  // Pivot k updates r_k = #{i > k : first_i ≤ k} rows and c_k = #{j > k : top_j ≤ k}
+  // columns: 2 r_k c_k flops. Row i counts for k in [first_i, i): difference arrays.
+  std::vector<int> dr(static_cast<std::size_t>(n) + 1, 0), dc(static_cast<std::size_t>(n) + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    const int f = e.first[static_cast<std::size_t>(i)], t = e.top[static_cast<std::size_t>(i)];
+    e.bw.lower = std::max(e.bw.lower, i - f);
+    e.bw.upper = std::max(e.bw.upper, i - t);
+    ++dr[static_cast<std::size_t>(f)];
+    --dr[static_cast<std::size_t>(i)];
+    ++dc[static_cast<std::size_t>(t)];
+    --dc[static_cast<std::size_t>(i)];
+  }
+  long r = 0, c = 0;
+  for (int k = 0; k < n; ++k) {
+    r += dr[static_cast<std::size_t>(k)];
+    c += dc[static_cast<std::size_t>(k)];
+    e.flops += 2.0 * static_cast<double>(r) * static_cast<double>(c);
+  }
+  return e;
+}
+
+bool EnvelopeLU::factorize(const SparseMatrixD& A, std::span<const int> perm, const Envelope& env) {
+  if (A.rows() != A.cols() || static_cast<std::size_t>(A.rows()) != perm.size() ||
+      env.first.size() != perm.size() || env.top.size() != perm.size())
+    throw std::logic_error("envelope LU: A must be square, with one perm and envelope entry per row");
+  n_ = static_cast<int>(A.rows());
+  kl_ = env.bw.lower + kPanel;
+  ku_ = env.bw.upper + kPanel;
+  ld_ = kl_ + ku_ + 1;
+  ab_ = storage_.zeroed(static_cast<std::size_t>(ld_) * static_cast<std::size_t>(n_));
+  perm_.assign(perm.begin(), perm.end());
+  first_ = env.first;
+  top_ = env.top;
+  // L's column j ends at the last row i with first_i ≤ j (non-decreasing in j).
+  last_.resize(static_cast<std::size_t>(n_));
+  for (int j = 0; j < n_; ++j) last_[static_cast<std::size_t>(j)] = j;
+  for (int i = 0; i < n_; ++i) {
+    int& l = last_[static_cast<std::size_t>(first_[static_cast<std::size_t>(i)])];
+    l = std::max(l, i);
+  }
+  for (int j = 1; j < n_; ++j)
+    last_[static_cast<std::size_t>(j)] = std::max(last_[static_cast<std::size_t>(j)], last_[static_cast<std::size_t>(j) - 1]);
+  const std::vector<int> pos = positions(perm);
+  const bool inside = scatter_permuted(A, pos, [&](int, int, int pr, int pc, double v) {
+    if (pc < first_[static_cast<std::size_t>(pr)] || pr < top_[static_cast<std::size_t>(pc)]) return false;
+    at(pr, pc) += v;
+    return true;
+  });
+  if (!inside) throw std::logic_error("envelope LU: an entry lies outside the given envelope");
+  y_.assign(static_cast<std::size_t>(n_), 0.0);
+  double amax = 0.0;
+  for (Eigen::Index q = 0; q < A.nonZeros(); ++q) amax = std::max(amax, std::abs(A.valuePtr()[q]));
+  double lmax = 1.0, umax = 0.0;  // L's unit diagonal
+  growth_ = 0.0;
+  const int lda = ld_ - 1;
+  std::vector<std::pair<int, int>> rows, cols;
+  for (int k0 = 0; k0 < n_; k0 += kPanel) {
+    const int k1 = std::min(k0 + kPanel, n_), w = k1 - k0;
+    // The panel's rows reach down to the last row of L's column k1 − 1.
+    const int rows_end = std::max(k1, last_[static_cast<std::size_t>(k1) - 1] + 1);
+    if (!panel(k0, k1, rows_end)) {
+      growth_ = std::numeric_limits<double>::infinity();
+      return false;
+    }
+    runs_of(k1, rows_end, [&](int i) { return first_[static_cast<std::size_t>(i)] < k1; }, rows);
+    runs_of(k1, std::min(n_, k1 + env.bw.upper), [&](int j) { return top_[static_cast<std::size_t>(j)] < k1; }, cols);
+    for (const auto& [c0, c1] : cols) trsm_unit_lower(w, c1 - c0, &at(k0, k0), &at(k0, c0), lda);
+    for (const auto& [r0, r1] : rows)
+      for (const auto& [c0, c1] : cols) gemm_minus(r1 - r0, c1 - c0, w, &at(r0, k0), &at(k0, c0), &at(r0, c0), lda);
+    // The panel's columns of L and rows of U are final: their largest entries.
+    for (int j = k0; j < k1; ++j) {
+      for (int i = j + 1; i <= last_[static_cast<std::size_t>(j)]; ++i) lmax = std::max(lmax, std::abs(at(i, j)));
+      for (int i = std::max(k0, top_[static_cast<std::size_t>(j)]); i <= j; ++i) umax = std::max(umax, std::abs(at(i, j)));
+    }
+    for (const auto& [c0, c1] : cols)
+      for (int j = c0; j < c1; ++j)
+        for (int i = std::max(k0, top_[static_cast<std::size_t>(j)]); i < k1; ++i)
+          umax = std::max(umax, std::abs(at(i, j)));
+    growth_ = amax > 0.0 ? lmax * umax / amax : 0.0;
+    if (!(growth_ <= kMaxGrowth)) return false;
+  }
+  return true;
+}
+
+// LU of the columns [a, b) of the panel, rows [a, rows_end): halves joined by the update
+// of the right one from the left (dtrsm for its rows of U, dgemm below).
+bool EnvelopeLU::panel(int a, int b, int rows_end) {
+  if (b - a <= kLeaf) {
+    for (int j = a; j < b; ++j) {
+      const double pivot = at(j, j);
+      if (!(std::abs(pivot) > 0.0) || !std::isfinite(pivot)) return false;
+      const double inv = 1.0 / pivot;
+      const int m = last_[static_cast<std::size_t>(j)] - j;  // L's column j below the diagonal
+      double* l = &at(j + 1, j);
+      for (int q = 0; q < m; ++q) l[q] *= inv;
+      for (int c = j + 1; c < b; ++c) {
+        const double u = at(j, c);
+        if (u == 0.0) continue;
+        double* col = &at(j + 1, c);
+        for (int q = 0; q < m; ++q) col[q] -= u * l[q];
+      }
+    }
+    return true;
+  }
+  const int m = a + (b - a) / 2;
+  const int left_end = std::max(m, last_[static_cast<std::size_t>(m) - 1] + 1);
+  if (!panel(a, m, left_end)) return false;
+  const int lda = ld_ - 1;
+  trsm_unit_lower(m - a, b - m, &at(a, a), &at(a, m), lda);
+  gemm_minus(left_end - m, b - m, m - a, &at(m, a), &at(a, m), &at(m, m), lda);
+  return panel(m, b, rows_end);
+}
+
+void EnvelopeLU::solve(std::span<double> b) const {
+  double* y = y_.data();
+  for (int k = 0; k < n_; ++k) y[k] = b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])];
+  // L y = P b, column by column down L's column envelope.
+  for (int j = 0; j < n_; ++j) {
+    const double yj = y[j];
+    if (yj == 0.0) continue;
+    const int m = last_[static_cast<std::size_t>(j)] - j;
+    const double* l = &at(j + 1, j);
+    double* yy = y + j + 1;
+    for (int q = 0; q < m; ++q) yy[q] -= yj * l[q];
+  }
+  // U x = y, column by column from the last, over U's rows top_j .. j − 1.
+  for (int j = n_ - 1; j >= 0; --j) {
+    const double xj = (y[j] /= at(j, j));
+    if (xj == 0.0) continue;
+    const int t = top_[static_cast<std::size_t>(j)];
+    const double* u = &at(t, j);
+    double* yy = y + t;
+    for (int q = 0; q < j - t; ++q) yy[q] -= xj * u[q];
+  }
+  for (int k = 0; k < n_; ++k) b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])] = y[k];
+}
+
+double EnvelopeLU::pivot_ratio() const {
+  if (n_ == 0) return 1.0;
+  double lo = std::abs(at(0, 0)), hi = lo;
+  for (int j = 1; j < n_; ++j) {
+    const double d = std::abs(at(j, j));
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  return hi > 0.0 ? lo / hi : 0.0;
+}
+
+}  // namespace mpsfsi
