@@ -1,9 +1,10 @@
 // A sparse matrix written row by row (CSR) and handed over as the CSC SparseMatrixD that
-// the solid's solvers take (solid/ghost_surface.cpp assembles its rows this way).
+// the solid's solvers take (solid/ghost_surface.cpp assembles its rows this way, a block
+// of rows per thread).
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "solid/spring_system.hpp"
@@ -20,34 +21,12 @@ class CsrRows {
   }
   void put(int col, double v) { inner_.push_back(col); value_.push_back(v); }
   void end_row() { outer_.push_back(static_cast<int>(inner_.size())); }
-  // The rows of `b` after these.
-  void append(const CsrRows& b) {
-    const int base = outer_.back();
-    for (std::size_t r = 1; r < b.outer_.size(); ++r) outer_.push_back(base + b.outer_[r]);
-    inner_.insert(inner_.end(), b.inner_.begin(), b.inner_.end());
-    value_.insert(value_.end(), b.value_.begin(), b.value_.end());
-  }
-  // Rows need not have sorted columns: the CSC built here (a counting sort by column)
-  // has sorted rows in every column.
-  SparseMatrixD to_csc(int cols) const {
-    const int nrows = static_cast<int>(outer_.size()) - 1;
-    SparseMatrixD m(nrows, cols);
-    m.resizeNonZeros(static_cast<Eigen::Index>(inner_.size()));
-    int* start = m.outerIndexPtr();
-    std::fill(start, start + cols + 1, 0);
-    for (int c : inner_) ++start[c + 1];
-    for (int c = 0; c < cols; ++c) start[c + 1] += start[c];
-    std::vector<int> next(start, start + cols);
-    int* row = m.innerIndexPtr();
-    double* val = m.valuePtr();
-    for (int r = 0; r < nrows; ++r)
-      for (int p = outer_[static_cast<std::size_t>(r)]; p < outer_[static_cast<std::size_t>(r) + 1]; ++p) {
-        const int q = next[static_cast<std::size_t>(inner_[static_cast<std::size_t>(p)])]++;
-        row[q] = r;
-        val[q] = value_[static_cast<std::size_t>(p)];
-      }
-    return m;
-  }
+  int rows() const { return static_cast<int>(outer_.size()) - 1; }
+  // The rows of all the blocks, one after the other, as CSC (cols columns). Rows need not
+  // have sorted columns: the CSC built here (a counting sort by column, the blocks on
+  // parallel threads) has sorted rows in every column.
+  static SparseMatrixD to_csc(std::span<const CsrRows> blocks, int cols);
+  SparseMatrixD to_csc(int cols) const { return to_csc(std::span<const CsrRows>(this, 1), cols); }
 
  private:
   std::vector<int> outer_, inner_;

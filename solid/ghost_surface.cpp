@@ -442,8 +442,7 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     sys.dr_offset[static_cast<std::size_t>(N + k)] = R[static_cast<std::size_t>(k)].c;
   }
   if (!with_matrices) return sys;
-  for (std::size_t t = 1; t < blocks.size(); ++t) blocks[0].append(blocks[t]);
-  sys.A = blocks[0].to_csc(2 * N);
+  sys.A = CsrRows::to_csc(blocks, 2 * N);
   const std::size_t dr_hint = static_cast<std::size_t>(N) * (2 * offs.size() + 2);
   CsrRows dr[2] = {CsrRows(N, dr_hint), CsrRows(N, dr_hint)};
   for (int k = 0; k < N; ++k)

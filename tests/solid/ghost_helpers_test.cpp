@@ -46,21 +46,27 @@ TEST(CsrRows, RowsInAnyColumnOrderGiveTheSortedCsc) {
       EXPECT_LT(m.innerIndexPtr()[p - 1], m.innerIndexPtr()[p]);
 }
 
-TEST(CsrRows, AppendedBlocksAreTheRowsInOrder) {
-  // The ghost assembly writes a block of rows per thread and appends them: rows 0-1 and
-  // rows 2-3 of [[1 0] [0 2] [3 0] [0 4]], the second block with an empty row first.
-  CsrRows a(2, 2), b(3, 2);
-  a.put(0, 1.0); a.end_row();
-  a.put(1, 2.0); a.end_row();
-  b.end_row();
-  b.put(0, 3.0); b.end_row();
-  b.put(1, 4.0); b.end_row();
-  a.append(b);
-  const SparseMatrixD m = a.to_csc(2);
-  ASSERT_EQ(m.rows(), 5);
-  const double want[5][2] = {{1, 0}, {0, 2}, {0, 0}, {3, 0}, {0, 4}};
-  for (int i = 0; i < 5; ++i)
+TEST(CsrRows, BlocksGiveTheirRowsInOrder) {
+  // The ghost assembly writes a block of rows per thread: rows 0-1, 2-4 and 5 of
+  // [[1 0] [0 2] [0 0] [3 0] [0 4] [5 6]], the second block with an empty row first and
+  // its columns unsorted, converted together (on parallel threads).
+  std::vector<CsrRows> blocks{CsrRows(2, 2), CsrRows(3, 2), CsrRows(1, 2)};
+  blocks[0].put(0, 1.0); blocks[0].end_row();
+  blocks[0].put(1, 2.0); blocks[0].end_row();
+  blocks[1].end_row();
+  blocks[1].put(0, 3.0); blocks[1].end_row();
+  blocks[1].put(1, 4.0); blocks[1].end_row();
+  blocks[2].put(1, 6.0); blocks[2].put(0, 5.0); blocks[2].end_row();
+  const SparseMatrixD m = CsrRows::to_csc(blocks, 2);
+  ASSERT_EQ(m.rows(), 6);
+  ASSERT_EQ(m.nonZeros(), 6);
+  const double want[6][2] = {{1, 0}, {0, 2}, {0, 0}, {3, 0}, {0, 4}, {5, 6}};
+  for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 2; ++j) EXPECT_EQ(m.coeff(i, j), want[i][j]) << i << ", " << j;
+  // Rows sorted within each column (the solvers and the band factorisations rely on it).
+  for (int c = 0; c < 2; ++c)
+    for (int p = m.outerIndexPtr()[c] + 1; p < m.outerIndexPtr()[c + 1]; ++p)
+      EXPECT_LT(m.innerIndexPtr()[p - 1], m.innerIndexPtr()[p]);
 }
 
 }  // namespace
