@@ -5,6 +5,7 @@
 #include <cmath>
 #include <new>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
@@ -294,45 +295,54 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
   SparseMatrixD& Afc = impl_->Afc;
   Aff.resize(nf, nf);
   Afc.resize(nf, nc);
-  // pass 0 counts the entries of each column, pass 1 writes them.
-  for (int pass = 0; pass < 2; ++pass) {
-    int* fo = Aff.outerIndexPtr();
-    int* co = Afc.outerIndexPtr();
-    int* fi = pass ? Aff.innerIndexPtr() : nullptr;
-    double* fv = pass ? Aff.valuePtr() : nullptr;
-    int* ci = pass ? Afc.innerIndexPtr() : nullptr;
-    double* cv = pass ? Afc.valuePtr() : nullptr;
-    int pf = 0, pc = 0;
+  // Column c of A goes to column map[c] of A_ff or cmap[c] of A_fc; split_column counts
+  // its entries there (write false) or writes them from places pf and pc on. Both passes
+  // run over the columns on parallel threads, the second writing straight into the CSC
+  // arrays at the places the counts give: the fresh memory's first touch is then shared
+  // by the threads (0.007 s warm, up to 0.03 s cold for the ghost cantilever at 4257
+  // particles when sequential).
+  const auto split_column = [&](int c, bool write, int pf, int pc) {
+    int* fi = Aff.innerIndexPtr();
+    double* fv = Aff.valuePtr();
+    const bool fcol = map[c] >= 0;
+    bool diag_done = shift.empty() || !fcol;
     const auto put_f = [&](int r, double v) {
-      if (pass) { fi[pf] = r; fv[pf] = v; }
+      if (write) { fi[pf] = r; fv[pf] = v; }
       ++pf;
     };
-    for (int c = 0; c < nd; ++c) {
-      const bool fcol = map[c] >= 0;
-      bool diag_done = shift.empty() || !fcol;
-      for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
-        const int r = static_cast<int>(it.row());
-        if (map[r] < 0) continue;
-        if (fcol) {
-          if (lower_only && r < c) continue;
-          double v = it.value();
-          if (r == c && !shift.empty()) { v += shift[c]; diag_done = true; }
-          if (!diag_done && r > c) { put_f(map[c], shift[c]); diag_done = true; }  // structurally absent diagonal
-          put_f(map[r], v);
-        } else {
-          if (pass) { ci[pc] = map[r]; cv[pc] = it.value(); }
-          ++pc;
-        }
+    for (SparseMatrixD::InnerIterator it(A, c); it; ++it) {
+      const int r = static_cast<int>(it.row());
+      if (map[r] < 0) continue;
+      if (fcol) {
+        if (lower_only && r < c) continue;
+        double v = it.value();
+        if (r == c && !shift.empty()) { v += shift[c]; diag_done = true; }
+        if (!diag_done && r > c) { put_f(map[c], shift[c]); diag_done = true; }  // structurally absent diagonal
+        put_f(map[r], v);
+      } else {
+        if (write) { Afc.innerIndexPtr()[pc] = map[r]; Afc.valuePtr()[pc] = it.value(); }
+        ++pc;
       }
-      if (!diag_done) put_f(map[c], shift[c]);
-      if (fcol) fo[map[c] + 1] = pf;
-      else co[cmap[c] + 1] = pc;
     }
-    if (pass == 0) {
-      Aff.resizeNonZeros(pf);
-      Afc.resizeNonZeros(pc);
-    }
+    if (!diag_done) put_f(map[c], shift[c]);
+    return std::pair<int, int>{pf, pc};
+  };
+  std::vector<int> count(static_cast<std::size_t>(nd));
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < nd; ++c) {
+    const auto [f, k] = split_column(c, false, 0, 0);
+    count[static_cast<std::size_t>(c)] = map[c] >= 0 ? f : k;
   }
+  int* fo = Aff.outerIndexPtr();
+  int* co = Afc.outerIndexPtr();
+  for (int c = 0; c < nd; ++c) {  // the maps are monotone: the columns in order
+    if (map[c] >= 0) fo[map[c] + 1] = fo[map[c]] + count[static_cast<std::size_t>(c)];
+    else co[cmap[c] + 1] = co[cmap[c]] + count[static_cast<std::size_t>(c)];
+  }
+  Aff.resizeNonZeros(fo[nf]);
+  Afc.resizeNonZeros(co[nc]);
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < nd; ++c) split_column(c, true, map[c] >= 0 ? fo[map[c]] : 0, map[c] >= 0 ? 0 : co[cmap[c]]);
   used_ = solver;
   impl_->banded = false;
   impl_->enveloped = false;
@@ -385,7 +395,7 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // pivot vanishes), the band LU with partial pivoting; else UMFPACK.
     impl_->enveloped = false;
     const Envelope env = order.sweep && band_ ? envelope_of(Aff, order.perm) : Envelope{};
-    if (order.sweep && band_ && envelope_lu_pays(nf, env, order.sweep_flops)) {
+    if (order.sweep && band_ && envelope_ && envelope_lu_pays(nf, env, order.sweep_flops)) {
       impl_->banded = try_band([&] { return impl_->envelope.factorize(Aff, order.perm, env); }, ok);
       impl_->enveloped = impl_->banded && ok;
       if (impl_->enveloped) ordering_ = "sweep, envelope LU";

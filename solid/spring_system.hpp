@@ -65,6 +65,9 @@ class SpringSolver {
   // Whether a narrow sweep's band or envelope may be factorised densely (default true);
   // false keeps CHOLMOD and UMFPACK.
   void allow_band(bool on) { band_ = on; }
+  // Whether the LU may first be tried without row interchanges on the envelope (default
+  // true); false goes straight to the band LU with partial pivoting.
+  void allow_envelope(bool on) { envelope_ = on; }
 
  private:
   struct Impl;
@@ -75,6 +78,7 @@ class SpringSolver {
   double factor_seconds_ = 0.0;
   const char* ordering_ = "auto";
   bool band_ = true;
+  bool envelope_ = true;
 };
 
 }  // namespace mpsfsi
