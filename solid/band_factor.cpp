@@ -44,16 +44,18 @@ std::size_t band_cholesky_entries(int n, int kd) {
 
 double band_cholesky_flops(int n, int kd) { return static_cast<double>(n) * kd * static_cast<double>(kd); }
 
-BandStorage::~BandStorage() {
+BandStorage::~BandStorage() { release(); }
+
+void BandStorage::release() {
   if (p_) munmap(p_, capacity_ * sizeof(double));
+  p_ = nullptr;
+  capacity_ = 0;
 }
 
 double* BandStorage::zeroed(std::size_t entries) {
   const auto total = static_cast<std::ptrdiff_t>(entries);
   if (entries > capacity_) {
-    if (p_) munmap(p_, capacity_ * sizeof(double));
-    p_ = nullptr;
-    capacity_ = 0;
+    release();
     void* p = mmap(nullptr, std::max<std::size_t>(entries, 1) * sizeof(double), PROT_READ | PROT_WRITE,
                    MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) throw std::bad_alloc();

@@ -55,6 +55,8 @@ class BandStorage {
   BandStorage& operator=(const BandStorage&) = delete;
   // `entries` zeroed doubles; throws std::bad_alloc if they cannot be mapped.
   double* zeroed(std::size_t entries);
+  // Gives the memory back (a later zeroed maps it afresh).
+  void release();
 
  private:
   double* p_ = nullptr;

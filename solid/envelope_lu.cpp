@@ -209,6 +209,12 @@ void EnvelopeLU::solve(std::span<double> b) const {
   for (int k = 0; k < n_; ++k) b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])] = y[k];
 }
 
+void EnvelopeLU::release() {
+  storage_.release();
+  ab_ = nullptr;
+  n_ = 0;
+}
+
 double EnvelopeLU::pivot_ratio() const {
   if (n_ == 0) return 1.0;
   double lo = std::abs(at(0, 0)), hi = lo;

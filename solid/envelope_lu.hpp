@@ -56,6 +56,9 @@ class EnvelopeLU {
   double pivot_ratio() const;
   // max|L| max|U| / max|A| of the last factorisation (as far as it went).
   double growth() const { return growth_; }
+  // Gives the band's memory back (after a refusal, before the caller's LU with row
+  // interchanges takes its own); the factor is then empty.
+  void release();
 
  private:
   bool panel(int a, int b, int rows_end);

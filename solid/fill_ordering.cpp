@@ -20,8 +20,9 @@ void dofs_of_groups(std::span<const int> group, int groups, std::vector<int>& ds
   for (int d = 0; d < n; ++d) dofs[static_cast<std::size_t>(put[static_cast<std::size_t>(group[static_cast<std::size_t>(d)])]++)] = d;
 }
 
-// The particle graph of A's pattern, symmetrised (A may hold one triangle, or not be
-// symmetric), without self loops: CSR with sorted, distinct neighbours.
+// The lower triangle of the particle graph of A's pattern, symmetrised (A may hold one
+// triangle, or not be symmetric), without self loops: for each particle u its neighbours
+// v > u, sorted and distinct (CHOLMOD reads only that triangle of a symmetric matrix).
 void particle_graph(const SparseMatrixD& A, std::span<const int> group, std::span<const int> dstart,
                     std::span<const int> dofs, std::vector<int>& start, std::vector<int>& adj) {
   const int groups = static_cast<int>(dstart.size()) - 1;
@@ -47,18 +48,19 @@ void particle_graph(const SparseMatrixD& A, std::span<const int> group, std::spa
   }
   start.assign(static_cast<std::size_t>(groups) + 1, 0);
   adj.clear();
-  adj.reserve(2 * a1.size());
+  adj.reserve(a1.size());
   std::fill(mark.begin(), mark.end(), -1);
   for (int u = 0; u < groups; ++u) {
     const std::size_t b = adj.size();
     for (int p = s1[static_cast<std::size_t>(u)]; p < s1[static_cast<std::size_t>(u) + 1]; ++p) {
       const int v = a1[static_cast<std::size_t>(p)];
+      if (v < u) continue;
       mark[static_cast<std::size_t>(v)] = u;
       adj.push_back(v);
     }
     for (int p = st[static_cast<std::size_t>(u)]; p < st[static_cast<std::size_t>(u) + 1]; ++p) {
       const int v = at[static_cast<std::size_t>(p)];
-      if (mark[static_cast<std::size_t>(v)] != u) { mark[static_cast<std::size_t>(v)] = u; adj.push_back(v); }
+      if (v > u && mark[static_cast<std::size_t>(v)] != u) { mark[static_cast<std::size_t>(v)] = u; adj.push_back(v); }
     }
     std::sort(adj.begin() + static_cast<std::ptrdiff_t>(b), adj.end());
     start[static_cast<std::size_t>(u) + 1] = static_cast<int>(adj.size());
@@ -85,13 +87,8 @@ FillOrdering choose_fill_ordering(const SparseMatrixD& A, std::span<const int> g
   dofs_of_groups(group, groups, dstart, dofs);
   particle_graph(A, group, dstart, dofs, start, adj);
   // Flops of the two from CHOLMOD's (simplicial) symbolic analysis of the graph, without
-  // the postordering (the sweep is then taken as it is).
-  cholmod_common cc;
-  cholmod_start(&cc);
-  cc.print = 0;
-  cc.nmethods = 1;
-  cc.postorder = 0;
-  cc.supernodal = CHOLMOD_SIMPLICIAL;
+  // the postordering (the sweep is then taken as it is): the two analyses on two threads,
+  // each with its own cholmod_common (the graph is only read).
   cholmod_sparse S{};
   S.nrow = S.ncol = static_cast<std::size_t>(groups);
   S.nzmax = adj.size();
@@ -103,16 +100,28 @@ FillOrdering choose_fill_ordering(const SparseMatrixD& A, std::span<const int> g
   S.dtype = CHOLMOD_DOUBLE;
   S.sorted = 1;
   S.packed = 1;
-  const auto flops = [&](int ordering, int* perm) {
+  const auto flops = [&S](int ordering, int* perm) {
+    cholmod_common cc;
+    cholmod_start(&cc);
+    cc.print = 0;
+    cc.nmethods = 1;
+    cc.postorder = 0;
+    cc.supernodal = CHOLMOD_SIMPLICIAL;
     cc.method[0].ordering = ordering;
     cholmod_factor* L = cholmod_analyze_p(&S, perm, nullptr, 0, &cc);
     const bool ok = L != nullptr && cc.status >= CHOLMOD_OK;
     if (L) cholmod_free_factor(&L, &cc);
-    return ok ? cc.fl : -1.0;
+    const double fl = cc.fl;
+    cholmod_finish(&cc);
+    return ok ? fl : -1.0;
   };
-  out.sweep_flops = flops(CHOLMOD_GIVEN, sweep.data());
-  out.amd_flops = flops(CHOLMOD_AMD, nullptr);
-  cholmod_finish(&cc);
+#pragma omp parallel sections num_threads(2)
+  {
+#pragma omp section
+    out.sweep_flops = flops(CHOLMOD_GIVEN, sweep.data());
+#pragma omp section
+    out.amd_flops = flops(CHOLMOD_AMD, nullptr);
+  }
   // A failed analysis (out of memory) leaves the ordering to the solver, as before.
   out.sweep = out.sweep_flops >= 0.0 && out.amd_flops >= 0.0 && out.sweep_flops < out.amd_flops;
   if (!out.sweep) return out;

@@ -401,6 +401,7 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
       if (impl_->enveloped) ordering_ = "sweep, envelope LU";
     }
     if (!impl_->enveloped) {
+      impl_->envelope.release();
       impl_->banded = false;
       if (order.sweep && band_ && lu_band_pays(nf, env.bw, order.sweep_flops))
         impl_->banded = try_band([&] { return impl_->band.factorize(Aff, order.perm, env.bw); }, ok);

@@ -121,6 +121,7 @@ TEST(EnvelopeLU, RefusesAVanishingPivotAndLargeGrowth) {
   EXPECT_FALSE(lu.factorize(tiny, identity(2), envelope_of(tiny, identity(2))));
   EXPECT_GT(lu.growth(), EnvelopeLU::kMaxGrowth);
   const SparseMatrixD fair = from_dense((Eigen::MatrixXd(2, 2) << 0.1, 1.0, 1.0, 1.0).finished());
+  lu.release();  // as SpringSolver does after a refusal; the next factorisation maps afresh
   ASSERT_TRUE(lu.factorize(fair, identity(2), envelope_of(fair, identity(2))));
   EXPECT_NEAR(lu.growth(), 90.0, 1e-9);
   std::vector<double> x{1.1, 2.0};
