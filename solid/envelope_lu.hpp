@@ -20,8 +20,8 @@
 // Without pivoting an LU is stable when the factors stay small. The factorisation tracks
 // the growth max|L| max|U| / max|A| (|L||U| bounds its backward error) and gives up, to
 // let the caller take the LU with partial pivoting, when it exceeds kMaxGrowth or a pivot
-// vanishes. On the ghost cantilever at 4257 particles the growth is 6.6 and the solution
-// agrees with dgbtrf's to 3.5e-12 (relative, max norm).
+// vanishes. On the ghost cantilever at 4257 particles the growth is 68 and the solution
+// agrees with dgbtrf's to 7e-12 (relative, max norm).
 #pragma once
 
 #include <span>
