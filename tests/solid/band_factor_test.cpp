@@ -70,16 +70,9 @@ TEST(BandLU, SolvesLikeADenseLUWithRowInterchanges) {
   // within a factor ~2 (the rows' small entries sum to at most 12 x 0.3).
   EXPECT_GT(lu.pivot_ratio(), 0.1);
   EXPECT_LT(lu.pivot_ratio(), 1.0);
-  for (int rep = 0; rep < 2; ++rep) {  // the second solve reuses the factor
-    Eigen::VectorXd b(n);
-    for (int i = 0; i < n; ++i) b[i] = u(rng);
-    const Eigen::VectorXd ref = M.partialPivLu().solve(b);
-    std::vector<double> x(b.data(), b.data() + n);
-    lu.solve(x);
-    double err = 0.0;
-    for (int i = 0; i < n; ++i) err = std::max(err, std::abs(x[static_cast<std::size_t>(i)] - ref[i]));
-    EXPECT_LT(err, 1e-12 * ref.lpNorm<Eigen::Infinity>());
-  }
+  // Two solves (the second reuses the factor) against Eigen's dense LU.
+  const auto dense = [&](const Eigen::VectorXd& b) { return Eigen::VectorXd(M.partialPivLu().solve(b)); };
+  EXPECT_LT(test::relative_solve_error(lu, dense, n, rng), 1e-12);
   // Refactorising a smaller matrix reuses the band's memory.
   const SparseMatrixD I = from_dense(Eigen::MatrixXd::Identity(3, 3) * 2.0);
   ASSERT_TRUE(lu.factorize(I, std::vector<int>{2, 0, 1}, band_of(I, std::vector<int>{2, 0, 1})));
@@ -130,16 +123,9 @@ TEST(BandCholesky, SolvesLikeADenseCholeskyFromTheLowerTriangle) {
   BandCholesky llt;
   ASSERT_TRUE(llt.factorize(lower, perm, kd));
   EXPECT_GT(llt.rcond(), 0.1);  // the diagonal of L within a factor ~2 for this dominance
-  for (int rep = 0; rep < 2; ++rep) {
-    Eigen::VectorXd b(n);
-    for (int i = 0; i < n; ++i) b[i] = u(rng);
-    const Eigen::VectorXd ref = M.llt().solve(b);
-    std::vector<double> x(b.data(), b.data() + n);
-    llt.solve(x);
-    double err = 0.0;
-    for (int i = 0; i < n; ++i) err = std::max(err, std::abs(x[static_cast<std::size_t>(i)] - ref[i]));
-    EXPECT_LT(err, 1e-13 * ref.lpNorm<Eigen::Infinity>());
-  }
+  // Two solves (the second reuses the factor) against Eigen's dense Cholesky.
+  const auto dense = [&](const Eigen::VectorXd& b) { return Eigen::VectorXd(M.llt().solve(b)); };
+  EXPECT_LT(test::relative_solve_error(llt, dense, n, rng), 1e-13);
 }
 
 TEST(BandCholesky, IndefiniteIsReported) {

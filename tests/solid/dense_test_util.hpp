@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -30,6 +31,26 @@ inline Eigen::MatrixXd scrambled(const Eigen::MatrixXd& B, std::mt19937& rng, st
   for (int r = 0; r < n; ++r)
     for (int c = 0; c < n; ++c) M(perm[static_cast<std::size_t>(r)], perm[static_cast<std::size_t>(c)]) = B(r, c);
   return M;
+}
+
+// The largest |x − ref| / |ref| (max norms) over two solves of random right-hand sides in
+// [−1, 1] (the second reusing the factor): x from factor.solve (in place), ref from
+// reference(b).
+template <class Factor, class Reference>
+double relative_solve_error(const Factor& factor, Reference reference, int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst = 0.0;
+  for (int rep = 0; rep < 2; ++rep) {
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b[i] = u(rng);
+    const Eigen::VectorXd ref = reference(b);
+    std::vector<double> x(b.data(), b.data() + n);
+    factor.solve(x);
+    double err = 0.0;
+    for (int i = 0; i < n; ++i) err = std::max(err, std::abs(x[static_cast<std::size_t>(i)] - ref[i]));
+    worst = std::max(worst, err / ref.lpNorm<Eigen::Infinity>());
+  }
+  return worst;
 }
 
 }  // namespace mpsfsi::test

@@ -97,16 +97,9 @@ TEST(EnvelopeLU, SolvesLikeADenseLU) {
   EXPECT_GT(lu.growth(), 0.0);
   EXPECT_LT(lu.growth(), 10.0);
   EXPECT_GT(lu.pivot_ratio(), 0.3);
-  for (int rep = 0; rep < 2; ++rep) {  // the second solve reuses the factor
-    Eigen::VectorXd b(n);
-    for (int i = 0; i < n; ++i) b[i] = u(rng);
-    const Eigen::VectorXd ref = M.partialPivLu().solve(b);
-    std::vector<double> x(b.data(), b.data() + n);
-    lu.solve(x);
-    double err = 0.0;
-    for (int i = 0; i < n; ++i) err = std::max(err, std::abs(x[static_cast<std::size_t>(i)] - ref[i]));
-    EXPECT_LT(err, 1e-12 * ref.lpNorm<Eigen::Infinity>());
-  }
+  // Two solves (the second reuses the factor) against Eigen's dense LU.
+  const auto dense = [&](const Eigen::VectorXd& b) { return Eigen::VectorXd(M.partialPivLu().solve(b)); };
+  EXPECT_LT(test::relative_solve_error(lu, dense, n, rng), 1e-12);
 }
 
 TEST(EnvelopeLU, RefusesAVanishingPivotAndLargeGrowth) {
