@@ -115,7 +115,7 @@ FillOrdering choose_fill_ordering(const SparseMatrixD& A, std::span<const int> g
     cholmod_finish(&cc);
     return ok ? fl : -1.0;
   };
-#pragma omp parallel sections num_threads(2)
+#pragma omp parallel sections
   {
 #pragma omp section
     out.sweep_flops = flops(CHOLMOD_GIVEN, sweep.data());

@@ -9,7 +9,7 @@ std::vector<int> positions(std::span<const int> perm) {
   for (std::size_t k = 0; k < perm.size(); ++k) {
     const int r = perm[k];
     if (r < 0 || static_cast<std::size_t>(r) >= perm.size() || pos[static_cast<std::size_t>(r)] >= 0)
-      throw std::logic_error("band factorisation: perm is not a permutation");
+      throw std::logic_error("band or envelope factorisation: perm is not a permutation");
     pos[static_cast<std::size_t>(r)] = static_cast<int>(k);
   }
   return pos;
