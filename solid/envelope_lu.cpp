@@ -123,7 +123,8 @@ bool EnvelopeLU::factorize(const SparseMatrixD& A, std::span<const int> perm, co
   if (!inside) throw std::logic_error("envelope LU: an entry lies outside the given envelope");
   y_.assign(static_cast<std::size_t>(n_), 0.0);
   double amax = 0.0;
-  for (Eigen::Index q = 0; q < A.nonZeros(); ++q) amax = std::max(amax, std::abs(A.valuePtr()[q]));
+  for (int c = 0; c < n_; ++c)
+    for (SparseMatrixD::InnerIterator it(A, c); it; ++it) amax = std::max(amax, std::abs(it.value()));
   double lmax = 1.0, umax = 0.0;  // L's unit diagonal
   growth_ = 0.0;
   const int lda = ld_ - 1;
@@ -132,7 +133,7 @@ bool EnvelopeLU::factorize(const SparseMatrixD& A, std::span<const int> perm, co
     const int k1 = std::min(k0 + kPanel, n_), w = k1 - k0;
     // The panel's rows reach down to the last row of L's column k1 − 1.
     const int rows_end = std::max(k1, last_[static_cast<std::size_t>(k1) - 1] + 1);
-    if (!panel(k0, k1, rows_end)) {
+    if (!panel(k0, k1)) {
       growth_ = std::numeric_limits<double>::infinity();
       return false;
     }
@@ -156,9 +157,10 @@ bool EnvelopeLU::factorize(const SparseMatrixD& A, std::span<const int> perm, co
   return true;
 }
 
-// LU of the columns [a, b) of the panel, rows [a, rows_end): halves joined by the update
-// of the right one from the left (dtrsm for its rows of U, dgemm below).
-bool EnvelopeLU::panel(int a, int b, int rows_end) {
+// LU of the columns [a, b) of a panel, down to the last row of L's column b − 1: halves
+// joined by the update of the right one from the left (dtrsm for its rows of U, dgemm
+// below, down to the last row of L's column m − 1).
+bool EnvelopeLU::panel(int a, int b) {
   if (b - a <= kLeaf) {
     for (int j = a; j < b; ++j) {
       const double pivot = at(j, j);
@@ -178,11 +180,11 @@ bool EnvelopeLU::panel(int a, int b, int rows_end) {
   }
   const int m = a + (b - a) / 2;
   const int left_end = std::max(m, last_[static_cast<std::size_t>(m) - 1] + 1);
-  if (!panel(a, m, left_end)) return false;
+  if (!panel(a, m)) return false;
   const int lda = ld_ - 1;
   trsm_unit_lower(m - a, b - m, &at(a, a), &at(a, m), lda);
   gemm_minus(left_end - m, b - m, m - a, &at(m, a), &at(a, m), &at(m, m), lda);
-  return panel(m, b, rows_end);
+  return panel(m, b);
 }
 
 void EnvelopeLU::solve(std::span<double> b) const {

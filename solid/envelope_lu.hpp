@@ -61,7 +61,7 @@ class EnvelopeLU {
   void release();
 
  private:
-  bool panel(int a, int b, int rows_end);
+  bool panel(int a, int b);
   double& at(int i, int j) const {
     return ab_[static_cast<std::size_t>(j) * static_cast<std::size_t>(ld_) + static_cast<std::size_t>(ku_ + i - j)];
   }
