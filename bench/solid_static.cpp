@@ -182,9 +182,20 @@ void run_ghost(const char* label, double L, double h, double l0) {
 
 int main(int argc, char** argv) {
   tune_allocator_for_large_arrays();  // as the mpsfsi binary does (common/allocator_tuning.hpp)
-  bool skip_large = argc > 1 && std::strcmp(argv[1], "--skip-large") == 0;
+  // --skip-large: the two cantilevers only; --ghost-first: the ghost cantilever first, in
+  // a fresh process (its memory not yet touched by the literal run before it).
+  bool skip_large = false, ghost_first = false;
+  for (int a = 1; a < argc; ++a) {
+    if (std::strcmp(argv[a], "--skip-large") == 0) skip_large = true;
+    else if (std::strcmp(argv[a], "--ghost-first") == 0) ghost_first = true;
+    else {
+      std::fprintf(stderr, "usage: bench_solid_static [--skip-large] [--ghost-first]\n");
+      return 2;
+    }
+  }
+  if (ghost_first) run_ghost("cantilever 4257, surface: ghost", 4.0, 1.0, 1.0 / 32.0);
   run("cantilever 4257", 4.0, 1.0, 1.0 / 32.0);
-  run_ghost("cantilever 4257, surface: ghost", 4.0, 1.0, 1.0 / 32.0);
+  if (!ghost_first) run_ghost("cantilever 4257, surface: ghost", 4.0, 1.0, 1.0 / 32.0);
   if (!skip_large) run("static solid 1e5 (beam 40 x 2.5, spacing 1/32)", 40.0, 2.5, 1.0 / 32.0);
   return 0;
 }
