@@ -142,16 +142,19 @@ void BandLU::solve(std::span<double> b) const {
   for (int k = 0; k < n_; ++k) b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])] = y[k];
 }
 
-double BandLU::pivot_ratio() const {
-  if (n_ == 0) return 1.0;
-  const auto ld = static_cast<std::size_t>(ldab_), kv = static_cast<std::size_t>(bw_.lower + bw_.upper);
-  double lo = std::abs(ab_[kv]), hi = lo;
-  for (std::size_t j = 1; j < static_cast<std::size_t>(n_); ++j) {
-    const double d = std::abs(ab_[j * ld + kv]);
+double diagonal_ratio(const double* ab, int n, std::size_t ld, std::size_t offset) {
+  if (n == 0) return 1.0;
+  double lo = std::abs(ab[offset]), hi = lo;
+  for (std::size_t j = 1; j < static_cast<std::size_t>(n); ++j) {
+    const double d = std::abs(ab[j * ld + offset]);
     lo = std::min(lo, d);
     hi = std::max(hi, d);
   }
   return hi > 0.0 ? lo / hi : 0.0;
+}
+
+double BandLU::pivot_ratio() const {
+  return diagonal_ratio(ab_, n_, static_cast<std::size_t>(ldab_), static_cast<std::size_t>(bw_.lower + bw_.upper));
 }
 
 bool BandCholesky::factorize(const SparseMatrixD& lower, std::span<const int> perm, int kd) {
@@ -205,14 +208,9 @@ void BandCholesky::solve(std::span<double> b) const {
 }
 
 double BandCholesky::rcond() const {
-  if (n_ == 0) return 1.0;
-  const auto ld = static_cast<std::size_t>(kd_ + 1);
-  double lo = ab_[0], hi = lo;
-  for (std::size_t j = 1; j < static_cast<std::size_t>(n_); ++j) {
-    lo = std::min(lo, ab_[j * ld]);
-    hi = std::max(hi, ab_[j * ld]);
-  }
-  return hi > 0.0 ? (lo / hi) * (lo / hi) : 0.0;
+  // L's diagonal is positive after dpbtrf succeeds, so |.| changes nothing.
+  const double r = diagonal_ratio(ab_, n_, static_cast<std::size_t>(kd_ + 1), 0);
+  return r * r;
 }
 
 }  // namespace mpsfsi

@@ -43,6 +43,10 @@ double band_flops(int n, Bandwidth bw);
 std::size_t band_cholesky_entries(int n, int kd);
 double band_cholesky_flops(int n, int kd);
 
+// min |d_j| / max |d_j| over a band's diagonal, d_j = ab[j ld + offset] (0 for an all-zero
+// diagonal, 1 for n = 0): the pivot test of the band and envelope factorisations.
+double diagonal_ratio(const double* ab, int n, std::size_t ld, std::size_t offset);
+
 // Zeroed memory for a band, its own anonymous mapping, first touched by two threads and
 // reused while large enough. (Fresh memory is what the band costs most besides the
 // factorisation on the 2-core VM: 82 MB at 4257 particles took 0.10-0.16 s through the

@@ -218,14 +218,7 @@ void EnvelopeLU::release() {
 }
 
 double EnvelopeLU::pivot_ratio() const {
-  if (n_ == 0) return 1.0;
-  double lo = std::abs(at(0, 0)), hi = lo;
-  for (int j = 1; j < n_; ++j) {
-    const double d = std::abs(at(j, j));
-    lo = std::min(lo, d);
-    hi = std::max(hi, d);
-  }
-  return hi > 0.0 ? lo / hi : 0.0;
+  return diagonal_ratio(ab_, n_, static_cast<std::size_t>(ld_), static_cast<std::size_t>(ku_));
 }
 
 }  // namespace mpsfsi

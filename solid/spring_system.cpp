@@ -393,7 +393,6 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     impl_->lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
     // First the LU without row interchanges on the envelope; if its factors grow (or a
     // pivot vanishes), the band LU with partial pivoting; else UMFPACK.
-    impl_->enveloped = false;
     const Envelope env = order.sweep && band_ ? envelope_of(Aff, order.perm) : Envelope{};
     if (order.sweep && band_ && envelope_ && envelope_lu_pays(nf, env, order.sweep_flops)) {
       impl_->banded = try_band([&] { return impl_->envelope.factorize(Aff, order.perm, env); }, ok);
