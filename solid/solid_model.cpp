@@ -41,12 +41,14 @@ void SolidModel::clear_force() {
 
 void SolidModel::assemble() {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::uint8_t> drz;
-  if (zero_dr_at_fixed_) {
-    drz.assign(size(), 0);
-    for (std::size_t k = 0; k < size(); ++k) drz[k] = fixed_[2 * k] && fixed_[2 * k + 1];
+  if (!matrix_overridden_) {
+    std::vector<std::uint8_t> drz;
+    if (zero_dr_at_fixed_) {
+      drz.assign(size(), 0);
+      for (std::size_t k = 0; k < size(); ++k) drz[k] = fixed_[2 * k] && fixed_[2 * k + 1];
+    }
+    A_ = assemble_spring_matrix(bonds_, lame_, drz);
   }
-  A_ = matrix_override_.rows() > 0 ? matrix_override_ : assemble_spring_matrix(bonds_, lame_, drz);
   assembled_ = true;
   assembly_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
