@@ -1,11 +1,16 @@
 #include "solid/envelope_lu.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
+#include "solid/blas_threads.hpp"
 #include "solid/permuted_entries.hpp"
 
 extern "C" {
@@ -125,36 +130,83 @@ bool EnvelopeLU::factorize(const SparseMatrixD& A, std::span<const int> perm, co
   double amax = 0.0;
   for (int c = 0; c < n_; ++c)
     for (SparseMatrixD::InnerIterator it(A, c); it; ++it) amax = std::max(amax, std::abs(it.value()));
-  double lmax = 1.0, umax = 0.0;  // L's unit diagonal
   growth_ = 0.0;
-  const int lda = ld_ - 1;
-  std::vector<std::pair<int, int>> rows, cols;
+  if (n_ == 0) return true;
+  // Lookahead: while thread 0 brings the next panel's columns up to date and factorises
+  // that panel, the team updates the rest of the trailing columns, in chunks of at most
+  // kChunk columns taken in turn. Each BLAS call then runs on one thread: on the 2-core
+  // machine OpenBLAS's own two threads gained little on these shapes (its 2-thread dgemm
+  // of 300 x 300 x 64 ran 1.2x its 1-thread one), and the panels, the dtrsm and the small
+  // calls of the envelope's far rows and columns, half the time, ran on one thread anyway.
+  const int team = omp_in_parallel() ? 1 : std::max(1, omp_get_max_threads());
+  std::optional<SingleThreadedBlas> one_thread_blas;
+  if (team > 1) one_thread_blas.emplace();
+  double lmax = 1.0, umax = 0.0;  // L's unit diagonal
+  if (!panel(0, std::min(kPanel, n_))) {
+    growth_ = std::numeric_limits<double>::infinity();
+    return false;
+  }
+  panel_maxima(0, std::min(kPanel, n_), lmax, umax);
+  std::vector<std::pair<int, int>> rows, cols, head, tail;
   for (int k0 = 0; k0 < n_; k0 += kPanel) {
-    const int k1 = std::min(k0 + kPanel, n_), w = k1 - k0;
+    const int k1 = std::min(k0 + kPanel, n_), k2 = std::min(k1 + kPanel, n_);
     // The panel's rows reach down to the last row of L's column k1 − 1.
     const int rows_end = std::max(k1, last_[static_cast<std::size_t>(k1) - 1] + 1);
-    if (!panel(k0, k1)) {
-      growth_ = std::numeric_limits<double>::infinity();
-      return false;
-    }
     runs_of(k1, rows_end, [&](int i) { return first_[static_cast<std::size_t>(i)] < k1; }, rows);
     runs_of(k1, std::min(n_, k1 + env.bw.upper), [&](int j) { return top_[static_cast<std::size_t>(j)] < k1; }, cols);
-    for (const auto& [c0, c1] : cols) trsm_unit_lower(w, c1 - c0, &at(k0, k0), &at(k0, c0), lda);
-    for (const auto& [r0, r1] : rows)
-      for (const auto& [c0, c1] : cols) gemm_minus(r1 - r0, c1 - c0, w, &at(r0, k0), &at(k0, c0), &at(r0, c0), lda);
-    // The panel's columns of L and rows of U are final: their largest entries.
-    for (int j = k0; j < k1; ++j) {
-      for (int i = j + 1; i <= last_[static_cast<std::size_t>(j)]; ++i) lmax = std::max(lmax, std::abs(at(i, j)));
-      for (int i = std::max(k0, top_[static_cast<std::size_t>(j)]); i <= j; ++i) umax = std::max(umax, std::abs(at(i, j)));
+    // The columns of the next panel (head) and the others (tail, in chunks).
+    head.clear();
+    tail.clear();
+    for (const auto& [c0, c1] : cols) {
+      if (c0 < k2) head.emplace_back(c0, std::min(c1, k2));
+      for (int c = std::max(c0, k2); c < c1; c += kChunk) tail.emplace_back(c, std::min(c1, c + kChunk));
     }
-    for (const auto& [c0, c1] : cols)
-      for (int j = c0; j < c1; ++j)
-        for (int i = std::max(k0, top_[static_cast<std::size_t>(j)]); i < k1; ++i)
-          umax = std::max(umax, std::abs(at(i, j)));
+    std::atomic<std::size_t> next_chunk{0};
+    bool next_ok = true;
+#pragma omp parallel num_threads(team) if (team > 1)
+    {
+      double lm = 1.0, um = 0.0;
+      if (omp_get_thread_num() == 0) {
+        for (const auto& c : head) update_columns(k0, k1, c, rows, um);
+        if (k1 < n_) {
+          next_ok = panel(k1, k2);
+          if (next_ok) panel_maxima(k1, k2, lm, um);
+        }
+      }
+      for (std::size_t q; (q = next_chunk.fetch_add(1)) < tail.size();) update_columns(k0, k1, tail[q], rows, um);
+#pragma omp critical(mpsfsi_envelope_lu_maxima)
+      {
+        lmax = std::max(lmax, lm);
+        umax = std::max(umax, um);
+      }
+    }
     growth_ = amax > 0.0 ? lmax * umax / amax : 0.0;
+    if (!next_ok) growth_ = std::numeric_limits<double>::infinity();
     if (!(growth_ <= kMaxGrowth)) return false;
   }
   return true;
+}
+
+// The update of the columns [c.first, c.second) from the panel [k0, k1): their rows of U
+// (dtrsm), the trailing rows below (dgemm over the runs `rows`), and their largest entry
+// of U into umax.
+void EnvelopeLU::update_columns(int k0, int k1, std::pair<int, int> c, std::span<const std::pair<int, int>> rows,
+                                double& umax) {
+  const int lda = ld_ - 1, w = k1 - k0;
+  const auto [c0, c1] = c;
+  trsm_unit_lower(w, c1 - c0, &at(k0, k0), &at(k0, c0), lda);
+  for (const auto& [r0, r1] : rows) gemm_minus(r1 - r0, c1 - c0, w, &at(r0, k0), &at(k0, c0), &at(r0, c0), lda);
+  for (int j = c0; j < c1; ++j)
+    for (int i = std::max(k0, top_[static_cast<std::size_t>(j)]); i < k1; ++i) umax = std::max(umax, std::abs(at(i, j)));
+}
+
+// The largest entries of the panel [k0, k1)'s columns of L and of its diagonal block of U
+// (final once the panel is factorised).
+void EnvelopeLU::panel_maxima(int k0, int k1, double& lmax, double& umax) const {
+  for (int j = k0; j < k1; ++j) {
+    for (int i = j + 1; i <= last_[static_cast<std::size_t>(j)]; ++i) lmax = std::max(lmax, std::abs(at(i, j)));
+    for (int i = std::max(k0, top_[static_cast<std::size_t>(j)]); i <= j; ++i) umax = std::max(umax, std::abs(at(i, j)));
+  }
 }
 
 // LU of the columns [a, b) of a panel, down to the last row of L's column b − 1: halves

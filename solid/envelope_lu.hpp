@@ -15,7 +15,11 @@
 // diagonals each way than the matrix (room for the blocks' corners). Each panel: its LU
 // (recursively halved, the halves joined by dtrsm and dgemm), then dtrsm for its rows of U
 // and dgemm for the trailing update, both over the runs of rows below and columns right
-// of the panel that lie in the envelope only.
+// of the panel that lie in the envelope only. With lookahead on the OpenMP threads: thread
+// 0 updates the next panel's columns and factorises that panel while the team updates the
+// other columns in chunks of kChunk, each BLAS call on one thread (solid/blas_threads.hpp).
+// At 4257 particles the loop over the panels took 0.057-0.070 s so, against 0.078-0.096 s
+// with the panels in sequence and OpenBLAS's two threads in each call.
 //
 // Without pivoting an LU is stable when the factors stay small. The factorisation tracks
 // the growth max|L| max|U| / max|A| (|L||U| bounds its backward error) and gives up, to
@@ -25,6 +29,7 @@
 #pragma once
 
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "solid/band_factor.hpp"
@@ -43,6 +48,7 @@ Envelope envelope_of(const SparseMatrixD& A, std::span<const int> perm);
 class EnvelopeLU {
  public:
   static constexpr int kPanel = 64;
+  static constexpr int kChunk = 128;  // columns of the trailing update per task
   static constexpr double kMaxGrowth = 1e4;
 
   // Factorises P A Pᵀ = L U (A square, both triangles; env = envelope_of(A, perm)).
@@ -62,6 +68,8 @@ class EnvelopeLU {
 
  private:
   bool panel(int a, int b);
+  void update_columns(int k0, int k1, std::pair<int, int> c, std::span<const std::pair<int, int>> rows, double& umax);
+  void panel_maxima(int k0, int k1, double& lmax, double& umax) const;
   double& at(int i, int j) const {
     return ab_[static_cast<std::size_t>(j) * static_cast<std::size_t>(ld_) + static_cast<std::size_t>(ku_ + i - j)];
   }

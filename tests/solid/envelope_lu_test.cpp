@@ -2,6 +2,8 @@
 // the envelope and its flops on patterns with known answers, solutions against Eigen's
 // dense LU on a matrix of several panels with a few wide rows and columns, and the
 // refusals (a vanishing pivot, large growth, an entry outside the given envelope).
+#include <omp.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -100,6 +102,51 @@ TEST(EnvelopeLU, SolvesLikeADenseLU) {
   // Two solves (the second reuses the factor) against Eigen's dense LU.
   const auto dense = [&](const Eigen::VectorXd& b) { return Eigen::VectorXd(M.partialPivLu().solve(b)); };
   EXPECT_LT(test::relative_solve_error(lu, dense, n, rng), 1e-12);
+}
+
+TEST(EnvelopeLU, LookaheadOnSeveralThreadsAgreesWithOneThread) {
+  // n = 640 (ten panels): each column reaches 200 rows up, so that the columns a panel
+  // updates run 136 past the next panel's (two chunks of the trailing update, taken in
+  // turn by the team); each row 150 columns left, every 11th 230. Entries |a| <= 0.02, a
+  // diagonal of 6 (κ about 3). Factorised on one thread (the panels in sequence) and on
+  // two (the lookahead: the next panel on one thread while the other updates the rest).
+  // Both against Eigen's dense LU, 1e-12 relative as above; and against each other: the
+  // same operations on each entry in another order only, so 1e-13.
+  const int n = 640;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    const int left = i % 11 == 0 ? 230 : 150;
+    for (int j = std::max(0, i - left); j < i; ++j) B(i, j) = 0.02 * u(rng);
+    for (int r = std::max(0, i - 200); r < i; ++r) B(r, i) = 0.02 * u(rng);
+    B(i, i) = 6.0;
+  }
+  std::vector<int> perm;
+  const Eigen::MatrixXd M = scrambled(B, rng, perm);
+  const SparseMatrixD A = from_dense(M);
+  const Envelope env = envelope_of(A, perm);
+  ASSERT_EQ(env.bw.upper, 200);
+  ASSERT_GT(env.bw.upper, EnvelopeLU::kPanel + EnvelopeLU::kChunk);
+  const int threads = omp_get_max_threads();
+  EnvelopeLU one, two;
+  omp_set_num_threads(1);
+  const bool ok1 = one.factorize(A, perm, env);
+  omp_set_num_threads(2);
+  const bool ok2 = two.factorize(A, perm, env);
+  omp_set_num_threads(threads);
+  ASSERT_TRUE(ok1);
+  ASSERT_TRUE(ok2);
+  EXPECT_DOUBLE_EQ(one.growth(), two.growth());
+  const auto dense = [&](const Eigen::VectorXd& b) { return Eigen::VectorXd(M.partialPivLu().solve(b)); };
+  EXPECT_LT(test::relative_solve_error(one, dense, n, rng), 1e-12);
+  EXPECT_LT(test::relative_solve_error(two, dense, n, rng), 1e-12);
+  const auto by_one = [&](const Eigen::VectorXd& b) {
+    Eigen::VectorXd x = b;
+    one.solve(std::span<double>(x.data(), static_cast<std::size_t>(n)));
+    return x;
+  };
+  EXPECT_LT(test::relative_solve_error(two, by_one, n, rng), 1e-13);
 }
 
 TEST(EnvelopeLU, RefusesAVanishingPivotAndLargeGrowth) {
