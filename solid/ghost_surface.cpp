@@ -150,7 +150,7 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
   ghost = [&](int i, int j) -> const Ghost& {
     const std::int64_t key = (static_cast<std::int64_t>(i) + 1000000) * 4000000 + (j + 1000000);
     if (auto f = memo.find(key); f != memo.end()) return f->second;
-    if (frozen) {  // read-only from the rows on (they run in parallel): report, do not insert
+    if (frozen) {  // read-only once built (D, R and the rows run in parallel): report, do not insert
       missing_ghost = true;
       return no_ghost;
     }
@@ -277,18 +277,11 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
   };
   const auto col_of = [&](const Tap& t, int i, int j) { return 2 * real(i + t.di, j + t.dj) + t.comp; };
   std::vector<Affine> D(static_cast<std::size_t>(N)), R(static_cast<std::size_t>(N));
-  std::array<std::vector<Tap>, 2> dr_stencil;  // D, R
-  bool have_dr_stencil = false;
-  for (int k = 0; k < N; ++k) {
+  // The generic D and R of particle k (its bonds may reach ghosts).
+  const auto generic_dr = [&](int k) {
     const auto [i, j] = ij_[static_cast<std::size_t>(k)];
     Affine& Dk = D[static_cast<std::size_t>(k)];
     Affine& Rk = R[static_cast<std::size_t>(k)];
-    const bool inner = deep(i, j, hop);
-    if (inner && have_dr_stencil) {
-      for (const Tap& t : dr_stencil[0]) Dk.terms.emplace_back(col_of(t, i, j), t.v);
-      for (const Tap& t : dr_stencil[1]) Rk.terms.emplace_back(col_of(t, i, j), t.v);
-      continue;
-    }
     for (const Offset& o : offs) {
       const double f = d * o.w / (n0_ * o.r);
       const Vec2 s{-o.t.y, o.t.x};
@@ -308,16 +301,41 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
     }
     Dk.compact();
     Rk.compact();
-    if (inner) {
-      for (const auto& [col, v] : Dk.terms) dr_stencil[0].push_back(tap_of(col, i, j, v));
-      for (const auto& [col, v] : Rk.terms) dr_stencil[1].push_back(tap_of(col, i, j, v));
-      have_dr_stencil = true;
+  };
+  // First every ghost within a bond of a real particle, in one thread (the memo grows, and
+  // a ghost may read others): the ghosts that D and R and the rows of Eq. (17) read. From
+  // then on the memo is only read, and D and R are computed on parallel threads.
+  for (int k = 0; k < N; ++k) {
+    const auto [i, j] = ij_[static_cast<std::size_t>(k)];
+    if (deep(i, j, hop)) continue;
+    for (const Offset& o : offs)
+      if (real(i + o.a, j + o.b) < 0) (void)ghost(i + o.a, j + o.b);
+  }
+  frozen = true;
+  std::array<std::vector<Tap>, 2> dr_stencil;  // D, R
+  int first_inner = -1;
+  for (int k = 0; k < N && first_inner < 0; ++k)
+    if (deep(ij_[static_cast<std::size_t>(k)][0], ij_[static_cast<std::size_t>(k)][1], hop)) first_inner = k;
+  if (first_inner >= 0) {
+    const auto [i, j] = ij_[static_cast<std::size_t>(first_inner)];
+    generic_dr(first_inner);
+    for (const auto& [col, v] : D[static_cast<std::size_t>(first_inner)].terms) dr_stencil[0].push_back(tap_of(col, i, j, v));
+    for (const auto& [col, v] : R[static_cast<std::size_t>(first_inner)].terms) dr_stencil[1].push_back(tap_of(col, i, j, v));
+  }
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int k = 0; k < N; ++k) {
+    if (k == first_inner) continue;
+    const auto [i, j] = ij_[static_cast<std::size_t>(k)];
+    if (!deep(i, j, hop)) {
+      generic_dr(k);
+      continue;
     }
+    for (const Tap& t : dr_stencil[0]) D[static_cast<std::size_t>(k)].terms.emplace_back(col_of(t, i, j), t.v);
+    for (const Tap& t : dr_stencil[1]) R[static_cast<std::size_t>(k)].terms.emplace_back(col_of(t, i, j), t.v);
   }
   // Eq. (17) row by row: K u + c, accumulated densely per row (per thread). The ghosts the
-  // rows read are those of the D/R loop above (a row reads its particle's 1-hop sites), so
-  // the memo is only read from here on: the rows are computed in parallel.
-  frozen = true;
+  // rows read are those built above (a row reads its particle's 1-hop sites), so the memo
+  // is only read here too: the rows are computed in parallel.
   struct Scratch {
     std::vector<double> acc;
     std::vector<std::uint8_t> seen;
@@ -434,7 +452,7 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
       }
     }
   }
-  if (missing_ghost) throw std::logic_error("GhostSurface: a row read a ghost that the D/R loop did not build");
+  if (missing_ghost) throw std::logic_error("GhostSurface: D, R or a row read a ghost that was not built before them");
   // D and R of the real particles with their ghosts (for the recovered stresses).
   sys.dr_offset.assign(static_cast<std::size_t>(2 * N), 0.0);
   for (int k = 0; k < N; ++k) {
@@ -443,15 +461,22 @@ GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_m
   }
   if (!with_matrices) return sys;
   sys.A = CsrRows::to_csc(blocks, 2 * N);
-  const std::size_t dr_hint = static_cast<std::size_t>(N) * (2 * offs.size() + 2);
-  CsrRows dr[2] = {CsrRows(N, dr_hint), CsrRows(N, dr_hint)};
-  for (int k = 0; k < N; ++k)
-    for (int q = 0; q < 2; ++q) {
-      for (const auto& [col, v] : (q == 0 ? D : R)[static_cast<std::size_t>(k)].terms) dr[q].put(col, v);
-      dr[q].end_row();
+  // The operators of D and R as matrices, one on each thread.
+  const auto dr_matrix = [&](const std::vector<Affine>& X) {
+    CsrRows rows(N, static_cast<std::size_t>(N) * (2 * offs.size() + 2));
+    for (const Affine& a : X) {
+      for (const auto& [col, v] : a.terms) rows.put(col, v);
+      rows.end_row();
     }
-  sys.D = dr[0].to_csc(2 * N);
-  sys.R = dr[1].to_csc(2 * N);
+    return rows.to_csc(2 * N);
+  };
+#pragma omp parallel sections
+  {
+#pragma omp section
+    sys.D = dr_matrix(D);
+#pragma omp section
+    sys.R = dr_matrix(R);
+  }
   return sys;
 }
 
