@@ -49,6 +49,15 @@ void runs_of(int from, int to, In in, std::vector<std::pair<int, int>>& out) {
     else out.emplace_back(k, k + 1);
   }
 }
+// The first 8 cache lines of a column of the band, ahead of its turn in the solves: the
+// hardware prefetcher follows a column once it has started, but not the jump to the next
+// one (the band's columns are 7.5 KB apart, their entries about 2.4 KB). Two columns
+// ahead, the solve of the ghost cantilever at 4257 particles took 0.0058-0.0084 s against
+// 0.0077-0.0106 s without (5 alternated runs, best of 10 solves each).
+inline void prefetch_start(const double* p) {
+  const auto* c = reinterpret_cast<const char*>(p);
+  for (int q = 0; q < 8; ++q) __builtin_prefetch(c + 64 * q);
+}
 // Leaves of the panel's recursion: columns factorised one at a time.
 constexpr int kLeaf = 8;
 }  // namespace
@@ -244,6 +253,7 @@ void EnvelopeLU::solve(std::span<double> b) const {
   for (int k = 0; k < n_; ++k) y[k] = b[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])];
   // L y = P b, column by column down L's column envelope.
   for (int j = 0; j < n_; ++j) {
+    if (j + 2 < n_) prefetch_start(&at(j + 3, j + 2));
     const double yj = y[j];
     if (yj == 0.0) continue;
     const int m = last_[static_cast<std::size_t>(j)] - j;
@@ -253,6 +263,7 @@ void EnvelopeLU::solve(std::span<double> b) const {
   }
   // U x = y, column by column from the last, over U's rows top_j .. j − 1.
   for (int j = n_ - 1; j >= 0; --j) {
+    if (j >= 2) prefetch_start(&at(top_[static_cast<std::size_t>(j) - 2], j - 2));
     const double xj = (y[j] /= at(j, j));
     if (xj == 0.0) continue;
     const int t = top_[static_cast<std::size_t>(j)];
