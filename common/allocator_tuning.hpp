@@ -1,4 +1,4 @@
-// Allocator settings for runs with large sparse factorisations (docs/solid.md, "Speed").
+// Allocator settings for runs with large sparse factorisations (docs/solid-speed.md).
 //
 // glibc serves every allocation above its mmap threshold (at most 32 MiB by default)
 // with a fresh mmap and gives it back on free, so a sparse Cholesky factorisation, which

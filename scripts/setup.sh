@@ -23,7 +23,7 @@ packages=(cmake ninja-build g++ pkg-config
   libeigen3-dev libsuitesparse-dev libvtk9-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liblapack-dev  # dgbtrf, dpbtrf: the solid's dense band factorisations (solid/band_factor.hpp)
-  libopenblas0-pthread  # optimised BLAS under CHOLMOD: the solid's factorisation is 2.4x faster (docs/solid.md)
+  libopenblas0-pthread  # optimised BLAS under CHOLMOD: the solid's factorisation is 2.4x faster (docs/solid-speed.md)
   libhypre-dev libopenmpi-dev  # optional PPE solver amg_hypre (BoomerAMG, MPI); the build works without
   clang-14 libclang-rt-14-dev)  # clang: the libFuzzer target (scripts/fuzz.sh)
 missing=()

@@ -6,7 +6,7 @@
 // ordering need 50-97 % of the band's flops), and the band's blocked dense kernels run
 // faster per flop than CHOLMOD's supernodes or UMFPACK's fronts on these matrices.
 // Cantilever at 4257 particles (8448 dofs; whole factorisation, best of 3, 5 runs of
-// bench_solid_static on the 2-core VM, docs/solid.md "Session 14"):
+// bench_solid_static on the 2-core VM, docs/solid-speed.md, "Session 14"):
 //   * literal Cholesky: kd = 273, n kd² = 6.3e8 flops (CHOLMOD's count 6.1e8);
 //     0.090-0.113 s against 0.110-0.148 s through CHOLMOD with the same sweep;
 //   * ghost LU: half-bandwidths 405 / 403, 2 n kl ku = 2.8e9 flops (UMFPACK's 1.4e9);

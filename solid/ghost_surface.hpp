@@ -34,7 +34,9 @@
 // the edge particles.
 //
 // Every ghost is an affine function of the real displacements, so Eq. (17) becomes
-// K u + c = −f with K no longer symmetric: the matrix A = −K is solved with UMFPACK.
+// K u + c = −f with K no longer symmetric: the matrix A = −K is solved by LU
+// (LinearSolver::umfpack: the envelope LU of solid/envelope_lu.hpp under the sweep, else
+// UMFPACK).
 // The third-derivative rule assumes no body force varying in space (a uniform one,
 // gravity, drops out). One material, static solves, no cracks (SolidPhysics checks this).
 #pragma once

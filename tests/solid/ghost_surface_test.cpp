@@ -223,8 +223,9 @@ TEST(GhostSurface, InteriorRowsAreThoseOfTheLiteralOperator) {
 
 TEST(GhostSurface, RowsDoNotDependOnTheNumberOfThreads) {
   // The rows are assembled a block of particles per thread (from 1024 particles on) and
-  // the blocks appended: on a 65 x 17 block with a traction side, one thread and two give
-  // the same A and load, bit for bit.
+  // the blocks appended, and D and R are computed on the team once the ghosts are built:
+  // on a 65 x 17 block with a traction side, one thread and two give the same A, load
+  // and D and R operators, bit for bit.
   const auto p = test::lattice(65, 17, kL0);
   Bonds bonds = test::lattice_bonds(p, kL0, 3.0);
   const std::vector<Lame> lame(bonds.size(), lame_constants(kE, 0.3, Plane::stress));
@@ -242,6 +243,12 @@ TEST(GhostSurface, RowsDoNotDependOnTheNumberOfThreads) {
   EXPECT_EQ((one.A - two.A).norm(), 0.0);
   EXPECT_EQ(one.load, two.load);
   EXPECT_GT(one.A.nonZeros(), 0);
+  ASSERT_EQ(one.D.nonZeros(), two.D.nonZeros());
+  ASSERT_EQ(one.R.nonZeros(), two.R.nonZeros());
+  EXPECT_EQ((one.D - two.D).norm(), 0.0);
+  EXPECT_EQ((one.R - two.R).norm(), 0.0);
+  EXPECT_EQ(one.dr_offset, two.dr_offset);
+  EXPECT_GT(one.D.nonZeros(), 0);
 }
 
 TEST(GhostSurface, MatrixDependsOnKindsAndLoadIsLinearInTheData) {
