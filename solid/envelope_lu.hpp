@@ -18,8 +18,8 @@
 // of the panel that lie in the envelope only. With lookahead on the OpenMP threads: thread
 // 0 updates the next panel's columns and factorises that panel while the team updates the
 // other columns in chunks of kChunk, each BLAS call on one thread (solid/blas_threads.hpp).
-// At 4257 particles the loop over the panels took 0.057-0.070 s so, against 0.078-0.096 s
-// with the panels in sequence and OpenBLAS's two threads in each call.
+// At 4257 particles the loop over the panels takes 0.056-0.071 s this way, against
+// 0.075-0.097 s with the panels in sequence and OpenBLAS's two threads in each call.
 //
 // Without pivoting an LU is stable when the factors stay small. The factorisation tracks
 // the growth max|L| max|U| / max|A| (|L||U| bounds its backward error) and gives up, to

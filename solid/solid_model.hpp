@@ -68,8 +68,8 @@ class SolidModel {
 
   // Uses `A` instead of the matrix of Eq. (17) over the bonds from now on (surface: ghost,
   // solid/ghost_surface.hpp; not symmetric, so factorise it with LinearSolver::umfpack, an LU).
-  // A is kept as the model's matrix itself, not copied at each assembly (a copy of the
-  // ghost cantilever's 15 MB in fresh memory cost 0.01-0.03 s at 4257 particles).
+  // A is kept as the model's matrix itself, not copied at each assembly (that copy was
+  // 15 MB of fresh memory for the ghost cantilever at 4257 particles, at every factorisation).
   void set_matrix(SparseMatrixD A) {
     A_ = std::move(A);
     matrix_overridden_ = true;
