@@ -83,17 +83,18 @@ Case make_beam(double L, double h, double l0) {
 // and with the solver's own, alternated, best of `reps` each: their ratio in one run. Also
 // the sweep through the sparse solver itself, without the dense band (solid/band_factor.hpp),
 // and for the LU the band with partial pivoting in place of the envelope's LU without
-// (solid/envelope_lu.hpp).
+// (solid/envelope_lu.hpp), and the envelope's LU without its lookahead.
 void compare_orderings(const SolidModel& m, LinearSolver solver, int reps) {
   const char* name = solver == LinearSolver::umfpack ? "UMFPACK" : "CHOLMOD";
-  const int variants = solver == LinearSolver::umfpack ? 4 : 3;
-  double best[4] = {1e300, 1e300, 1e300, 1e300};
+  const int variants = solver == LinearSolver::umfpack ? 5 : 3;
+  double best[5] = {1e300, 1e300, 1e300, 1e300, 1e300};
   std::string chosen, pivoted;
   for (int r = 0; r < reps; ++r)
-    for (int v = 0; v < variants; ++v) {  // 0 the solid's, 1 the solver's own, 2 sweep without band, 3 band LU
-      SpringSolver s;
+    for (int v = 0; v < variants; ++v) {  // 0 the solid's, 1 the solver's own, 2 sweep without band, 3 band LU,
+      SpringSolver s;                     // 4 the envelope LU without its lookahead
       s.allow_band(v != 2);
       s.allow_envelope(v != 3);
+      s.allow_lookahead(v != 4);
       const double t0 = now();
       s.factorize(m.matrix(), m.fixed(), {}, solver, v == 1 ? std::span<const Vec2>{} : std::span<const Vec2>(m.bonds().x0));
       best[v] = std::min(best[v], now() - t0);
@@ -103,8 +104,11 @@ void compare_orderings(const SolidModel& m, LinearSolver solver, int reps) {
   std::printf("  factorisation again (best of %d): the solid's ordering (%s) %.4f s | the solver's own %.4f s | ratio %.2f\n",
               reps, chosen.c_str(), best[0], best[1], best[1] / best[0]);
   std::printf("  the sweep through %s (no band) %.4f s | ratio to the solid's %.2f\n", name, best[2], best[2] / best[0]);
-  if (variants == 4 && pivoted != chosen)
+  if (variants == 5 && pivoted != chosen)
     std::printf("  without the envelope (%s) %.4f s | ratio to the solid's %.2f\n", pivoted.c_str(), best[3], best[3] / best[0]);
+  if (variants == 5 && chosen == "sweep, envelope LU")
+    std::printf("  the envelope LU without its lookahead (panels in sequence, the BLAS's threads) %.4f s | ratio %.2f\n",
+                best[4], best[4] / best[0]);
 }
 
 void run(const char* label, double L, double h, double l0) {

@@ -147,7 +147,7 @@ bool EnvelopeLU::factorize(const SparseMatrixD& A, std::span<const int> perm, co
   // machine OpenBLAS's own two threads gained little on these shapes (its 2-thread dgemm
   // of 300 x 300 x 64 ran 1.2x its 1-thread one), and the panels, the dtrsm and the small
   // calls of the envelope's far rows and columns, half the time, gained nothing from it.
-  const int team = omp_in_parallel() ? 1 : std::max(1, omp_get_max_threads());
+  const int team = omp_in_parallel() || !lookahead_ ? 1 : std::max(1, omp_get_max_threads());
   std::optional<SingleThreadedBlas> one_thread_blas;
   if (team > 1) one_thread_blas.emplace();
   double lmax = 1.0, umax = 0.0;  // L's unit diagonal

@@ -56,6 +56,9 @@ class EnvelopeLU {
   // is unusable and an LU with row interchanges is needed. Throws std::bad_alloc if the
   // band does not fit in memory.
   bool factorize(const SparseMatrixD& A, std::span<const int> perm, const Envelope& env);
+  // Whether factorize may use the lookahead on the OpenMP threads (default true); false:
+  // the panels in sequence, each BLAS call with the BLAS's own threads (for comparison).
+  void set_lookahead(bool on) { lookahead_ = on; }
   // Solves A x = b in place (b: n entries).
   void solve(std::span<double> b) const;
   // min |u_jj| / max |u_jj| over U's diagonal (as BandLU::pivot_ratio).
@@ -81,6 +84,7 @@ class EnvelopeLU {
   std::vector<int> first_, top_; // the envelope
   std::vector<int> last_;        // last_[j]: the last row of L's column j
   double growth_ = 0.0;
+  bool lookahead_ = true;
   mutable std::vector<double> y_;
 };
 

@@ -395,6 +395,7 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // pivot vanishes), the band LU with partial pivoting; else UMFPACK.
     const Envelope env = order.sweep && band_ ? envelope_of(Aff, order.perm) : Envelope{};
     if (order.sweep && band_ && envelope_ && envelope_lu_pays(nf, env, order.sweep_flops)) {
+      impl_->envelope.set_lookahead(lookahead_);
       impl_->banded = try_band([&] { return impl_->envelope.factorize(Aff, order.perm, env); }, ok);
       impl_->enveloped = impl_->banded && ok;
       if (impl_->enveloped) ordering_ = "sweep, envelope LU";

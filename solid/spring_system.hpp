@@ -68,6 +68,9 @@ class SpringSolver {
   // Whether the LU may first be tried without row interchanges on the envelope (default
   // true); false goes straight to the band LU with partial pivoting.
   void allow_envelope(bool on) { envelope_ = on; }
+  // Whether the envelope LU may use its lookahead on the OpenMP threads (default true);
+  // false factorises the panels in sequence, with the BLAS's own threads in each call.
+  void allow_lookahead(bool on) { lookahead_ = on; }
 
  private:
   struct Impl;
@@ -79,6 +82,7 @@ class SpringSolver {
   const char* ordering_ = "auto";
   bool band_ = true;
   bool envelope_ = true;
+  bool lookahead_ = true;
 };
 
 }  // namespace mpsfsi

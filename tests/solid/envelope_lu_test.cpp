@@ -147,6 +147,13 @@ TEST(EnvelopeLU, LookaheadOnSeveralThreadsAgreesWithOneThread) {
     return x;
   };
   EXPECT_LT(test::relative_solve_error(two, by_one, n, rng), 1e-13);
+  // The lookahead switched off (the benchmark's comparison): the panels in sequence on
+  // any number of threads, as on one.
+  EnvelopeLU plain;
+  plain.set_lookahead(false);
+  ASSERT_TRUE(plain.factorize(A, perm, env));
+  EXPECT_DOUBLE_EQ(plain.growth(), one.growth());
+  EXPECT_LT(test::relative_solve_error(plain, by_one, n, rng), 1e-13);
 }
 
 TEST(EnvelopeLU, RefusesAVanishingPivotAndLargeGrowth) {
