@@ -29,6 +29,22 @@ std::vector<int> identity(int n) {
   return p;
 }
 
+// An n x n matrix with a diagonal of 6 whose row i holds entries in the left(i) columns
+// before the diagonal, and column i in the up(i) rows above it: uniform in
+// [−lower(i), lower(i)] and [−upper(i), upper(i)], drawn row by row (the lower ones, then
+// the upper).
+template <class Left, class Lower, class Up, class Upper>
+Eigen::MatrixXd reaching_band(int n, std::mt19937& rng, Left left, Lower lower, Up up, Upper upper) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = std::max(0, i - left(i)); j < i; ++j) B(i, j) = lower(i) * u(rng);
+    for (int r = std::max(0, i - up(i)); r < i; ++r) B(r, i) = upper(i) * u(rng);
+    B(i, i) = 6.0;
+  }
+  return B;
+}
+
 TEST(EnvelopeLU, EnvelopeAndFlopsOfKnownPatterns) {
   // Tridiagonal, n = 10: first_i = top_i = i − 1, one row and one column below/right of
   // each pivot but the last: 2 (n − 1) = 18 flops. Dense, n = 10: pivot k updates
@@ -73,15 +89,9 @@ TEST(EnvelopeLU, SolvesLikeADenseLU) {
   // are backward stable with small growth, so they agree to about κ times rounding.
   const int n = 300;
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < n; ++i) {
-    const int left = i % 13 == 0 ? 40 : 5;
-    for (int j = std::max(0, i - left); j < i; ++j) B(i, j) = 0.3 * u(rng) / (i % 13 == 0 ? 4.0 : 1.0);
-    const int up = i % 17 == 0 ? 35 : 6;
-    for (int r = std::max(0, i - up); r < i; ++r) B(r, i) = 0.3 * u(rng) / (i % 17 == 0 ? 4.0 : 1.0);
-    B(i, i) = 6.0;
-  }
+  const Eigen::MatrixXd B = reaching_band(
+      n, rng, [](int i) { return i % 13 == 0 ? 40 : 5; }, [](int i) { return i % 13 == 0 ? 0.075 : 0.3; },
+      [](int i) { return i % 17 == 0 ? 35 : 6; }, [](int i) { return i % 17 == 0 ? 0.075 : 0.3; });
   std::vector<int> perm;
   const Eigen::MatrixXd M = scrambled(B, rng, perm);
   const SparseMatrixD A = from_dense(M);
@@ -114,14 +124,9 @@ TEST(EnvelopeLU, LookaheadOnSeveralThreadsAgreesWithOneThread) {
   // same operations on each entry in another order only, so 1e-13.
   const int n = 640;
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < n; ++i) {
-    const int left = i % 11 == 0 ? 230 : 150;
-    for (int j = std::max(0, i - left); j < i; ++j) B(i, j) = 0.02 * u(rng);
-    for (int r = std::max(0, i - 200); r < i; ++r) B(r, i) = 0.02 * u(rng);
-    B(i, i) = 6.0;
-  }
+  const auto small = [](int) { return 0.02; };
+  const Eigen::MatrixXd B = reaching_band(
+      n, rng, [](int i) { return i % 11 == 0 ? 230 : 150; }, small, [](int) { return 200; }, small);
   std::vector<int> perm;
   const Eigen::MatrixXd M = scrambled(B, rng, perm);
   const SparseMatrixD A = from_dense(M);
