@@ -1,5 +1,7 @@
 // Dynamic check (issue 3): free vibration of a cantilever released from a static
 // deflection, explicit (sub-cycled) and Newmark, against beam theory; energy over 20 periods.
+// A case validation (its suite named *Case): left out of the sanitizer run, as the other
+// cases are (.ci/run); the dynamic schemes run there in SolidCheckpoint.*ContinuesBitwise.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -11,7 +13,7 @@ namespace {
 
 const std::string kCases = std::string(MPSFSI_SOURCE_DIR) + "/cases/cantilever/";
 
-TEST(Dynamic, ExplicitAndNewmarkAgreeAndConserveEnergy) {
+TEST(DynamicCase, ExplicitAndNewmarkAgreeAndConserveEnergy) {
   auto ex = test::run_case(kCases + "dynamic_explicit.yaml");
   auto nm = test::run_case(kCases + "dynamic_newmark.yaml");
   const Check* fe = ex->check("solid.cantilever_first_frequency");
