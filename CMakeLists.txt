@@ -54,6 +54,11 @@ if(MPSFSI_NATIVE)
 endif()
 if(MPSFSI_SANITIZE)
   target_compile_options(mpsfsi_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # In the optimised build with debug info (the asan preset, scripts/setup.sh asan): -O1 and
+  # line tables only (-g1), which is what the sanitizers' reports need. At -O2 -g the
+  # sanitizer build took 18 of CI's 25 minutes; app/cli.cpp alone compiled in 75 s, at
+  # -O1 -g1 in 38 s.
+  target_compile_options(mpsfsi_warnings INTERFACE "$<$<CONFIG:RelWithDebInfo>:-O1;-g1>")
   target_link_options(mpsfsi_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
