@@ -12,6 +12,7 @@
 
 #include <omp.h>
 
+#include "common/thread_placement.hpp"
 #include "solid/affine_terms.hpp"
 #include "solid/csr_rows.hpp"
 
@@ -33,6 +34,10 @@ struct Offset {
 }  // namespace
 
 GhostSurface::System GhostSurface::assemble(const GhostSides& sides, bool with_matrices) const {
+  // Each thread on a core of its own while the ghost system is assembled: a fresh process's
+  // first parallel phases otherwise ran 2x slower in about half of the runs (the two
+  // threads on one core; common/thread_placement.hpp).
+  const PinnedThreads pinned;
   using Kind = GhostSideCondition::Kind;
   const int it = static_cast<int>(nx_) - 1, jt = static_cast<int>(ny_) - 1;
   const double l0 = l0_, lam = lame_.lambda, mu = lame_.mu, ratio = lam / (lam + 2.0 * mu);
