@@ -33,6 +33,8 @@ TEST(PinnedThreads, EachThreadOnItsOwnCpuInsideAndAsBeforeAfter) {
   ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof process, &process), 0);
   const int threads = std::min(2, CPU_COUNT(&process));
   if (threads < 2 || placed_by_user()) GTEST_SKIP() << "needs 2 CPUs and no thread placement in the environment";
+  if (pthread_setaffinity_np(pthread_self(), sizeof process, &process) != 0)
+    GTEST_SKIP() << "this machine does not let a thread set its CPUs";
   const int saved_threads = omp_get_max_threads();
   omp_set_num_threads(threads);
   const std::vector<cpu_set_t> before = thread_sets(threads);
