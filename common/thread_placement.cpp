@@ -10,15 +10,19 @@
 
 namespace mpsfsi {
 
+bool thread_placement_from_environment() {
+  for (const char* v : {"OMP_PROC_BIND", "OMP_PLACES", "GOMP_CPU_AFFINITY", "MPSFSI_NO_PIN"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
 #if defined(__linux__)
 struct PinnedThreads::Saved {
   std::vector<cpu_set_t> sets;  // per thread
 };
 
 PinnedThreads::PinnedThreads() {
-  for (const char* v : {"OMP_PROC_BIND", "OMP_PLACES", "GOMP_CPU_AFFINITY", "MPSFSI_NO_PIN"})
-    if (std::getenv(v)) return;
-  if (omp_in_parallel()) return;
+  if (thread_placement_from_environment() || omp_in_parallel()) return;
   cpu_set_t allowed;
   CPU_ZERO(&allowed);
   if (pthread_getaffinity_np(pthread_self(), sizeof allowed, &allowed) != 0) return;

@@ -29,6 +29,11 @@
 
 namespace mpsfsi {
 
+// Whether the environment places the threads itself or asks not to pin them
+// (OMP_PROC_BIND, OMP_PLACES, GOMP_CPU_AFFINITY or MPSFSI_NO_PIN set): PinnedThreads then
+// does nothing.
+bool thread_placement_from_environment();
+
 class PinnedThreads {
  public:
   PinnedThreads();

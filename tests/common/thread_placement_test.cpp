@@ -22,17 +22,11 @@ std::vector<cpu_set_t> thread_sets(int threads) {
   return sets;
 }
 
-bool placed_by_user() {
-  for (const char* v : {"OMP_PROC_BIND", "OMP_PLACES", "GOMP_CPU_AFFINITY", "MPSFSI_NO_PIN"})
-    if (std::getenv(v)) return true;
-  return false;
-}
-
 TEST(PinnedThreads, EachThreadOnItsOwnCpuInsideAndAsBeforeAfter) {
   cpu_set_t process;
   ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof process, &process), 0);
   const int threads = std::min(2, CPU_COUNT(&process));
-  if (threads < 2 || placed_by_user()) GTEST_SKIP() << "needs 2 CPUs and no thread placement in the environment";
+  if (threads < 2 || thread_placement_from_environment()) GTEST_SKIP() << "needs 2 CPUs and no thread placement in the environment";
   if (pthread_setaffinity_np(pthread_self(), sizeof process, &process) != 0)
     GTEST_SKIP() << "this machine does not let a thread set its CPUs";
   const int saved_threads = omp_get_max_threads();
@@ -65,7 +59,7 @@ TEST(PinnedThreads, EachThreadOnItsOwnCpuInsideAndAsBeforeAfter) {
 }
 
 TEST(PinnedThreads, LeavesThreadsAloneWhenTheUserSaysSo) {
-  if (placed_by_user()) GTEST_SKIP() << "the environment already places the threads";
+  if (thread_placement_from_environment()) GTEST_SKIP() << "the environment already places the threads";
   ASSERT_EQ(setenv("MPSFSI_NO_PIN", "1", 1), 0);
   const int threads = omp_get_max_threads();
   const std::vector<cpu_set_t> before = thread_sets(threads);
