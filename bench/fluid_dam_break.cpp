@@ -1,6 +1,6 @@
 // Benchmark of the MPS fluid step on a dam break (issue 4, "Speed").
 //   bench_fluid_dam_break [particles_per_L=100] [steps=20] [solver=cg_ic] [tolerance=1e-8] [starts=warm,cold]
-//                         [amg_setup_every=1000] [weight_cap=0.5]
+//                         [amg_setup_every=1000] [weight_cap=0.5] [amg_cycle=additive_fine]
 // Builds the Koshizuka & Oka column (L x 2L, L = 0.1 m, l0 = L/particles_per_L)
 // in a tank 5L wide, runs a few warm-up steps, then `steps` timed steps with
 // warm start and the same number without, and prints particle-steps per second,
@@ -74,6 +74,11 @@ int main(int argc, char** argv) {
   const std::string starts = argc > 5 ? argv[5] : "warm,cold";
   const int amg_setup_every = argc > 6 ? std::atoi(argv[6]) : 1000;  // the scene's default
   const double weight_cap = argc > 7 ? std::atof(argv[7]) : FluidConfig{}.weight_cap;  // spacings; 0 = Eq. (6)
+  const std::string cycle = argc > 8 ? argv[8] : "additive_fine";  // amg_hypre only (fluid/amg_cycle.hpp)
+  if (cycle != "additive_fine" && cycle != "v") {
+    std::fprintf(stderr, "bench_fluid_dam_break: amg_cycle '%s' is not additive_fine or v\n", cycle.c_str());
+    return 2;
+  }
   const SceneSpec scene = parse_scene(bench::dam_break_scene_text(per_l), "bench_fluid_dam_break");
   ParticleStore probe;
   build_particles(scene, probe);
@@ -84,10 +89,12 @@ int main(int argc, char** argv) {
   cfg.max_iterations = 100000;
   cfg.amg_setup_every = amg_setup_every;
   cfg.weight_cap = weight_cap;
+  cfg.amg_cycle = amg_cycle_from_name(cycle);
   std::printf("dam break: %zu particles (%zu fluid), l0 = %.4g m, dt = %.3g s, %d threads, solver %s, tol %.0e, "
-              "weight_cap %g\n",
+              "weight_cap %g%s%s\n",
               probe.size(), probe.count(Kind::fluid), scene.spacing, scene.time.dt, omp_get_max_threads(),
-              solver.c_str(), cfg.tolerance, cfg.weight_cap);
+              solver.c_str(), cfg.tolerance, cfg.weight_cap, solver == "amg_hypre" ? ", amg_cycle " : "",
+              solver == "amg_hypre" ? cycle.c_str() : "");
   for (bool warm : {true, false}) {
     if (starts.find(warm ? "warm" : "cold") == std::string::npos) continue;
     cfg.warm_start = warm;

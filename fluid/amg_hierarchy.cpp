@@ -149,7 +149,7 @@ bool dense_cholesky(std::size_t n, const I* start, const std::int32_t* col, cons
 
 }  // namespace
 
-AmgHierarchy::AmgHierarchy(double relax_weight) : omega_(relax_weight) {
+AmgHierarchy::AmgHierarchy(double relax_weight, AmgCycle cycle) : omega_(relax_weight), cycle_(cycle) {
   if (!(relax_weight > 0.0 && relax_weight < 2.0))
     throw std::invalid_argument("AmgHierarchy: the relaxation weight " + std::to_string(relax_weight) +
                                 " is outside (0, 2), where the l1-Jacobi sweep converges");
@@ -319,17 +319,53 @@ void AmgHierarchy::apply(const PpeSystem& a0, const std::vector<double>& r, std:
     z = x_[0];
     return;
   }
-  // Level 0 reads r and writes z directly; level l > 0 works in b_[l], x_[l].
-  for (std::size_t l = 0; l + 1 < nl; ++l) smooth_down(l, a0, l == 0 ? r.data() : b_[l].data());
-  solve_coarsest();
-  for (std::size_t l = nl - 1; l-- > 0;) {
-    if (l == 0) {
-      smooth_up(0, a0, r.data(), z.data());
-    } else {
-      smooth_up(l, a0, b_[l].data(), res_[l].data());  // out in res_[l] (free after the residual pass)
-      std::swap(x_[l], res_[l]);
-    }
+  if (cycle_ == AmgCycle::additive_fine) {
+    apply_additive_fine(a0, r, z);
+    return;
   }
+  // Level 0 reads r and writes z directly; level l > 0 works in b_[l], x_[l].
+  smooth_down(0, a0, r.data());
+  coarse_cycle(1, a0);
+  smooth_up(0, a0, r.data(), z.data());
+}
+
+// The V-cycle on levels from .. L-1 for b_[from], its result in x_[from].
+void AmgHierarchy::coarse_cycle(std::size_t from, const PpeSystem& a0) const {
+  const std::size_t nl = levels();
+  for (std::size_t l = from; l + 1 < nl; ++l) smooth_down(l, a0, b_[l].data());
+  solve_coarsest();
+  for (std::size_t l = nl - 1; l-- > from;) {
+    smooth_up(l, a0, b_[l].data(), res_[l].data());  // out in res_[l] (free after the residual pass)
+    std::swap(x_[l], res_[l]);
+  }
+}
+
+// z = D_0^{-1} r + P_0 V_1(P_0^T r) (AmgCycle::additive_fine): the fine
+// matrix is not read.
+void AmgHierarchy::apply_additive_fine(const PpeSystem& a0, const std::vector<double>& r,
+                                       std::vector<double>& z) const {
+  const std::size_t n = z.size();
+  if (map_.empty()) {
+    multiply(restriction_[0], r.data(), b_[1].data(), false);
+  } else {
+    // r into the hierarchy's numbering (set_fine keeps the rows without an
+    // entry at zero), then restricted from there.
+    double* rm = res_mapped_.data();
+    const std::int32_t* map = map_.data();
+    for_rows(n, n, [&](std::size_t i) { rm[static_cast<std::size_t>(map[i])] = r[i]; });
+    multiply(restriction_[0], rm, b_[1].data(), false);
+  }
+  coarse_cycle(1, a0);
+  // z_i = r_i / D_i + (P_0 x_1)_i in one pass (with a map: row map[i] of P_0).
+  const AmgCsr& p = interpolation_[0];
+  const double* d = inv_l1_[0].data();
+  const double* x1 = x_[1].data();
+  double* out = z.data();
+  for_rows(n, std::max(n, p.column.size()), [&](std::size_t i) {
+    const std::size_t row = map_.empty() ? i : static_cast<std::size_t>(map_[i]);
+    out[i] = d[i] * r[i] + csr_row_dot(static_cast<std::size_t>(p.start[row]), static_cast<std::size_t>(p.start[row + 1]),
+                                       p.column.data(), p.value.data(), x1);
+  });
 }
 
 }  // namespace mpsfsi

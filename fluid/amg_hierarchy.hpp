@@ -23,6 +23,12 @@
 // the unweighted l1-Jacobi, for a Laplacian row Jacobi damped by 1/2). Pre-
 // and post-smoother are the same symmetric operator, so M is symmetric
 // positive definite, as CG needs.
+//
+// With AmgCycle::additive_fine (fluid/amg_cycle.hpp) the finest level is
+// additive instead: b_1 = P_0^T r, levels 1 .. L-1 as above, then
+//   z = D_0^{-1} r + P_0 x_1,
+// which never reads the fine matrix (the sum of two symmetric positive
+// definite parts, the second semidefinite, hence SPD as well).
 #pragma once
 
 #include <cstddef>
@@ -30,6 +36,7 @@
 #include <span>
 #include <vector>
 
+#include "fluid/amg_cycle.hpp"
 #include "fluid/ppe_solver.hpp"
 
 namespace mpsfsi {
@@ -55,8 +62,9 @@ class AmgHierarchy {
  public:
   // relax_weight: omega of the l1-Jacobi sweeps, in (0, 2) (else
   // std::invalid_argument). amg_hypre uses kAmgRelaxWeight.
-  explicit AmgHierarchy(double relax_weight = 1.0);
+  explicit AmgHierarchy(double relax_weight = 1.0, AmgCycle cycle = AmgCycle::v);
   double relax_weight() const { return omega_; }
+  AmgCycle cycle() const { return cycle_; }
   // coarse[k] = A_{k+1}, interpolation[k] = P_k (k = 0 .. L-2); both empty
   // for a single-level hierarchy (then the fine matrix is solved densely,
   // meant for tiny systems only). Checks the sizes (std::invalid_argument),
@@ -82,11 +90,13 @@ class AmgHierarchy {
   // serves a system of a subset of those rows; the missing rows are left
   // out of the cycle (their residual counts as zero when restricted).
   void set_fine(const PpeSystem& a0, std::span<const std::int32_t> map = {});
-  // z = M^{-1} r, one V-cycle (set_fine first, with the same a0; r of
-  // a0.rows() entries, z resized to it).
+  // z = M^{-1} r, one cycle of cycle() (set_fine first, with the same a0;
+  // r of a0.rows() entries, z resized to it).
   void apply(const PpeSystem& a0, const std::vector<double>& r, std::vector<double>& z) const;
 
  private:
+  void apply_additive_fine(const PpeSystem& a0, const std::vector<double>& r, std::vector<double>& z) const;
+  void coarse_cycle(std::size_t from, const PpeSystem& a0) const;
   void residual_of(std::size_t level, const PpeSystem& a0, const double* b, const double* x, double* res) const;
   void fine_residual(const PpeSystem& a0, const double* b, const double* x, double* res,
                      const std::int32_t* out_map = nullptr) const;
@@ -95,6 +105,7 @@ class AmgHierarchy {
   void solve_coarsest() const;
 
   double omega_ = 1.0;
+  AmgCycle cycle_ = AmgCycle::v;
   std::size_t fine_rows_ = 0;
   std::vector<std::int32_t> map_;      // set_fine's map (empty: identity)
   std::vector<AmgCsr> coarse_;         // A_1 .. A_{L-1}

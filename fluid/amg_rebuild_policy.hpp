@@ -17,12 +17,23 @@
 #include <stdexcept>
 #include <string>
 
+#include "fluid/amg_cycle.hpp"
+
 namespace mpsfsi {
 
 // One BoomerAMG setup of the dam break's PPE costs about 36 PCG iterations
-// at 24 444 particles (27 ms against 0.74 ms) and 40 at 1 008 733 (2.4 s
-// against 60 ms), session 7, 2 threads.
+// of the V-cycle at 24 444 particles (27 ms against 0.74 ms) and 40 at
+// 1 008 733 (2.4 s against 60 ms), session 7, 2 threads.
 inline constexpr int kAmgRebuildIterations = 32;
+
+// The budget for a cycle: an iteration with the additive fine level costs
+// about half of one with the V-cycle (0.34-0.39 against 0.70-0.83 ms at
+// 24 444 particles, session 18), so a setup is worth twice as many. Over 300
+// dam-break steps 64 built 10 hierarchies where 32 built 14, at the same
+// speed within the noise.
+inline int amg_rebuild_iterations(AmgCycle cycle) {
+  return cycle == AmgCycle::additive_fine ? 2 * kAmgRebuildIterations : kAmgRebuildIterations;
+}
 
 class AmgRebuildPolicy {
  public:

@@ -42,7 +42,7 @@ void save_amg_hierarchy(StateWriter& w, const AmgHierarchy& h) {
 }
 
 void load_amg_hierarchy(StateReader& r, AmgHierarchy& h) {
-  h = AmgHierarchy(h.relax_weight());
+  h = AmgHierarchy(h.relax_weight(), h.cycle());
   if (r.get<std::uint8_t>() == 0) return;
   const auto fine = r.get<std::uint64_t>();
   const auto levels = r.get<std::uint64_t>();
@@ -56,7 +56,7 @@ void load_amg_hierarchy(StateReader& r, AmgHierarchy& h) {
   try {
     h.set(std::move(coarse), std::move(interpolation), static_cast<std::size_t>(fine));
   } catch (const std::exception& e) {
-    h = AmgHierarchy(h.relax_weight());
+    h = AmgHierarchy(h.relax_weight(), h.cycle());
     r.fail(std::string("the AMG hierarchy does not fit together (") + e.what() + ")");
   }
 }

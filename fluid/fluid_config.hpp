@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/vec.hpp"
+#include "fluid/amg_cycle.hpp"
 
 namespace mpsfsi {
 
@@ -119,6 +120,9 @@ struct FluidConfig {
   // decides before; 1 = a fresh hierarchy every step). The kept hierarchy is
   // in the checkpoint, so restarts stay bitwise (session 9).
   int amg_setup_every = 1000;
+  // amg_hypre: the preconditioner's cycle (fluid/amg_cycle.hpp): the finest
+  // level additive (default, session 18) or the V-cycle on every level.
+  AmgCycle amg_cycle = AmgCycle::additive_fine;
   bool warm_start = true;
   bool clip_negative = true;
   // Pairs nearer than weight_cap spacings count as at that distance in the

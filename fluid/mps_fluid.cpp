@@ -57,7 +57,7 @@ MpsFluid::MpsFluid(FluidConfig cfg, const SceneSpec& scene) : cfg_(std::move(cfg
   n0_lap_ = cl.n0;
   lambda_lap_ = cl.lambda0;
   solver_ = make_ppe_solver(cfg_.solver, cfg_.tolerance, cfg_.max_iterations, PpeFailure::throw_error,
-                            cfg_.amg_setup_every);
+                            cfg_.amg_setup_every, cfg_.amg_cycle);
   time_end_ = scene.time.end;
 }
 

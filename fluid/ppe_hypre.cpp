@@ -210,7 +210,7 @@ class IjSystem {
 // interpolation through their particles (AmgHierarchy::set_fine's map).
 // A kept hierarchy whose PCG misses the tolerance is rebuilt and the solve
 // repeated from the same guess; one whose iterations beyond those of the
-// solve after its setup add up to kAmgRebuildIterations (about one setup's
+// solve after its setup add up to amg_rebuild_iterations(cycle) (about one setup's
 // cost) is rebuilt at the next solve (fluid/amg_rebuild_policy.hpp).
 // The kept hierarchy and the policy's count are in the checkpoint
 // (save_state, fluid/amg_state.hpp), so that with K > 1 a restarted run
@@ -231,8 +231,8 @@ inline constexpr std::size_t kAmgUpperTriangleRows = 100000;
 
 class HypreAmgSolver final : public PpeSolver {
  public:
-  HypreAmgSolver(double tol, int max_it, int setup_every)
-      : tol_(tol), max_it_(max_it), setup_every_(std::max(1, setup_every)) {
+  HypreAmgSolver(double tol, int max_it, int setup_every, AmgCycle cycle)
+      : tol_(tol), max_it_(max_it), setup_every_(std::max(1, setup_every)), cycle_(cycle) {
     ensure_mpi();
   }
   std::string name() const override { return "amg_hypre"; }
@@ -282,7 +282,7 @@ class HypreAmgSolver final : public PpeSolver {
     } else {
       policy_.kept(its);  // worn out once its extra iterations add up to about a setup
     }
-    if (!keep) hier_ = AmgHierarchy(kAmgRelaxWeight);
+    if (!keep) hier_ = AmgHierarchy(kAmgRelaxWeight, cycle_);
     info.iterations = its;
     info.converged = ok;
     info.reused_preconditioner = !fresh && !rebuilt;
@@ -299,7 +299,7 @@ class HypreAmgSolver final : public PpeSolver {
     info.setup_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   void build_hierarchy(const PpeSystem& sys, bool embed) {
-    hier_ = AmgHierarchy(kAmgRelaxWeight);
+    hier_ = AmgHierarchy(kAmgRelaxWeight, cycle_);
     double d_id = 0.0;
     std::vector<std::int32_t> row_of;  // row of sys for each particle (-1: none)
     if (embed) {
@@ -372,8 +372,9 @@ class HypreAmgSolver final : public PpeSolver {
   double tol_;
   int max_it_;
   int setup_every_;
-  AmgHierarchy hier_{kAmgRelaxWeight};
-  AmgRebuildPolicy policy_{setup_every_, kAmgRebuildIterations};
+  AmgCycle cycle_;
+  AmgHierarchy hier_{kAmgRelaxWeight, cycle_};
+  AmgRebuildPolicy policy_{setup_every_, amg_rebuild_iterations(cycle_)};
   std::vector<double> guess_;         // the initial guess, for a repeat (setup_every > 1)
 };
 
@@ -381,8 +382,9 @@ class HypreAmgSolver final : public PpeSolver {
 
 bool hypre_ppe_available() { return true; }
 
-std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_iterations, int setup_every) {
-  return std::make_unique<HypreAmgSolver>(tolerance, max_iterations, setup_every);
+std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_iterations, int setup_every,
+                                                 AmgCycle cycle) {
+  return std::make_unique<HypreAmgSolver>(tolerance, max_iterations, setup_every, cycle);
 }
 
 }  // namespace mpsfsi
@@ -392,7 +394,7 @@ std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_itera
 namespace mpsfsi {
 
 bool hypre_ppe_available() { return false; }
-std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double, int, int) { return nullptr; }
+std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double, int, int, AmgCycle) { return nullptr; }
 
 }  // namespace mpsfsi
 

@@ -11,6 +11,7 @@
 
 #include <memory>
 
+#include "fluid/amg_cycle.hpp"
 #include "fluid/ppe_solver.hpp"
 
 namespace mpsfsi {
@@ -20,6 +21,8 @@ bool hypre_ppe_available();
 // (if the program has not done so itself) and finalised at exit.
 // setup_every: build the BoomerAMG hierarchy every that many solves and keep
 // it in between (1 = for every solve; see HypreAmgSolver in ppe_hypre.cpp).
-std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_iterations, int setup_every = 1);
+// cycle: the preconditioner's cycle on that hierarchy (fluid/amg_cycle.hpp).
+std::unique_ptr<PpeSolver> make_hypre_ppe_solver(double tolerance, int max_iterations, int setup_every = 1,
+                                                 AmgCycle cycle = AmgCycle::additive_fine);
 
 }  // namespace mpsfsi

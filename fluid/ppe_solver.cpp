@@ -210,7 +210,7 @@ class ThrowOnFailure final : public PpeSolver {
 };
 
 std::unique_ptr<PpeSolver> make_plain_solver(const std::string& name, double tolerance, int max_iterations,
-                                             int amg_setup_every) {
+                                             int amg_setup_every, AmgCycle amg_cycle) {
   if (name == "cg_ic") return std::make_unique<CgIcSolver>(tolerance, max_iterations);
   if (name == "cg_diag")
     return std::make_unique<CgSolver<Eigen::DiagonalPreconditioner<double>>>("cg_diag", tolerance,
@@ -218,7 +218,7 @@ std::unique_ptr<PpeSolver> make_plain_solver(const std::string& name, double tol
   if (name == "cholmod") return std::make_unique<CholmodSolver>();
   if (name == "cg_ic_eigen") return std::make_unique<CgIcEigenSolver>(tolerance, max_iterations);
   if (name == "amg_hypre" && hypre_ppe_available())
-    return make_hypre_ppe_solver(tolerance, max_iterations, amg_setup_every);
+    return make_hypre_ppe_solver(tolerance, max_iterations, amg_setup_every, amg_cycle);
   throw std::invalid_argument("unknown PPE solver '" + name + "'");
 }
 
@@ -231,8 +231,8 @@ std::vector<std::string> ppe_solver_names() {
 }
 
 std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations,
-                                           PpeFailure on_failure, int amg_setup_every) {
-  auto s = make_plain_solver(name, tolerance, max_iterations, amg_setup_every);
+                                           PpeFailure on_failure, int amg_setup_every, AmgCycle amg_cycle) {
+  auto s = make_plain_solver(name, tolerance, max_iterations, amg_setup_every, amg_cycle);
   if (on_failure == PpeFailure::report) return s;
   return std::make_unique<ThrowOnFailure>(std::move(s), tolerance, max_iterations);
 }

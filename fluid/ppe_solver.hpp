@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/checkpoint/state_stream.hpp"
+#include "fluid/amg_cycle.hpp"
 #include "fluid/symmetric_csr.hpp"
 
 namespace mpsfsi {
@@ -98,9 +99,11 @@ enum class PpeFailure {
 // iterative ones. Throws std::invalid_argument for an unknown name (the scene
 // reader checks names first; see ppe_solver_names()).
 // amg_setup_every: amg_hypre's hierarchy is rebuilt every that many solves
-// (1 = every solve; ignored by the other solvers).
+// (1 = every solve); amg_cycle: the cycle amg_hypre's PCG runs on it
+// (fluid/amg_cycle.hpp). Both are ignored by the other solvers.
 std::unique_ptr<PpeSolver> make_ppe_solver(const std::string& name, double tolerance, int max_iterations,
-                                           PpeFailure on_failure = PpeFailure::throw_error, int amg_setup_every = 1);
+                                           PpeFailure on_failure = PpeFailure::throw_error, int amg_setup_every = 1,
+                                           AmgCycle amg_cycle = AmgCycle::additive_fine);
 std::vector<std::string> ppe_solver_names();
 
 }  // namespace mpsfsi

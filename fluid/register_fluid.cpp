@@ -127,6 +127,7 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.tolerance = r.get_double("tolerance", 1e-8, Bounds{0.0, 1.0, true, true}, "1");
   cfg.max_iterations = r.get_int("max_iterations", 2000, 1, 1000000);
   cfg.amg_setup_every = r.get_int("amg_setup_every", 1000, 1, 1000);
+  cfg.amg_cycle = amg_cycle_from_name(r.get_string("amg_cycle", std::string("additive_fine"), amg_cycle_names()));
   cfg.warm_start = r.get_bool("warm_start", true);
   cfg.clip_negative = r.get_bool("clip_negative", true);
   cfg.weight_cap = r.get_double("weight_cap", 0.5, Bounds::closed(0.0, 1.0), "spacings");

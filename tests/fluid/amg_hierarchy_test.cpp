@@ -34,6 +34,16 @@ double dot(const std::vector<double>& u, const std::vector<double>& v) {
   return s;
 }
 
+// a.rhs = A x* for the exact solution x*.
+void set_rhs_of(PpeSystem& a, const std::vector<double>& exact) {
+  for (std::size_t i = 0; i < a.rows(); ++i) {
+    double s = 0.0;
+    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+      s += a.value[static_cast<std::size_t>(k)] * exact[static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)])];
+    a.rhs[i] = s;
+  }
+}
+
 // The cycle M (set_fine(a) done) is symmetric and positive: <M u, v> =
 // <u, M v> and <M u, u> > 0 for two fixed vectors (rounding: 1e-12 relative).
 void expect_symmetric_positive(const AmgHierarchy& h, const PpeSystem& a, const std::string& what) {
@@ -62,12 +72,7 @@ TEST(AmgHierarchy, TwoLevelCycleIsSymmetricPositiveAndPreconditionsCg) {
   // PCG with the cycle: exact solution x* = i (n - 1 - i), b = A x*.
   std::vector<double> exact(n);
   for (std::size_t i = 0; i < n; ++i) exact[i] = static_cast<double>(i * (n - 1 - i));
-  for (std::size_t i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
-      s += a.value[static_cast<std::size_t>(k)] * exact[static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)])];
-    a.rhs[i] = s;
-  }
+  set_rhs_of(a, exact);
   std::vector<double> x(n, 0.0);
   const PpeSolveInfo info =
       pcg_solve(a, [&](const std::vector<double>& r, std::vector<double>& z) { h.apply(a, r, z); }, x, 1e-12, 200);
@@ -147,6 +152,75 @@ TEST(AmgHierarchy, MappedFineLevelServesASubsetOfRows) {
   bad = keep;
   bad.pop_back();
   EXPECT_THROW(h.set_fine(sub, bad), std::invalid_argument);
+}
+
+// The additive fine level (AmgCycle::additive_fine) on the two-level 1D
+// hierarchy is, to rounding, z = D^{-1} r + P A_c^{-1} P^T r with D the l1
+// norms over omega (here 4 inside, 3 at the two ends, omega = 1) and the
+// coarse system solved exactly (dense Gaussian elimination below): the known
+// answer. It is symmetric positive, preconditions CG, and the identity map
+// gives it to the bit.
+TEST(AmgHierarchy, AdditiveFineLevelIsJacobiPlusTheExactCoarseCorrection) {
+  const std::size_t n = 63;
+  PpeSystem a = laplacian_1d(n);
+  AmgCsr p, ac;
+  two_level(a, p, ac);
+  AmgHierarchy h(1.0, AmgCycle::additive_fine);
+  EXPECT_EQ(h.cycle(), AmgCycle::additive_fine);
+  h.set({ac}, {p}, n);
+  h.set_fine(a);
+  std::vector<double> r(n), z;
+  for (std::size_t i = 0; i < n; ++i) r[i] = std::sin(0.2 * static_cast<double>(i)) + 0.1;
+  h.apply(a, r, z);
+  // The expected answer: b_c = P^T r, A_c e = b_c (dense elimination), P e.
+  const std::size_t m = ac.rows;
+  Dense acd(m, std::vector<double>(m + 1, 0.0));
+  for (std::size_t i = 0; i < m; ++i)
+    for (auto k = static_cast<std::size_t>(ac.start[i]); k < static_cast<std::size_t>(ac.start[i + 1]); ++k)
+      acd[i][static_cast<std::size_t>(ac.column[k])] = ac.value[k];
+  for (std::size_t f = 0; f < n; ++f)
+    for (auto k = static_cast<std::size_t>(p.start[f]); k < static_cast<std::size_t>(p.start[f + 1]); ++k)
+      acd[static_cast<std::size_t>(p.column[k])][m] += p.value[k] * r[f];
+  for (std::size_t j = 0; j < m; ++j)  // A_c is SPD: no pivoting needed
+    for (std::size_t i = j + 1; i < m; ++i) {
+      const double f = acd[i][j] / acd[j][j];
+      for (std::size_t k = j; k <= m; ++k) acd[i][k] -= f * acd[j][k];
+    }
+  std::vector<double> e(m);
+  for (std::size_t i = m; i-- > 0;) {
+    double s = acd[i][m];
+    for (std::size_t k = i + 1; k < m; ++k) s -= acd[i][k] * e[k];
+    e[i] = s / acd[i][i];
+  }
+  double zmax = 0.0;
+  for (double v : z) zmax = std::max(zmax, std::abs(v));
+  for (std::size_t f = 0; f < n; ++f) {
+    double expect = r[f] / (f == 0 || f + 1 == n ? 3.0 : 4.0);
+    for (auto k = static_cast<std::size_t>(p.start[f]); k < static_cast<std::size_t>(p.start[f + 1]); ++k)
+      expect += p.value[k] * e[static_cast<std::size_t>(p.column[k])];
+    EXPECT_NEAR(z[f], expect, 1e-12 * zmax) << f;  // rounding of the two solves
+  }
+  expect_symmetric_positive(h, a, "additive fine level, 1D");
+  // The identity map: the same bits.
+  std::vector<std::int32_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = static_cast<std::int32_t>(i);
+  std::vector<double> z_mapped;
+  h.set_fine(a, all);
+  h.apply(a, r, z_mapped);
+  EXPECT_EQ(0, std::memcmp(z.data(), z_mapped.data(), n * sizeof(double)));
+  // PCG with it on b = A x*, x*_i = i (n - 1 - i). Measured: 21 iterations to
+  // 1e-12 (the V-cycle: 11). CG alone needs n / 2 = 31 in exact arithmetic
+  // and more in rounding; 26 shows the additive cycle preconditions.
+  h.set_fine(a);
+  std::vector<double> exact(n);
+  for (std::size_t i = 0; i < n; ++i) exact[i] = static_cast<double>(i * (n - 1 - i));
+  set_rhs_of(a, exact);
+  std::vector<double> x(n, 0.0);
+  const PpeSolveInfo info =
+      pcg_solve(a, [&](const std::vector<double>& res, std::vector<double>& zz) { h.apply(a, res, zz); }, x, 1e-12, 200);
+  EXPECT_TRUE(info.converged);
+  EXPECT_LE(info.iterations, 26);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(x[i], exact[i], 1e-8 * 961.0) << i;
 }
 
 TEST(AmgHierarchy, SingleLevelSolvesExactly) {
@@ -285,12 +359,7 @@ TEST(AmgHierarchy, WeightedSmootherStaysSymmetricPositiveAndConvergesFasterOnThe
   std::vector<double> exact(n);
   for (std::size_t i = 0; i < n; ++i)
     exact[i] = std::sin(0.1 * static_cast<double>(i % 32)) * std::cos(0.07 * static_cast<double>(i / 32)) + 1.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (auto k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
-      s += a.value[static_cast<std::size_t>(k)] * exact[static_cast<std::size_t>(a.column[static_cast<std::size_t>(k)])];
-    a.rhs[i] = s;
-  }
+  set_rhs_of(a, exact);
   std::vector<int> iterations;
   for (double omega : {1.0, kAmgRelaxWeight, 1.99}) {
     AmgHierarchy h(omega);

@@ -139,6 +139,16 @@ TEST(FluidConfig, AmgSetupEvery) {
   EXPECT_NE(e.find("physics[0].fluid.amg_setup_every"), std::string::npos) << e;
 }
 
+TEST(FluidConfig, AmgCycle) {
+  // Default: the finest level additive (fluid/amg_cycle.hpp, session 18).
+  EXPECT_EQ(read("{}").amg_cycle, AmgCycle::additive_fine);
+  EXPECT_EQ(read("{amg_cycle: v}").amg_cycle, AmgCycle::v);
+  EXPECT_EQ(read("{amg_cycle: additive_fine}").amg_cycle, AmgCycle::additive_fine);
+  const std::string e = error_of("{amg_cycle: w}");
+  EXPECT_NE(e.find("physics[0].fluid.amg_cycle"), std::string::npos) << e;  // names the key
+  EXPECT_NE(e.find("additive_fine"), std::string::npos) << e;               // and the allowed values
+}
+
 TEST(FluidConfig, SurfacePressure) {
   EXPECT_FALSE(read("{}").surface_extrapolated);  // default: the paper's p = 0 at the surface particles
   EXPECT_DOUBLE_EQ(read("{}").surface_depth, 0.5);

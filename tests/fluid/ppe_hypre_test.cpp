@@ -83,9 +83,13 @@ TEST(PpeHypre, SolvesAGridLaplacianToTheTolerance) {
 // 30 x 30 lattice whose particles move by up to 0.1 l0 per step and whose
 // free-surface set (the top rows, of varying depth, plus scattered particles)
 // changes every step. Solved with the hierarchy kept for 4 solves, each
-// solution must meet the tolerance and match the direct solve (CHOLMOD).
-TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
+// solution must meet the tolerance and match the direct solve (CHOLMOD), with
+// either cycle (fluid/amg_cycle.hpp).
+class PpeHypreCycle : public ::testing::TestWithParam<AmgCycle> {};
+
+TEST_P(PpeHypreCycle, KeptHierarchyStillSolvesChangingSystems) {
   if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
+  const AmgCycle cycle = GetParam();
   constexpr int nx = 30;
   constexpr double l0 = 0.01;
   auto base = test::lattice(nx, nx, l0);
@@ -94,7 +98,7 @@ TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
   std::vector<Role> role(np, Role::fluid);
   for (std::size_t i = 0; i < np; ++i)
     if (i < 2 * nx) role[i] = Role::wall;  // the bottom two rows: wall particles, in the PPE
-  auto kept = make_ppe_solver("amg_hypre", 1e-9, 500, PpeFailure::report, 4);
+  auto kept = make_ppe_solver("amg_hypre", 1e-9, 500, PpeFailure::report, 4, cycle);
   auto exact = make_ppe_solver("cholmod", 1e-9, 1);
   int reused = 0;
   for (int step = 0; step < 10; ++step) {
@@ -123,9 +127,12 @@ TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
     const PpeSolveInfo info = kept->solve(sys, x);
     ASSERT_TRUE(info.converged) << "step " << step << ": residual " << info.residual;
     EXPECT_LE(info.residual, 1e-9 * 1.0001);
-    // A kept hierarchy may need more iterations than a fresh one, not many more
-    // (30 here would mean it no longer preconditions; measured: 9-11).
-    EXPECT_LT(info.iterations, 30) << "step " << step;
+    // A kept hierarchy may need more iterations than a fresh one, not many
+    // more. Measured (session 18): 13-17 with the V-cycle, 25-32 with the
+    // additive fine level (no fine-level sweep around the coarse correction,
+    // about twice the iterations); twice those would mean it no longer
+    // preconditions.
+    EXPECT_LT(info.iterations, cycle == AmgCycle::v ? 30 : 60) << "step " << step;
     reused += info.reused_preconditioner ? 1 : 0;
     // Each solve reports its setups: none on a kept hierarchy, one on a fresh
     // one (two when a kept one failed and was rebuilt), each taking time.
@@ -164,6 +171,11 @@ TEST(PpeHypre, KeptHierarchyStillSolvesChangingSystems) {
   EXPECT_LT(eg, 1e-6);
 }
 
+INSTANTIATE_TEST_SUITE_P(Cycles, PpeHypreCycle, ::testing::Values(AmgCycle::v, AmgCycle::additive_fine),
+                         [](const ::testing::TestParamInfo<AmgCycle>& p) {
+                           return p.param == AmgCycle::v ? std::string("v") : std::string("additive_fine");
+                         });
+
 // The fallback: a kept hierarchy built for a very different matrix (a 1D
 // chain) does not precondition a 2D grid Laplacian of the same size within the
 // iteration limit; the solver must rebuild it and still meet the tolerance.
@@ -188,7 +200,8 @@ TEST(PpeHypre, KeptHierarchyThatFailsIsRebuilt) {
     for (std::size_t r = 0; r < n; ++r) s->row_particle[r] = static_cast<std::int32_t>(r);
     s->particles = n;
   }
-  auto solver = make_ppe_solver("amg_hypre", 1e-8, 15, PpeFailure::report, 100);
+  // The V-cycle: a fresh hierarchy solves the grid within the 15 iterations.
+  auto solver = make_ppe_solver("amg_hypre", 1e-8, 15, PpeFailure::report, 100, AmgCycle::v);
   std::vector<double> xc(n, 0.0), xg(n, 0.0);
   const PpeSolveInfo first = solver->solve(chain, xc);
   ASSERT_TRUE(first.converged) << first.iterations << " iterations, residual " << first.residual;
