@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -61,6 +62,14 @@ double* BandStorage::zeroed(std::size_t entries) {
     if (p == MAP_FAILED) throw std::bad_alloc();
     p_ = static_cast<double*>(p);
     capacity_ = std::max<std::size_t>(entries, 1);
+#if defined(MADV_HUGEPAGE)
+    // Transparent huge pages for the band (the kernels here run THP in "madvise" mode):
+    // first touches fault 2 MiB at a time, and the factorisation's strided column walks
+    // miss the TLB 512 times less often (session 18, docs/solid-speed.md). A hint only:
+    // without THP the mapping stays in 4 KiB pages. MPSFSI_NO_HUGEPAGES leaves it so, as
+    // for the heap (common/allocator_tuning.hpp).
+    if (std::getenv("MPSFSI_NO_HUGEPAGES") == nullptr) madvise(p, capacity_ * sizeof(double), MADV_HUGEPAGE);
+#endif
     // Fresh pages are zero: touch one entry per page, on two threads.
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t q = 0; q < total; q += 512) p_[q] = 0.0;

@@ -50,7 +50,10 @@ double diagonal_ratio(const double* ab, int n, std::size_t ld, std::size_t offse
 // Zeroed memory for a band, its own anonymous mapping, first touched by two threads and
 // reused while large enough. (Fresh memory is what the band costs most besides the
 // factorisation on the 2-core VM: 82 MB at 4257 particles took 0.10-0.16 s through the
-// heap, whose huge pages stall on compaction, against 0.02-0.025 s this way.)
+// heap, whose huge pages stall on compaction, against 0.02-0.025 s this way, session 16.)
+// The mapping is advised huge pages of its own (madvise; off with MPSFSI_NO_HUGEPAGES): on
+// session 18's VM (AMD Zen 5) that took the ghost cantilever's envelope LU from
+// 0.16-0.18 s to 0.06 s and the 1e5 solid's band Cholesky from 5.8 s to 3.8 s.
 class BandStorage {
  public:
   BandStorage() = default;
