@@ -1,7 +1,9 @@
 #include "app/cli.hpp"
 #include "common/allocator_tuning.hpp"
+#include "common/blas_spin.hpp"
 
 int main(int argc, char** argv) {
   mpsfsi::tune_allocator_for_large_arrays();
+  mpsfsi::shorten_blas_thread_spin();  // OpenBLAS's idle workers sleep at once (common/blas_spin.hpp)
   return mpsfsi::run_cli(argc, argv);
 }

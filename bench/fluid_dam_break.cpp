@@ -19,6 +19,7 @@
 #include <string>
 
 #include "common/allocator_tuning.hpp"
+#include "common/blas_spin.hpp"
 #include "common/neighbour_search.hpp"
 #include "common/particle_store.hpp"
 #include "common/phase_timer.hpp"
@@ -67,6 +68,7 @@ Result run(const SceneSpec& scene, FluidConfig cfg, int warmup, int steps) {
 
 int main(int argc, char** argv) {
   tune_allocator_for_large_arrays();  // as the mpsfsi binary does (common/allocator_tuning.hpp)
+  shorten_blas_thread_spin();        // as the mpsfsi binary does (common/blas_spin.hpp)
   const int per_l = argc > 1 ? std::atoi(argv[1]) : 100;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
   const std::string solver = argc > 3 ? argv[3] : "cg_ic";

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "common/allocator_tuning.hpp"
+#include "common/blas_spin.hpp"
 #include "common/neighbour_search.hpp"
 #include "common/phase_timer.hpp"
 #include "common/physics.hpp"
@@ -134,6 +136,9 @@ std::string svg_loglog(const std::string& title, const std::string& xlabel, cons
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Timed as the mpsfsi binary runs (app/main.cpp).
+  mpsfsi::tune_allocator_for_large_arrays();
+  mpsfsi::shorten_blas_thread_spin();
   std::filesystem::path out = "runs/solid_convergence";
   bool quick = false;
   for (int k = 1; k < argc; ++k) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/allocator_tuning.hpp"
+#include "common/blas_spin.hpp"
 #include "solid/analytic.hpp"
 #include "solid/ghost_surface.hpp"
 #include "solid/loads.hpp"
@@ -186,6 +187,7 @@ void run_ghost(const char* label, double L, double h, double l0) {
 
 int main(int argc, char** argv) {
   tune_allocator_for_large_arrays();  // as the mpsfsi binary does (common/allocator_tuning.hpp)
+  shorten_blas_thread_spin();        // as the mpsfsi binary does (common/blas_spin.hpp)
   // --skip-large: the two cantilevers only; --ghost-first: the ghost cantilever first, in
   // a fresh process (its memory not yet touched by the literal run before it).
   bool skip_large = false, ghost_first = false;
