@@ -13,10 +13,12 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "common/allocator_tuning.hpp"
 #include "common/blas_spin.hpp"
@@ -77,7 +79,8 @@ int main(int argc, char** argv) {
   const int amg_setup_every = argc > 6 ? std::atoi(argv[6]) : 1000;  // the scene's default
   const double weight_cap = argc > 7 ? std::atof(argv[7]) : FluidConfig{}.weight_cap;  // spacings; 0 = Eq. (6)
   const std::string cycle = argc > 8 ? argv[8] : "additive_fine";  // amg_hypre only (fluid/amg_cycle.hpp)
-  if (cycle != "additive_fine" && cycle != "v") {
+  const std::vector<std::string> cycles = amg_cycle_names();
+  if (std::find(cycles.begin(), cycles.end(), cycle) == cycles.end()) {
     std::fprintf(stderr, "bench_fluid_dam_break: amg_cycle '%s' is not additive_fine or v\n", cycle.c_str());
     return 2;
   }
