@@ -12,9 +12,9 @@
 //    diagonal as the V-cycle's). It needs about twice the PCG iterations
 //    (19.9 against 10.8 per step in the 24 444-particle dam break) but no
 //    pass over the fine matrix at all, so one PCG iteration reads that
-//    matrix once instead of three times: the PPE solve took 6.7-7.8 against
-//    7.6-9.7 ms per step (24 444 particles), 416 against 548 ms (1 008 733),
-//    session 18, docs/fluid.md. (Vassilevski & Yang 2014 study the same
+//    matrix once instead of three times: the PPE solve took 7.4-8.0 against
+//    9.5-9.8 ms per step at 24 444 particles and 372-374 against 492-517 ms
+//    at 1 008 733 (alternated runs, session 18, docs/fluid.md). (Vassilevski & Yang 2014 study the same
 //    family of additive multigrid variants for their fewer passes.)
 #pragma once
 

@@ -44,6 +44,21 @@ void set_rhs_of(PpeSystem& a, const std::vector<double>& exact) {
   }
 }
 
+// PCG preconditioned by h on the 1D system a for b = A x*, x*_i = i (n - 1 - i)
+// (max 961 at n = 63), to a relative residual of 1e-12; checks x against x*
+// and returns the solve's report.
+PpeSolveInfo pcg_on_quadratic(const AmgHierarchy& h, PpeSystem& a) {
+  const std::size_t n = a.rows();
+  std::vector<double> exact(n);
+  for (std::size_t i = 0; i < n; ++i) exact[i] = static_cast<double>(i * (n - 1 - i));
+  set_rhs_of(a, exact);
+  std::vector<double> x(n, 0.0);
+  const PpeSolveInfo info =
+      pcg_solve(a, [&](const std::vector<double>& r, std::vector<double>& z) { h.apply(a, r, z); }, x, 1e-12, 200);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(x[i], exact[i], 1e-8 * 961.0) << i;  // max x* = 961
+  return info;
+}
+
 // The cycle M (set_fine(a) done) is symmetric and positive: <M u, v> =
 // <u, M v> and <M u, u> > 0 for two fixed vectors (rounding: 1e-12 relative).
 void expect_symmetric_positive(const AmgHierarchy& h, const PpeSystem& a, const std::string& what) {
@@ -70,12 +85,7 @@ TEST(AmgHierarchy, TwoLevelCycleIsSymmetricPositiveAndPreconditionsCg) {
   h.set_fine(a);
   expect_symmetric_positive(h, a, "two-level 1D");
   // PCG with the cycle: exact solution x* = i (n - 1 - i), b = A x*.
-  std::vector<double> exact(n);
-  for (std::size_t i = 0; i < n; ++i) exact[i] = static_cast<double>(i * (n - 1 - i));
-  set_rhs_of(a, exact);
-  std::vector<double> x(n, 0.0);
-  const PpeSolveInfo info =
-      pcg_solve(a, [&](const std::vector<double>& r, std::vector<double>& z) { h.apply(a, r, z); }, x, 1e-12, 200);
+  const PpeSolveInfo info = pcg_on_quadratic(h, a);
   EXPECT_TRUE(info.converged);
   EXPECT_LE(info.residual, 1e-12 * 1.0001);
   // A two-grid cycle with one l1-Jacobi sweep each way (here Jacobi damped
@@ -84,7 +94,6 @@ TEST(AmgHierarchy, TwoLevelCycleIsSymmetricPositiveAndPreconditionsCg) {
   // preconditioner needs n / 2 = 31 (exact arithmetic) and more in rounding,
   // so 14 shows the cycle works, with 3 iterations of margin.
   EXPECT_LE(info.iterations, 14);
-  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(x[i], exact[i], 1e-8 * 961.0) << i;  // max x* = 961
 }
 
 // A hierarchy kept from a system in a larger numbering serves a system of a
@@ -212,15 +221,9 @@ TEST(AmgHierarchy, AdditiveFineLevelIsJacobiPlusTheExactCoarseCorrection) {
   // 1e-12 (the V-cycle: 11). CG alone needs n / 2 = 31 in exact arithmetic
   // and more in rounding; 26 shows the additive cycle preconditions.
   h.set_fine(a);
-  std::vector<double> exact(n);
-  for (std::size_t i = 0; i < n; ++i) exact[i] = static_cast<double>(i * (n - 1 - i));
-  set_rhs_of(a, exact);
-  std::vector<double> x(n, 0.0);
-  const PpeSolveInfo info =
-      pcg_solve(a, [&](const std::vector<double>& res, std::vector<double>& zz) { h.apply(a, res, zz); }, x, 1e-12, 200);
+  const PpeSolveInfo info = pcg_on_quadratic(h, a);
   EXPECT_TRUE(info.converged);
   EXPECT_LE(info.iterations, 26);
-  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(x[i], exact[i], 1e-8 * 961.0) << i;
 }
 
 TEST(AmgHierarchy, SingleLevelSolvesExactly) {
