@@ -407,6 +407,8 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   } catch (const BlowUp& e) {
     sum.status = "failed";
     sum.message = e.what();
+    for (const auto& m : modules)
+      if (const std::string hint = m->blowup_hint(); !hint.empty()) sum.message += "; known to blow up: " + hint;
     out.exit_code = kExitBlowUp;
   }
   {

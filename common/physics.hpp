@@ -59,6 +59,11 @@ class Physics {
   virtual void step(RunContext& ctx, double dt) = 0;
   // Named interaction radii (m), for `mpsfsi check`.
   virtual std::vector<std::pair<std::string, double>> radii() const { return {}; }
+  // After a blow-up: this module's settings that are known to blow up, with
+  // the key and the fix (one sentence, no trailing period), or empty. The
+  // driver appends it to the BlowUp's message, since the health check that
+  // sees the damage cannot see the settings that caused it.
+  virtual std::string blowup_hint() const { return {}; }
   // Checks against references, appended to summary.json at the end of the run.
   virtual void checks(const RunContext&, std::vector<Check>&) const {}
   // End of the run: write any extra outputs under ctx.out_dir.

@@ -10,6 +10,7 @@
 
 #include "common/kernel.hpp"
 #include "common/operators.hpp"
+#include "fluid/blowup_hint.hpp"
 #include "fluid/fluid_measure.hpp"
 #include "fluid/moving_wall.hpp"
 #include "fluid/surface_pressure.hpp"
@@ -64,6 +65,8 @@ MpsFluid::MpsFluid(FluidConfig cfg, const SceneSpec& scene) : cfg_(std::move(cfg
 std::vector<std::pair<std::string, double>> MpsFluid::radii() const {
   return {{"fluid.re_n", cfg_.re_n * l0_}, {"fluid.re_lap", cfg_.re_lap * l0_}};
 }
+
+std::string MpsFluid::blowup_hint() const { return known_unstable_settings(cfg_); }
 
 void MpsFluid::setup(RunContext& ctx) {
   ParticleStore& ps = ctx.particles;

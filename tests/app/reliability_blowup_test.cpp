@@ -92,6 +92,37 @@ TEST_P(BlowUpTest, StopsWithExitCode3MessageFrameAndCheckpoint) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, BlowUpTest, ::testing::Values("nan", "leave", "fast", "throw", "fail"));
 
+// Physics::blowup_hint: the driver appends each module's non-empty hint to the
+// message of a blow-up, whichever module or check stopped the run; a module
+// without one (wobble) adds nothing.
+TEST(BlowUpHint, EachModulesHintIsAppendedToTheMessage) {
+  const fs::path dir = fs::temp_directory_path() / "mpsfsi_blowup_hint_driver";
+  for (const std::string mode : {"fast", "throw"}) {
+    for (const bool with_hint : {false, true}) {
+      fs::remove_all(dir);
+      const std::string hint = with_hint ? ", hint: \"bomb.mode 'x' is known to go off; use none\"" : "";
+      const SceneSpec scene = parse_scene(
+          test_scene("  - wobble: {}\n  - bomb: {at_step: 7, particle: 20, mode: " + mode + hint + "}\n"),
+          "h.yaml");
+      RunOptions o;
+      o.out_dir = dir;
+      const RunOutcome r = run_scene(scene, test_registry(), o);
+      EXPECT_EQ(r.exit_code, kExitBlowUp);
+      const std::string& m = r.summary.message;
+      const std::string tail = "; known to blow up: bomb.mode 'x' is known to go off; use none";
+      if (with_hint) {
+        ASSERT_GE(m.size(), tail.size()) << m;
+        EXPECT_EQ(m.substr(m.size() - tail.size()), tail) << m;  // after the cause, once
+        EXPECT_EQ(m.find("known to blow up"), m.size() - tail.size() + 2) << m;
+      } else {
+        EXPECT_EQ(m.find("known to blow up"), std::string::npos) << m;
+      }
+      EXPECT_NE(m.find("likely cause"), std::string::npos) << m;  // the cause stays first
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // The runaway check can be switched off: the "fast" particle (1e3 m/s, 100
 // spacings per step) then runs on until it leaves the domain.
 TEST(BlowUpLimits, CourantLimitOffLetsTheFastParticleLeaveTheDomain) {

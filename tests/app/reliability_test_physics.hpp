@@ -87,12 +87,14 @@ class Wobble : public Physics {
 // `particle`: mode nan (velocity NaN), leave (moved far outside the domain),
 // fast (a speed of 1e3 m/s), throw (throws BlowUp like a solver that does not
 // converge), fail (throws a plain std::runtime_error, as the fluid's solver does
-// when it breaks down: the driver must treat it as a blow-up too).
+// when it breaks down: the driver must treat it as a blow-up too). `hint`
+// (optional) is what blowup_hint() returns.
 class Bomb : public Physics {
  public:
-  Bomb(std::int64_t at_step, std::int32_t particle, std::string mode)
-      : at_(at_step), particle_(particle), mode_(std::move(mode)) {}
+  Bomb(std::int64_t at_step, std::int32_t particle, std::string mode, std::string hint = {})
+      : at_(at_step), particle_(particle), mode_(std::move(mode)), hint_(std::move(hint)) {}
   std::string_view name() const override { return "bomb"; }
+  std::string blowup_hint() const override { return hint_; }
   void setup(RunContext& ctx) override { ctx.particles.add_field<Vec2>("velocity"); }
   void step(RunContext& ctx, double) override {
     if (ctx.step != at_) return;
@@ -116,6 +118,7 @@ class Bomb : public Physics {
   std::int64_t at_;
   std::int32_t particle_;
   std::string mode_;
+  std::string hint_;
 };
 
 inline PhysicsRegistry test_registry() {
@@ -127,7 +130,8 @@ inline PhysicsRegistry test_registry() {
   });
   r.add("bomb", [](const PhysicsSection& s, const SceneSpec&) {
     return std::make_unique<Bomb>(s.config["at_step"].as<std::int64_t>(), s.config["particle"].as<std::int32_t>(),
-                                  s.config["mode"].as<std::string>());
+                                  s.config["mode"].as<std::string>(),
+                                  s.config["hint"] ? s.config["hint"].as<std::string>() : std::string());
   });
   return r;
 }

@@ -1,0 +1,89 @@
+// Settings known to blow up are named after a blow-up (fluid/blowup_hint.hpp,
+// Physics::blowup_hint): the hints themselves, and one run that shows both
+// the blow-up a hint names and that its fix runs.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/driver.hpp"
+#include "fluid/blowup_hint.hpp"
+#include "fluid/register_fluid.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mpsfsi {
+namespace {
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+TEST(KnownUnstableSettings, DivergenceSourceWithThePlainCorrection) {
+  FluidConfig c;
+  c.source = PpeSource::mixed;  // gradient minimum, hyperviscosity 0: the defaults
+  const std::string h = known_unstable_settings(c);
+  EXPECT_TRUE(has(h, "fluid.source 'mixed'")) << h;
+  EXPECT_TRUE(has(h, "gradient: gc_minimum")) << h;  // the fix, by key
+  EXPECT_TRUE(has(h, "hyperviscosity")) << h;
+  EXPECT_TRUE(has(h, "\"Divergence sources\"")) << h;  // where the runs are
+  c.source = PpeSource::hs;
+  {
+    const std::string hs = known_unstable_settings(c);
+    EXPECT_TRUE(has(hs, "fluid.source 'hs'")) << hs;
+    EXPECT_FALSE(has(hs, "dam break")) << hs;  // measured: hs ran the dam break at L/20
+  }
+  // Either stabilising option alone kept the hydrostatic tank to its end
+  // (mixed, 1.5 s; docs/fluid.md): no hint.
+  c.source = PpeSource::mixed;
+  c.gradient = PressureGradient::gc_minimum;
+  EXPECT_EQ(known_unstable_settings(c), "");
+  c.gradient = PressureGradient::minimum;
+  c.hyperviscosity = 4e-7;
+  EXPECT_EQ(known_unstable_settings(c), "");
+}
+
+TEST(KnownUnstableSettings, ClassicRelaxationAboveTheLatticeLimit) {
+  FluidConfig c;  // classic, relaxation 0.2
+  EXPECT_EQ(known_unstable_settings(c), "");
+  c.relaxation = 0.79;  // the limit itself is not above it
+  EXPECT_EQ(known_unstable_settings(c), "");
+  c.relaxation = 1.0;
+  const std::string h = known_unstable_settings(c);
+  EXPECT_TRUE(has(h, "fluid.relaxation 1 is above 0.79")) << h;
+  EXPECT_TRUE(has(h, "use 0.2")) << h;
+}
+
+// cases/dam_break (L/20) with source: mixed. With the plain correction it
+// blows up (measured at t = 0.156 s: a splash leaves the domain at 5.5 m/s)
+// and the message carries the hint; with the hint's fix (gc_minimum and
+// hyperviscosity 4e-7 m^4/s scaled to l0 = 5 mm: 2.5e-8) it runs to its end.
+// If the mixed source ever runs here with the plain correction, the first
+// half fails: the hint is then wrong and must go. (Named *Case: two case runs,
+// left out of the sanitizer build.)
+TEST(DivergenceSourceCase, PlainCorrectionBlowsUpAndTheMessageSaysWhy) {
+  const fs::path dir = fs::temp_directory_path() / "mpsfsi_blowup_hint";
+  PhysicsRegistry reg;
+  register_fluid(reg);
+  auto run = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> set{"physics.fluid.source=mixed", "output.every=1"};
+    set.insert(set.end(), extra.begin(), extra.end());
+    fs::remove_all(dir);
+    RunOptions o;
+    o.out_dir = dir;
+    const RunOutcome r =
+        run_scene(load_scene(std::string(MPSFSI_SOURCE_DIR) + "/cases/dam_break/scene.yaml", set), reg, o);
+    fs::remove_all(dir);
+    return r;
+  };
+  const RunOutcome plain = run({});
+  std::printf("message: %s\n", plain.summary.message.c_str());
+  EXPECT_EQ(plain.exit_code, kExitBlowUp);
+  EXPECT_TRUE(has(plain.summary.message, "; known to blow up: fluid.source 'mixed'")) << plain.summary.message;
+  const RunOutcome fixed = run({"physics.fluid.gradient=gc_minimum", "physics.fluid.hyperviscosity=2.5e-8"});
+  EXPECT_EQ(fixed.exit_code, kExitOk) << fixed.summary.message;
+  EXPECT_EQ(fixed.summary.status, "finished");
+}
+
+}  // namespace
+}  // namespace mpsfsi
