@@ -45,27 +45,6 @@ double pressure_at_point(std::span<const Role> role, std::span<const Vec2> pos, 
   return sw > 0.0 ? swp / sw : std::numeric_limits<double>::quiet_NaN();
 }
 
-Vec2 wall_force(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
-                std::span<const double> p, std::span<const std::uint8_t> in_region, double n0, double l0) {
-  const double c = static_cast<double>(kDim) / n0 * l0 * l0;
-  Vec2 f{};
-  for (std::size_t i = 0; i < nd.particles(); ++i) {
-    if (role[i] != Role::fluid) continue;
-    double pmin = p[i];
-    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
-      const std::size_t j = nd.index[k];
-      if (role[j] != Role::dummy) pmin = std::min(pmin, p[j]);
-    }
-    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
-      const std::size_t j = nd.index[k];
-      if (!in_region[j] || role[j] != Role::wall) continue;
-      const double r = nd.distance[k];
-      f += c * (p[j] - pmin) / (r * r) * nd.w(k) * (pos[j] - pos[i]);
-    }
-  }
-  return f;
-}
-
 double Curve::at(double t) const {
   if (x.empty()) return std::numeric_limits<double>::quiet_NaN();
   if (t <= x.front()) return y.front();

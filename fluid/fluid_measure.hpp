@@ -32,14 +32,6 @@ double wave_gauge(std::span<const Role> role, std::span<const Vec2> pos, double 
 double pressure_at_point(std::span<const Role> role, std::span<const Vec2> pos, std::span<const double> p,
                          Vec2 x, double radius);
 
-// Force of the fluid on a wall region per unit depth (N/m): minus the sum of
-// the pressure forces the region's wall particles exert on fluid particles,
-// i.e. the reaction to the terms of Eq. (11) whose j is in the region:
-//   F = sum_{i fluid} sum_{j in region} m_i/rho d/n0 (p_j - p^_i)/r_ij^2 (x_j - x_i) w_ij,
-// with m_i/rho = l0^2 (the particle's area). in_region[j] != 0 marks the region.
-Vec2 wall_force(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
-                std::span<const double> p, std::span<const std::uint8_t> in_region, double n0, double l0);
-
 // A reference curve (T, Z) from a CSV file with '#' comments and a header
 // line; throws std::runtime_error naming the file on a read error.
 struct Curve {

@@ -72,6 +72,7 @@ void MpsFluid::setup(RunContext& ctx) {
   ParticleStore& ps = ctx.particles;
   ps.add_field<Vec2>("velocity");
   ps.add_field<double>("pressure");
+  ps.add_field<Vec2>("fluid_force");  // N/m on wall particles (wall_pressure_force)
   ps.add_field<double>("number_density");
   ps.add_field<std::uint8_t>("free_surface");
   if (!cfg_.moving_walls.empty()) {
@@ -283,6 +284,7 @@ void MpsFluid::advance(RunContext& ctx, double dt, FluidStepRecord& rec) {
     }
     rec.surface = ns;
     gradient(nd, pos, p, grad_);
+    wall_pressure_force(nd, role_, pos, p, n0_n_, cfg_.weight_cap * l0_, l0_ * l0_, ps.field<Vec2>("fluid_force"));
     if (cfg_.shift) {
       // Position-only correction of the number-density error (second PPE,
       // same matrix): the velocity does not get this impulse.

@@ -128,6 +128,7 @@ class MpsFluid final : public Physics {
   std::vector<Vec2> ustar_, grad_, shift_grad_;
   std::vector<Vec2> rk_x0_, rk_u0_, rk_x1_, rk_u1_;  // rk2: state at the start and after stage 1
   std::vector<double> rk_p1_;                        // rk2: pressure of stage 1
+  std::vector<Vec2> rk_f1_;                          // rk2: fluid_force of stage 1
   std::vector<double> pmin_;
   std::vector<double> source_, x_;
   std::vector<double> surface_q_;  // extrapolated Dirichlet values (surface_pressure: extrapolated)

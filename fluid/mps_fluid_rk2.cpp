@@ -29,14 +29,15 @@
 // Both: the PPE is solved twice per step (once per stage; the shift solve
 // too when enabled), stage 2 warm-started from stage 1's pressure; the
 // pressure field after the step is (p1 + p2)/2 (the pressure that gives the
-// averaged acceleration; it warm-starts the next step). Moving walls are at
+// averaged acceleration; it warm-starts the next step), and so is the walls'
+// fluid_force. Moving walls are at
 // their t^n + 2 dt position during stage 2 and are put back to their t^n + dt
 // position and mean velocity over [t^n, t^n + dt] after it. The neighbour
 // lists are rebuilt at x^{n+1} after the combination (the next step's
 // explicit part uses them; an euler step's lists are at its prediction), and
 // number density and free-surface flags are recomputed there, so that the
 // outputs describe the state at t^{n+1}. Nothing of the stages survives the
-// step except the pressure field and the lists (built at list_positions_ =
+// step except the pressure and fluid_force fields and the lists (built at list_positions_ =
 // x^{n+1}), so a checkpoint (taken between steps) restarts bitwise.
 #include <algorithm>
 #include <cmath>
@@ -80,6 +81,8 @@ void MpsFluid::rk2_step(RunContext& ctx, double dt, FluidStepRecord& rec) {
     rk_x1_.assign(pos.begin(), pos.end());
     rk_u1_.assign(u.begin(), u.end());
     rk_p1_.assign(p.begin(), p.end());
+    auto f = ps.field<Vec2>("fluid_force");
+    rk_f1_.assign(f.begin(), f.end());
   }
   FluidStepRecord r2;
   {
@@ -89,6 +92,7 @@ void MpsFluid::rk2_step(RunContext& ctx, double dt, FluidStepRecord& rec) {
   auto pos = ps.position();
   auto u = ps.field<Vec2>("velocity");
   auto p = ps.field<double>("pressure");
+  auto force = ps.field<Vec2>("fluid_force");
   const bool heun = cfg_.integrator == FluidIntegrator::rk2;
   const bool shifted = cfg_.shift;
   const auto m = static_cast<std::ptrdiff_t>(n);
@@ -97,6 +101,7 @@ void MpsFluid::rk2_step(RunContext& ctx, double dt, FluidStepRecord& rec) {
   for (std::ptrdiff_t ii = 0; ii < m; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     p[i] = 0.5 * (rk_p1_[i] + p[i]);
+    force[i] = 0.5 * (rk_f1_[i] + force[i]);  // the mean of the stages' impulses, as u^{n+1}
     if (role_[i] != Role::fluid) continue;
     const Vec2 x0 = rk_x0_[i], u0 = rk_u0_[i], x1 = rk_x1_[i], u1 = rk_u1_[i];
     const Vec2 x2 = pos[i], u2 = u[i];

@@ -275,6 +275,17 @@ inline double gradient_factor(const NeighbourList& nd, std::size_t k, double r_c
   return weight(r_cap, nd.re) / (r_cap * r);
 }
 
+// p^_i of Eq. (11): the smallest pressure of i and its fluid and wall neighbours.
+inline double min_pressure(const NeighbourList& nd, std::span<const Role> role, std::span<const double> p,
+                           std::size_t i) {
+  double q = p[i];
+  for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
+    const std::size_t j = nd.index[k];
+    if (in_pressure_set(role[j])) q = std::min(q, p[j]);
+  }
+  return q;
+}
+
 }  // namespace
 
 void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
@@ -282,11 +293,7 @@ void pressure_gradient(const NeighbourList& nd, std::span<const Role> role, std:
   const double c = kD / n0;
   for_particles(nd.particles(), [&](std::size_t i) {
     if (role[i] != Role::fluid) { out[i] = Vec2{}; return; }
-    double pmin = p[i];
-    for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
-      const std::size_t j = nd.index[k];
-      if (in_pressure_set(role[j])) pmin = std::min(pmin, p[j]);
-    }
+    const double pmin = min_pressure(nd, role, p, i);
     Vec2 s{};
     for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
       const std::size_t j = nd.index[k];
@@ -309,12 +316,7 @@ void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> 
   const double c = kD / n0;
   for_particles(nd.particles(), [&](std::size_t i) {
     if (role[i] != Role::fluid) { out[i] = Vec2{}; return; }
-    double q = p[i];
-    if (use_minimum)
-      for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
-        const std::size_t j = nd.index[k];
-        if (in_pressure_set(role[j])) q = std::min(q, p[j]);
-      }
+    const double q = use_minimum ? min_pressure(nd, role, p, i) : p[i];
     Vec2 s{};
     double axx = 0.0, axy = 0.0, ayy = 0.0;
     for (std::size_t k = nd.begin(i); k < nd.end(i); ++k) {
@@ -335,6 +337,20 @@ void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> 
     } else {
       out[i] = s;
     }
+  });
+}
+
+void wall_pressure_force(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                         std::span<const double> p, double n0, double r_cap, double area, std::span<Vec2> out) {
+  const double c = kD / n0;
+  for_particles(nd.particles(), [&](std::size_t j) {
+    Vec2 f{};
+    if (role[j] == Role::wall)
+      for (std::size_t k = nd.begin(j); k < nd.end(j); ++k) {
+        const std::size_t i = nd.index[k];
+        if (role[i] == Role::fluid) f += (p[i] + p[j]) * gradient_factor(nd, k, r_cap) * (pos[j] - pos[i]);
+      }
+    out[j] = c * area * f;
   });
 }
 

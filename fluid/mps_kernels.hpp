@@ -145,6 +145,24 @@ void pressure_gradient_corrected(const NeighbourList& nd, std::span<const Role> 
                                  std::span<const double> p, double n0, bool use_minimum, std::span<Vec2> out,
                                  double r_cap = 0.0);
 
+// Force of the fluid's pressure on each wall particle, per unit depth (N/m),
+// as the pair form of Eq. (12) with the sum of the pair's pressures:
+//   F_j = A d/n0 sum_{i fluid, r_ij < re} (p_i + p_j) w_ij / r_ij^2 (x_j - x_i),
+// A = `area` (m^2 per unit depth: the particle's l0^2), w_ij/r_ij^2 with the
+// same r_cap as the pressure gradient. Each pair's term is antisymmetric, so
+// the sum over a wall region is the pressure force across the region's
+// interface with the fluid: on the square lattice, a straight wall of at
+// least two layers (re <= 2.5 l0) under a uniform pressure p gets p per unit
+// length of wall (sum_{b >= 1} b^2 w / r^2 = n0 / (2d) per column, times the
+// pair's 2p), and a linear p gives its integral at the interface. This is not
+// the reaction to Eq. (11)'s wall terms: with p^_i those carry only
+// p_j - p^_i (about 3 rho g l0 next to a floor) and the fluid's own terms,
+// which do not cancel in pairs, carry most of its weight (measured: 10 % of
+// the hydrostatic force). Zero on fluid and dummy particles. Gather-style
+// (each wall particle sums over its own fluid neighbours in `nd`).
+void wall_pressure_force(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
+                         std::span<const double> p, double n0, double r_cap, double area, std::span<Vec2> out);
+
 // Collision model (as in the public MPS code of Koshizuka's group): a fluid
 // particle i closer than `distance` (m) to a fluid or wall particle j that it
 // approaches, (u_i - u_j).e_ij > 0 with e_ij = (x_j - x_i)/r_ij, loses

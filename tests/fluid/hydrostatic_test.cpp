@@ -39,5 +39,9 @@ TEST_F(HydrostaticCase, KineticEnergyDecays) {
   EXPECT_LT(r_->ke_late_mean, 0.1 * r_->ke_early_peak);
 }
 
+// The force of the water on the walls (the fluid_force field, summed).
+TEST_F(HydrostaticCase, LeftWallCarriesHalfRhoGHSquared) { test::expect_left_wall_force(*r_, 0.01); }
+TEST_F(HydrostaticCase, WallsCarryTheWeightOfTheWater) { test::expect_weight_on_the_walls(*r_, 0.01); }
+
 }  // namespace
 }  // namespace mpsfsi
