@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <numbers>
+#include <string>
 
+#include "common/io/atomic_file.hpp"
+#include "common/io/summary.hpp"
 #include "fluid/fluid_measure.hpp"
 #include "fluid/moving_wall.hpp"
 #include "fluid/mps_fluid.hpp"
@@ -160,24 +162,24 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
 
 void MpsFluid::finish(RunContext& ctx) {
   if (ctx.out_dir.empty()) return;
-  std::error_code ec;
-  std::filesystem::create_directories(ctx.out_dir, ec);
-  std::ofstream f(ctx.out_dir / "fluid_ppe.csv");
-  if (!f) return;
-  f << "time,dt,unknowns,surface,iterations,residual,converged,collisions,courant\n";
+  // Shortest round-trip numbers, empty cells where a value is not finite (as
+  // the probes write them); each file written atomically, and a file that
+  // cannot be written is an IoError naming it (exit 1).
+  auto num = [](double v) { return std::isfinite(v) ? json_number(v) : std::string(); };
+  std::string text = "time,dt,unknowns,surface,iterations,residual,converged,collisions,courant\n";
   for (const auto& r : records_)
-    f << r.time << ',' << r.dt << ',' << r.unknowns << ',' << r.surface << ',' << r.iterations << ','
-      << r.residual << ',' << (r.converged ? 1 : 0) << ',' << r.collisions << ',' << r.courant << '\n';
-  if (!front_.empty()) {
-    std::ofstream g(ctx.out_dir / "fluid_front.csv");
-    g << "time,front_x\n";
-    for (const auto& [t, x] : front_) g << t << ',' << x << '\n';
-  }
-  if (!gauge_.empty()) {
-    std::ofstream g(ctx.out_dir / "fluid_gauge.csv");
-    g << "time,elevation_y\n";
-    for (const auto& [t, y] : gauge_) g << t << ',' << y << '\n';
-  }
+    text += num(r.time) + ',' + num(r.dt) + ',' + std::to_string(r.unknowns) + ',' + std::to_string(r.surface) +
+            ',' + std::to_string(r.iterations) + ',' + num(r.residual) + ',' + (r.converged ? "1" : "0") + ',' +
+            std::to_string(r.collisions) + ',' + num(r.courant) + '\n';
+  write_file_atomic(ctx.out_dir / "fluid_ppe.csv", text);
+  auto history = [&](const char* file, const char* header, const std::vector<std::pair<double, double>>& h) {
+    if (h.empty()) return;
+    std::string t = header;
+    for (const auto& [a, b] : h) t += num(a) + ',' + num(b) + '\n';
+    write_file_atomic(ctx.out_dir / file, t);
+  };
+  history("fluid_front.csv", "time,front_x\n", front_);
+  history("fluid_gauge.csv", "time,elevation_y\n", gauge_);
 }
 
 }  // namespace mpsfsi

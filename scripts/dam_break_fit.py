@@ -30,7 +30,8 @@ G = 9.81
 
 
 def load_front(run_dir, width, wall_x):
-    rows = list(csv.DictReader(open(os.path.join(run_dir, "fluid_front.csv"))))
+    # Rows without a front (an empty cell: no particle on the floor) are skipped.
+    rows = [r for r in csv.DictReader(open(os.path.join(run_dir, "fluid_front.csv"))) if r["front_x"] != ""]
     t = [float(r["time"]) * math.sqrt(2.0 * G / width) for r in rows]
     z = [(float(r["front_x"]) - wall_x) / width for r in rows]
     return [0.0] + t, [1.0] + z  # the release: the front at the column's face

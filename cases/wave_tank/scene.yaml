@@ -22,6 +22,12 @@ regions:
   # over it and the corner between them stays closed.
   - {name: tank, kind: wall, shape: wall, min: [-0.05, 0], max: [2.49, 0.35], sides: [right, bottom],
      layers: 2, dummy_layers: 2}
+probes:
+  # The free surface at the far wall (its first layer is at x = 2.50 m), where
+  # the clapotis of a breakwater would stand; and the force of the water on
+  # the far wall and bed (N/m). docs/fluid.md, "Probes".
+  - {name: gauge_far_wall, type: gauge, x: 2.485, every: 0.01}
+  - {name: force_tank, type: body, region: tank, field: fluid_force, every: 0.01}
 physics:
   - fluid:
       solver: cg_ic

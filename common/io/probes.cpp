@@ -121,7 +121,7 @@ struct ProbeSet::Probe {
   std::size_t cached_index = 0;  // particle: where the id was last found
 };
 
-ProbeSet::ProbeSet(const SceneSpec& scene, fs::path out_dir) : out_dir_(std::move(out_dir)) {
+ProbeSet::ProbeSet(const SceneSpec& scene, fs::path out_dir) : out_dir_(std::move(out_dir)), spacing_(scene.spacing) {
   probes_.reserve(scene.probes.size());
   for (std::size_t i = 0; i < scene.probes.size(); ++i) {
     const ProbeSpec& s = scene.probes[i];
@@ -245,10 +245,36 @@ double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
   return norm(p - (a + s * ab));
 }
 
+// Gauge: the highest fluid particle within one spacing of x, plus half a
+// spacing (the water reaches that far above a particle's centre); the count
+// of fluid particles in that column. None: empty value, count 0.
+std::vector<double> gauge_row(const ParticleStore& store, double x, double l0) {
+  const std::span<const Vec2> pos = store.position();
+  const std::span<const Kind> kind = store.kind();
+  double top = -std::numeric_limits<double>::infinity();
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < store.size(); ++j)
+    if (kind[j] == Kind::fluid && std::abs(pos[j].x - x) < l0) {
+      top = std::max(top, pos[j].y);
+      ++count;
+    }
+  return {count > 0 ? top + 0.5 * l0 : kNaN, static_cast<double>(count)};
+}
+
 }  // namespace
 
 void ProbeSet::sample_one(Probe& p, double t, const ParticleStore& store) {
   const ProbeSpec& s = p.spec;
+  if (s.type == ProbeType::gauge) {
+    if (!p.resolved) {
+      p.components = 1;
+      p.header = "time,elevation,count\n";
+      p.resolved = true;
+    }
+    p.last_row = gauge_row(store, s.x, spacing_);
+    append_row(p, t);
+    return;
+  }
   const FieldView f = view_of(store, s, s.field);
   const int nc = f.components;
   const std::string suffix[2] = {nc == 2 ? "_x" : "", "_y"};
@@ -270,6 +296,8 @@ void ProbeSet::sample_one(Probe& p, double t, const ParticleStore& store) {
         for (int c = 0; c < nc; ++c) h += ",sum" + suffix[c];
         for (int c = 0; c < nc; ++c) h += ",mean" + suffix[c];
         h += ",count";
+        break;
+      case ProbeType::gauge:  // handled above
         break;
     }
     p.header = h + "\n";
@@ -339,10 +367,15 @@ void ProbeSet::sample_one(Probe& p, double t, const ParticleStore& store) {
       row.push_back(static_cast<double>(count));
       break;
     }
+    case ProbeType::gauge:  // handled above
+      break;
   }
+  append_row(p, t);
+}
 
+void ProbeSet::append_row(Probe& p, double t) {
   append_number(p.rows_text, t);
-  for (double v : row) {
+  for (double v : p.last_row) {
     p.rows_text += ',';
     append_number(p.rows_text, v);
   }
@@ -417,7 +450,8 @@ double ProbeSet::last_value(const std::string& probe, int component) const {
   switch (p.spec.type) {
     case ProbeType::point:
     case ProbeType::particle:
-    case ProbeType::body:  // sum columns come first
+    case ProbeType::body:   // sum columns come first
+    case ProbeType::gauge:  // the elevation
       return row[static_cast<std::size_t>(component)];
     case ProbeType::line: {
       double sum = 0.0;

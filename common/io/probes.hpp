@@ -21,6 +21,11 @@
 //            (all kinds of that region): the sum and the mean of the field.
 //            Columns: time, sum, mean, count (vec2: sum_x, sum_y, mean_x,
 //            mean_y, count). No particle: sum 0, mean empty.
+//   gauge    a wave gauge at x: the largest y of the fluid particles with
+//            |x_i - x| < spacing, plus spacing/2 (each particle stands for
+//            the cell around it), i.e. the free surface's elevation there.
+//            Samples no field. Columns: time, elevation, count (fluid
+//            particles in the column); none: empty elevation, count 0.
 // Non-finite values (a blown-up field) are written as empty cells too: a CSV
 // never holds "nan". Numbers are written in shortest round-trip form.
 //
@@ -106,8 +111,10 @@ class ProbeSet {
   Probe& get(const std::string& name);
   const Probe& get(const std::string& name) const;
   void sample_one(Probe& p, double t, const ParticleStore& store);
+  void append_row(Probe& p, double t);  // p.last_row at time t, to the CSV text
 
   std::filesystem::path out_dir_;
+  double spacing_ = 0.0;  // the scene's l0 (gauge)
   std::vector<Probe> probes_;
 };
 

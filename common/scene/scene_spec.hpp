@@ -54,7 +54,7 @@ struct RegionSpec {
   Vec2 velocity{};                // initial velocity, m/s
 };
 
-enum class ProbeType { point, line, particle, body };
+enum class ProbeType { point, line, particle, body, gauge };
 
 struct ProbeSpec {
   std::string name;
@@ -67,6 +67,7 @@ struct ProbeSpec {
   int samples = 20;            // line: number of sample points
   std::int32_t particle = -1;  // particle: its id (creation index)
   std::string region;          // body: region name; sums (force) or averages the field
+  double x = 0.0;              // gauge: m, where the free surface's height is measured
   double every = 0.0;          // s between samples; 0 = every step
 };
 

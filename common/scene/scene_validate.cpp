@@ -188,15 +188,17 @@ ProbeSpec read_probe(SceneReader& r, std::size_t k, const SceneSpec& scene) {
   ProbeSpec p;
   p.loc = r.loc();
   p.name = r.get_string("name", "probe" + std::to_string(k));
-  const std::string type = r.get_string("type", std::nullopt, {"point", "line", "particle", "body"});
-  static const Strings all = {"at", "radius", "from", "to", "samples", "particle", "region"};
+  const std::string type = r.get_string("type", std::nullopt, {"point", "line", "particle", "body", "gauge"});
+  static const Strings all = {"at", "radius", "from", "to", "samples", "particle", "region", "x", "field"};
   Strings keys;
-  if (type == "point") { p.type = ProbeType::point; keys = {"at", "radius"}; }
-  else if (type == "line") { p.type = ProbeType::line; keys = {"from", "to", "samples", "radius"}; }
-  else if (type == "particle") { p.type = ProbeType::particle; keys = {"particle"}; }
-  else { p.type = ProbeType::body; keys = {"region"}; }
+  if (type == "point") { p.type = ProbeType::point; keys = {"at", "radius", "field"}; }
+  else if (type == "line") { p.type = ProbeType::line; keys = {"from", "to", "samples", "radius", "field"}; }
+  else if (type == "particle") { p.type = ProbeType::particle; keys = {"particle", "field"}; }
+  else if (type == "body") { p.type = ProbeType::body; keys = {"region", "field"}; }
+  else { p.type = ProbeType::gauge; keys = {"x"}; }
   reject_inapplicable(r, all, keys, "a probe of type '" + type + "'");
-  p.field = r.get_string("field", std::nullopt);
+  // A gauge samples the fluid particles' positions (their highest y near x).
+  p.field = p.type == ProbeType::gauge ? std::string("position") : r.get_string("field", std::nullopt);
   switch (p.type) {
     case ProbeType::point:
       p.at = r.get_vec2("at", std::nullopt, Bounds::any(), "m");
@@ -210,6 +212,12 @@ ProbeSpec read_probe(SceneReader& r, std::size_t k, const SceneSpec& scene) {
       break;
     case ProbeType::particle:
       p.particle = r.get_int("particle", std::nullopt, 0);
+      break;
+    case ProbeType::gauge:
+      p.x = r.get_double("x", std::nullopt, Bounds::any(), "m");
+      if (p.x < scene.domain_min.x || p.x > scene.domain_max.x)
+        r.fail("x", format_number(p.x) + " is outside the domain's x range [" + format_number(scene.domain_min.x) +
+                        ", " + format_number(scene.domain_max.x) + "]; move the gauge inside");
       break;
     case ProbeType::body: {
       p.region = r.get_string("region", std::nullopt);

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "common/io/atomic_file.hpp"
 
@@ -204,6 +206,36 @@ TEST_F(Probes, BodyProbeSumsAndAveragesOverTheRegion) {
   ASSERT_EQ(l.size(), 2u);
   EXPECT_EQ(l[0], "time,sum_x,sum_y,mean_x,mean_y,count");
   EXPECT_EQ(l[1], "0,105,-210,1,-2,105");
+}
+
+// A wave gauge: the highest fluid particle within one spacing of x, + l0/2.
+TEST_F(Probes, GaugeIsTheHighestFluidParticleNearXPlusHalfASpacing) {
+  ParticleStore s;
+  lattice(s);
+  auto kind = s.kind();
+  std::fill(kind.begin(), kind.end(), Kind::fluid);
+  // Columns a = 10 and 11 (x = 1.0, 1.1) are within 0.1 of x = 1.03; their
+  // top particles (10, 20), (11, 20), (11, 19) are walls, which do not count.
+  for (const auto& [a, b] : {std::pair{10, 20}, std::pair{11, 20}, std::pair{11, 19}})
+    kind[static_cast<std::size_t>(b * 21 + a)] = Kind::wall;
+  ProbeSpec g;
+  g.name = "g";
+  g.type = ProbeType::gauge;
+  g.x = 1.03;
+  ProbeSpec none = g;
+  none.name = "dry";
+  none.x = 5.0;  // no particle within 0.1
+  const fs::path d = scratch("gauge");
+  ProbeSet ps(scene_with({g, none}), d);
+  ps.sample(0.0, s);
+  EXPECT_DOUBLE_EQ(ps.last_value("g"), 19 * kL0 + 0.5 * kL0);  // row 19 of column 10
+  EXPECT_TRUE(std::isnan(ps.last_value("dry")));
+  ps.flush();
+  const auto l = lines(d / "probes" / "g.csv");
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[0], "time,elevation,count");
+  EXPECT_EQ(l[1].substr(l[1].rfind(',')), ",39");  // 20 + 19 fluid particles in the two columns
+  EXPECT_EQ(lines(d / "probes" / "dry.csv")[1], "0,,0");
 }
 
 TEST_F(Probes, EveryThinsTheSamplesAndForceAddsTheLast) {
