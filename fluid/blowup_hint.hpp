@@ -22,7 +22,7 @@ namespace mpsfsi {
 //  - the classic source with relaxation above 0.79: the linear analysis of the
 //    position correction on the lattice puts the limit of the 8-spacing wave
 //    there at re_lap 4.0 (c = 1.26 relaxation > 1), and relaxation 1.0 blew up
-//    the dam break (t = 0.06 s) and the hydrostatic tank.
+//    the dam break (t = 0.048 s) and both hydrostatic scenes (0.19, 0.24 s).
 std::string known_unstable_settings(const FluidConfig& cfg);
 
 }  // namespace mpsfsi
