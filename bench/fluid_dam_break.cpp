@@ -81,7 +81,9 @@ int main(int argc, char** argv) {
   const std::string cycle = argc > 8 ? argv[8] : "additive_fine";  // amg_hypre only (fluid/amg_cycle.hpp)
   const std::vector<std::string> cycles = amg_cycle_names();
   if (std::find(cycles.begin(), cycles.end(), cycle) == cycles.end()) {
-    std::fprintf(stderr, "bench_fluid_dam_break: amg_cycle '%s' is not additive_fine or v\n", cycle.c_str());
+    std::string names;
+    for (const auto& c : cycles) names += (names.empty() ? "" : ", ") + c;
+    std::fprintf(stderr, "bench_fluid_dam_break: amg_cycle '%s' is not one of: %s\n", cycle.c_str(), names.c_str());
     return 2;
   }
   const SceneSpec scene = parse_scene(bench::dam_break_scene_text(per_l), "bench_fluid_dam_break");

@@ -23,13 +23,6 @@ double leading_edge(const NeighbourList& nd, std::span<const Role> role, std::sp
   return x + 0.5 * l0;
 }
 
-double wave_gauge(std::span<const Role> role, std::span<const Vec2> pos, double x, double l0) {
-  double y = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < pos.size(); ++i)
-    if (role[i] == Role::fluid && std::abs(pos[i].x - x) < l0) y = std::max(y, pos[i].y);
-  return y + 0.5 * l0;
-}
-
 double pressure_at_point(std::span<const Role> role, std::span<const Vec2> pos, std::span<const double> p,
                          Vec2 x, double radius) {
   double sw = 0.0, swp = 0.0;

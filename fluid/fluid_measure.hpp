@@ -21,11 +21,6 @@ namespace mpsfsi {
 double leading_edge(const NeighbourList& nd, std::span<const Role> role, std::span<const Vec2> pos,
                     double floor_y, double band, int min_neighbours, double l0);
 
-// Wave gauge: free-surface elevation at x, the largest y of fluid particles
-// with |x_i - x| < l0 (the highest particle of the water column under the
-// gauge), plus l0/2. Returns -inf when the column is empty.
-double wave_gauge(std::span<const Role> role, std::span<const Vec2> pos, double x, double l0);
-
 // Pressure at a point: the average of the pressure of fluid and wall
 // particles within `radius` of x, weighted by w(|x_i - x|) of Eq. (6) with
 // re = radius. Returns NaN when none is within the radius.

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "common/gauge.hpp"
 #include "common/io/atomic_file.hpp"
 #include "common/io/summary.hpp"
 #include "fluid/fluid_measure.hpp"
@@ -37,7 +38,7 @@ void MpsFluid::accumulate_checks(RunContext& ctx) {
     // Band of two spacings above the floor; at least 2 neighbours (not a lone drop).
     front_.emplace_back(t, leading_edge(nd, role_, pos, cfg_.dam_break.floor_y, 2.0 * l0_, 2, l0_));
   }
-  if (cfg_.wave.enabled) gauge_.emplace_back(t, wave_gauge(role_, pos, cfg_.wave.gauge_x, l0_));
+  if (cfg_.wave.enabled) gauge_.emplace_back(t, read_gauge(ps.kind(), pos, cfg_.wave.gauge_x, l0_).elevation);
 }
 
 MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) const {

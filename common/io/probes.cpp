@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/gauge.hpp"
 #include "common/io/atomic_file.hpp"
 #include "common/kernel.hpp"
 
@@ -245,22 +246,6 @@ double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
   return norm(p - (a + s * ab));
 }
 
-// Gauge: the highest fluid particle within one spacing of x, plus half a
-// spacing (the water reaches that far above a particle's centre); the count
-// of fluid particles in that column. None: empty value, count 0.
-std::vector<double> gauge_row(const ParticleStore& store, double x, double l0) {
-  const std::span<const Vec2> pos = store.position();
-  const std::span<const Kind> kind = store.kind();
-  double top = -std::numeric_limits<double>::infinity();
-  std::size_t count = 0;
-  for (std::size_t j = 0; j < store.size(); ++j)
-    if (kind[j] == Kind::fluid && std::abs(pos[j].x - x) < l0) {
-      top = std::max(top, pos[j].y);
-      ++count;
-    }
-  return {count > 0 ? top + 0.5 * l0 : kNaN, static_cast<double>(count)};
-}
-
 }  // namespace
 
 void ProbeSet::sample_one(Probe& p, double t, const ParticleStore& store) {
@@ -271,7 +256,8 @@ void ProbeSet::sample_one(Probe& p, double t, const ParticleStore& store) {
       p.header = "time,elevation,count\n";
       p.resolved = true;
     }
-    p.last_row = gauge_row(store, s.x, spacing_);
+    const GaugeReading g = read_gauge(store.kind(), store.position(), s.x, spacing_);
+    p.last_row = {g.count > 0 ? g.elevation : kNaN, static_cast<double>(g.count)};
     append_row(p, t);
     return;
   }

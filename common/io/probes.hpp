@@ -21,7 +21,7 @@
 //            (all kinds of that region): the sum and the mean of the field.
 //            Columns: time, sum, mean, count (vec2: sum_x, sum_y, mean_x,
 //            mean_y, count). No particle: sum 0, mean empty.
-//   gauge    a wave gauge at x: the largest y of the fluid particles with
+//   gauge    a wave gauge at x (common/gauge.hpp): the largest y of the fluid particles with
 //            |x_i - x| < spacing, plus spacing/2 (each particle stands for
 //            the cell around it), i.e. the free surface's elevation there.
 //            Samples no field. Columns: time, elevation, count (fluid

@@ -1,7 +1,8 @@
 // The scene's `gauge` probe (common/io/probes.hpp) on a real run: the wave
 // tank with a gauge probe at the wave check's gauge_x reads, step by step,
-// what the check's own gauge (fluid/fluid_measure.hpp, wave_gauge) wrote to
-// fluid_gauge.csv: the same definition at the same state.
+// what the check wrote to fluid_gauge.csv. Both read common/gauge.hpp, so
+// this checks that the probe samples the state after each step, every step,
+// and writes it without loss.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -39,8 +39,8 @@ TEST_F(HydrostaticPlainCase, KineticEnergyDecays) {
 }
 
 // The force of the water on the walls (the fluid_force field, summed).
-TEST_F(HydrostaticPlainCase, LeftWallCarriesHalfRhoGHSquared) { test::expect_left_wall_force(*r_, 0.01); }
-TEST_F(HydrostaticPlainCase, WallsCarryTheWeightOfTheWater) { test::expect_weight_on_the_walls(*r_, 0.01); }
+TEST_F(HydrostaticPlainCase, LeftWallCarriesHalfRhoGHSquared) { test::expect_left_wall_force(*r_); }
+TEST_F(HydrostaticPlainCase, WallsCarryTheWeightOfTheWater) { test::expect_weight_on_the_walls(*r_); }
 
 }  // namespace
 }  // namespace mpsfsi

@@ -25,6 +25,8 @@ struct HydrostaticRun {
   // window): summed over the wall particles with x < 0 (the left wall and its
   // corner) and over all wall particles.
   Vec2 left_force, wall_force;
+  double water_weight = 0.0;  // rho g l0^2 per fluid particle (N/m)
+  double rho = 0.0, g = 0.0, l0 = 0.0;
   MpsFluid::HydrostaticResult result;
   std::vector<Check> checks;
 };
@@ -62,6 +64,11 @@ inline std::unique_ptr<HydrostaticRun> run_hydrostatic(const std::string& scene,
     if (t >= end - 0.3) { late += ke; ++nl; }
   });
   r->ke_late_mean = late / nl;
+  r->rho = rho;
+  r->g = norm(run.scene.body_force);
+  r->l0 = l0;
+  const auto kind = run.particles.kind();
+  r->water_weight = rho * r->g * l0 * l0 * static_cast<double>(std::count(kind.begin(), kind.end(), Kind::fluid));
   r->left_force = r->left_force / static_cast<double>(nf);
   r->wall_force = r->wall_force / static_cast<double>(nf);
   r->result = run.fluid->hydrostatic_result(*run.ctx);
@@ -82,23 +89,21 @@ inline std::unique_ptr<HydrostaticRun> run_hydrostatic(const std::string& scene,
 // the pressure profile's own tolerance (2% RMS, the integrand) plus 1% for
 // y_s (its time average moves by up to 1.5 mm, 1.4% of H^2). Left and right
 // cancel to 1% of the weight (measured 0.09%).
-inline void expect_left_wall_force(const HydrostaticRun& r, double l0) {
-  const double rho = 1000.0, g = 9.81, h = r.result.surface_y + 0.5 * l0;
-  const double ref = 0.5 * rho * g * h * h, weight = rho * g * 0.2 * h;
+inline void expect_left_wall_force(const HydrostaticRun& r) {
+  const double h = r.result.surface_y + 0.5 * r.l0, ref = 0.5 * r.rho * r.g * h * h;
   EXPECT_NEAR(-r.left_force.x, ref, 0.03 * ref) << "H " << h << " m";
-  EXPECT_NEAR(r.wall_force.x, 0.0, 0.01 * weight);
+  EXPECT_NEAR(r.wall_force.x, 0.0, 0.01 * r.water_weight);
 }
 
-// All walls against the weight of the 441 fluid particles (l0^2 each),
+// All walls against the weight of the water (rho g l0^2 per fluid particle),
 // within 2% (the bottom pressure check's tolerance). A known gap (measured
 // 6.5% plain, 7.4% scene.yaml; docs/fluid.md, "Force on a wall region"):
 // skipped with the measured value.
-inline void expect_weight_on_the_walls(const HydrostaticRun& r, double l0) {
-  const double weight = 1000.0 * 9.81 * 441 * l0 * l0;
-  const double err = std::abs(-r.wall_force.y - weight) / weight;
+inline void expect_weight_on_the_walls(const HydrostaticRun& r) {
+  const double err = std::abs(-r.wall_force.y - r.water_weight) / r.water_weight;
   if (err > 0.02)
-    GTEST_SKIP() << "known gap: the walls carry " << -r.wall_force.y << " N/m against the water's weight " << weight
-                 << " N/m (" << 100 * err << "%); docs/fluid.md, \"Force on a wall region\"";
+    GTEST_SKIP() << "known gap: the walls carry " << -r.wall_force.y << " N/m against the water's weight "
+                 << r.water_weight << " N/m (" << 100 * err << "%); docs/fluid.md, \"Force on a wall region\"";
   SUCCEED();
 }
 

@@ -40,8 +40,8 @@ TEST_F(HydrostaticCase, KineticEnergyDecays) {
 }
 
 // The force of the water on the walls (the fluid_force field, summed).
-TEST_F(HydrostaticCase, LeftWallCarriesHalfRhoGHSquared) { test::expect_left_wall_force(*r_, 0.01); }
-TEST_F(HydrostaticCase, WallsCarryTheWeightOfTheWater) { test::expect_weight_on_the_walls(*r_, 0.01); }
+TEST_F(HydrostaticCase, LeftWallCarriesHalfRhoGHSquared) { test::expect_left_wall_force(*r_); }
+TEST_F(HydrostaticCase, WallsCarryTheWeightOfTheWater) { test::expect_weight_on_the_walls(*r_); }
 
 }  // namespace
 }  // namespace mpsfsi

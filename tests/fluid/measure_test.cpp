@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/gauge.hpp"
 #include "fluid/fluid_measure.hpp"
 #include "tests/fluid/fluid_test_util.hpp"
 #include "fluid/moving_wall.hpp"
@@ -87,7 +88,9 @@ TEST(Measure, FrontGaugeAndPointPressure) {
   std::vector<Role> role(pos.size(), Role::fluid);
   auto nl = test::list_for(pos, 2.1 * l0);
   EXPECT_NEAR(leading_edge(nl, role, pos, 0.0, 2.0 * l0, 2, l0), 0.095, 1e-12);  // 0.09 + l0/2
-  EXPECT_NEAR(wave_gauge(role, pos, 0.05, l0), 0.045, 1e-12);                    // 0.04 + l0/2
+  const std::vector<Kind> kind(pos.size(), Kind::fluid);
+  EXPECT_NEAR(read_gauge(kind, pos, 0.05, l0).elevation, 0.045, 1e-12);  // 0.04 + l0/2
+  EXPECT_EQ(read_gauge(kind, pos, 0.052, l0).count, 10u);  // the columns x = 0.05, 0.06 (5 rows each)
   // Pressure linear in y: a symmetric weighted average at a lattice row returns the row's value.
   std::vector<double> p(pos.size());
   for (std::size_t i = 0; i < pos.size(); ++i) p[i] = 100.0 * pos[i].y;
