@@ -1,6 +1,6 @@
 // Benchmark of the MPS fluid step on a dam break (issue 4, "Speed").
 //   bench_fluid_dam_break [particles_per_L=100] [steps=20] [solver=cg_ic] [tolerance=1e-8] [starts=warm,cold]
-//                         [amg_setup_every=1000] [weight_cap=0.5] [amg_cycle=additive_fine]
+//                         [amg_setup_every=1000] [weight_cap=0.5] [amg_cycle=additive_fine] [KEY=VALUE ...]
 // Builds the Koshizuka & Oka column (L x 2L, L = 0.1 m, l0 = L/particles_per_L)
 // in a tank 5L wide, runs a few warm-up steps, then `steps` timed steps with
 // warm start and the same number without, and prints particle-steps per second,
@@ -9,6 +9,13 @@
 // for amg_hypre the preconditioner setups in the timed steps with their cost.
 // The particles are sorted by cell as a run sorts them (MPSFSI_BENCH_ORDER=
 // built: the builder's order, bench/dam_break_scene.hpp).
+// Any argument with '=' is a key of the scene's fluid section (docs/fluid.md,
+// "Scene keys"), read as `--set physics.0.fluid.KEY=VALUE` would be, e.g.
+//   bench_fluid_dam_break 100 20 amg_hypre 1e-8 warm,cold 1000 0.5 additive_fine
+//       source=mixed gradient=gc_minimum hyperviscosity=4e-11
+// (the mixed source with the options it needs, nu4 scaled by l0^4 from the
+// hydrostatic scene's 4e-7 at 1 cm). The positional arguments set their keys
+// after these.
 // Threads: OMP_NUM_THREADS.
 #include <omp.h>
 #include <sys/resource.h>
@@ -29,6 +36,7 @@
 #include "common/scene/scene_spec.hpp"
 #include "bench/dam_break_scene.hpp"
 #include "fluid/mps_fluid.hpp"
+#include "fluid/register_fluid.hpp"
 
 using namespace mpsfsi;
 
@@ -86,11 +94,29 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_fluid_dam_break: amg_cycle '%s' is not one of: %s\n", cycle.c_str(), names.c_str());
     return 2;
   }
-  const SceneSpec scene = parse_scene(bench::dam_break_scene_text(per_l), "bench_fluid_dam_break");
+  std::vector<std::string> fluid_keys;
+  for (int a = 9; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg.find('=') == std::string::npos) {
+      std::fprintf(stderr, "bench_fluid_dam_break: argument %d '%s' is not KEY=VALUE (a key of the fluid section)\n", a,
+                   arg.c_str());
+      return 2;
+    }
+    fluid_keys.push_back("physics.0.fluid." + arg);
+  }
+  SceneSpec scene;
+  FluidConfig cfg;
+  try {
+    scene = parse_scene(bench::dam_break_scene_text(per_l) + "physics:\n  - fluid: {}\n", "bench_fluid_dam_break",
+                        fluid_keys);
+    cfg = read_fluid_config(scene.physics.at(0), scene);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_fluid_dam_break: %s\n", e.what());
+    return 2;
+  }
   ParticleStore probe;
   build_particles(scene, probe);
   const double n = static_cast<double>(probe.size());
-  FluidConfig cfg;
   cfg.solver = solver;
   cfg.tolerance = tolerance;
   cfg.max_iterations = 100000;
@@ -102,6 +128,8 @@ int main(int argc, char** argv) {
               probe.size(), probe.count(Kind::fluid), scene.spacing, scene.time.dt, omp_get_max_threads(),
               solver.c_str(), cfg.tolerance, cfg.weight_cap, solver == "amg_hypre" ? ", amg_cycle " : "",
               solver == "amg_hypre" ? cycle.c_str() : "");
+  for (int a = 9; a < argc; ++a) std::printf("%s%s", a == 9 ? "fluid keys: " : ", ", argv[a]);
+  if (argc > 9) std::printf("\n");
   for (bool warm : {true, false}) {
     if (starts.find(warm ? "warm" : "cold") == std::string::npos) continue;
     cfg.warm_start = warm;
