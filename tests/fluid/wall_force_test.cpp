@@ -55,8 +55,12 @@ TEST(WallPressureForce, UniformPressureOnAFlatWallIsPressureTimesLength) {
   // The floor under columns 8 .. 21, far from the side walls: both layers.
   Vec2 floor{};
   for (std::size_t i = 0; i < t.pos.size(); ++i) {
-    if (t.role[i] != Role::fluid && t.role[i] != Role::wall) EXPECT_EQ(f[i].x, 0.0);  // dummies get none
-    if (t.role[i] == Role::fluid) EXPECT_EQ(norm(f[i]), 0.0);                           // nor does the fluid
+    if (t.role[i] != Role::fluid && t.role[i] != Role::wall) {
+      EXPECT_EQ(f[i].x, 0.0);  // dummies get none
+    }
+    if (t.role[i] == Role::fluid) {
+      EXPECT_EQ(norm(f[i]), 0.0);  // nor does the fluid
+    }
     if (t.role[i] == Role::wall && t.y[i] < 0 && t.x[i] >= 8 && t.x[i] <= 21) floor += f[i];
   }
   // p per unit length (sum_{b >= 1} b^2 w / r^2 = n0 / (2d) per column, times
