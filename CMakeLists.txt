@@ -41,7 +41,7 @@ endif()
 if(MPSFSI_NATIVE)
   # The setup builds on the machine that runs the code (CI included), so the
   # compiler may use all its instructions (AVX2/AVX-512, FMA): the 24 444-
-  # particle dam break runs about 5 % faster (docs/fluid.md, "Session 6").
+  # particle dam break runs about 5 % faster (docs/fluid-speed.md, "Session 6").
   # Results differ from a generic build in the last bits (fused multiply-add)
   # but stay the same on any number of threads.
   include(CheckCXXCompilerFlag)

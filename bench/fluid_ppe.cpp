@@ -1,5 +1,5 @@
 // Benchmark of the PPE solvers alone on one dam-break pressure system
-// (issue 4, "Speed"; docs/fluid.md).
+// (issue 4, "Speed"; docs/fluid-speed.md).
 //   bench_fluid_ppe [particles_per_L=100] [tolerance=1e-8] [repeats=3] [warmup_steps=5] [solvers=all]
 //                   [tolerances=1e-4,1e-5,1e-6,1e-7,1e-8]
 // Runs the dam break of bench_fluid_dam_break for warmup_steps (with the

@@ -14,7 +14,7 @@
 //    pass over the fine matrix at all, so one PCG iteration reads that
 //    matrix once instead of three times: the PPE solve took 7.4-8.0 against
 //    9.5-9.8 ms per step at 24 444 particles and 372-374 against 492-517 ms
-//    at 1 008 733 (alternated runs, session 18, docs/fluid.md). (Vassilevski & Yang 2014 study the same
+//    at 1 008 733 (alternated runs, session 18, docs/fluid-speed.md). (Vassilevski & Yang 2014 study the same
 //    family of additive multigrid variants for their fewer passes.)
 #pragma once
 

@@ -2,7 +2,7 @@
 // AMG hierarchy it keeps between solves and its rebuild policy's count.
 // With both in the checkpoint, a restarted run takes the same hierarchy for
 // its next solves as the uninterrupted run, so it is bitwise identical to it
-// (docs/fluid.md, "Session 9"). The hierarchy is written as what
+// (docs/fluid-speed.md, "Session 9"). The hierarchy is written as what
 // AmgHierarchy::set() was given (coarse operators, interpolations, fine
 // rows); reading it back calls set() again, whose transposes, l1 norms and
 // dense factor are deterministic.
