@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   SceneSpec scene;
   FluidConfig cfg;
   try {
-    scene = parse_scene(bench::dam_break_scene_text(per_l) + "physics:\n  - fluid: {}\n", "bench_fluid_dam_break",
+    scene = parse_scene(bench::dam_break_scene_text(per_l) + "physics:\n  - fluid: {}\n", "the benchmark scene",
                         fluid_keys);
     cfg = read_fluid_config(scene.physics.at(0), scene);
   } catch (const std::exception& e) {

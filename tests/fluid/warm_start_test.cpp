@@ -3,7 +3,7 @@
 // tests show that a guess is used (PpeSolver.WarmStartFromTheSolutionNeeds...);
 // this one shows that the fluid hands the last pressure to them and that it
 // pays where the pressure is predictable from step to step (docs/fluid.md,
-// "Warm start").
+// "Warm start with the divergence source").
 #include <gtest/gtest.h>
 
 #include <cstdio>
