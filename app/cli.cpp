@@ -16,6 +16,7 @@
 #include "common/driver.hpp"
 #include "common/io/atomic_file.hpp"
 #include "common/scene/scene_spec.hpp"
+#include "common/scene/scene_warnings.hpp"
 
 namespace mpsfsi {
 
@@ -68,6 +69,7 @@ void print_report(const SceneSpec& scene, const SceneReport& r) {
     std::printf("radius     %s.%s = %g m (%.3g l0): n0 = %.6g, lambda0 = %.6g m^2, %d neighbours\n",
                 x.module.c_str(), x.name.c_str(), x.re, x.re / scene.spacing, x.n0, x.lambda0, x.neighbours);
   std::printf("probes     %zu, checks %zu\n", scene.probes.size(), scene.checks.size());
+  for (const auto& w : r.warnings) std::printf("warning    %s\n", w.c_str());
 }
 
 int do_check(const Args& a) {
@@ -97,6 +99,8 @@ int do_run(Args a) {
   }
   const SceneSpec scene = load_scene(a.scene, a.sets);
   const auto registry = make_registry();
+  // Before the run, so that they are seen while it runs (summary.json lists them too).
+  for (const auto& w : scene_warnings(scene)) std::fprintf(stderr, "mpsfsi: warning: %s\n", w.c_str());
   RunOptions o;
   o.out_dir = a.out;
   o.overwrite = a.overwrite;

@@ -17,6 +17,7 @@
 #include "common/io/used_scene.hpp"
 #include "common/io/vtu_writer.hpp"
 #include "common/kernel.hpp"
+#include "common/scene/scene_warnings.hpp"
 
 namespace mpsfsi {
 
@@ -227,6 +228,7 @@ SceneReport inspect_scene(const SceneSpec& scene, const PhysicsRegistry& registr
   validate_output_fields(scene, store);
   for (int k = 0; k < kKindCount; ++k) r.counts[static_cast<std::size_t>(k)] = store.count(static_cast<Kind>(k));
   r.total = store.size();
+  r.warnings = scene_warnings(scene);
   return r;
 }
 
@@ -307,6 +309,7 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   sum.scene = scene.name;
   sum.version = MPSFSI_VERSION;
   sum.threads = omp_get_max_threads();
+  sum.warnings = scene_warnings(scene);
 
   // Everything that can be wrong with the input is found before anything is written.
   ParticleStore store;

@@ -98,6 +98,7 @@ struct SceneReport {
   };
   std::vector<Radius> radii;
   std::vector<std::string> physics;  // in stepping order
+  std::vector<std::string> warnings;  // scene_warnings()
 };
 // Builds the particles and sets up the physics (so their sections are
 // validated); throws SceneError for anything wrong.

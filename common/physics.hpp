@@ -104,9 +104,15 @@ class PhysicsRegistry {
       if (k == section.name) return f(section, scene);
     std::string known;
     for (const auto& [k, f] : factories_) known += (known.empty() ? "" : ", ") + k;
+    // The scene format names a coupling module that is not built yet.
+    const std::string later =
+        section.name == "coupling"
+            ? "; the fluid-structure coupling is not built yet: leave it out, and 'fluid' and 'solid' run "
+              "uncoupled (docs/scene-format.md, \"Physics\")"
+            : "";
     throw SceneError(section.loc, section.key_path,
                      "unknown physics '" + section.name + "'; expected one of: " +
-                         (known.empty() ? std::string("(none built)") : known));
+                         (known.empty() ? std::string("(none built)") : known) + later);
   }
 
  private:

@@ -46,6 +46,9 @@ std::string summary_json(const RunSummary& s) {
   j += "  \"version\": " + json_string(s.version) + ",\n";
   j += "  \"status\": " + json_string(s.status) + ",\n";
   j += "  \"message\": " + json_string(s.message) + ",\n";
+  j += "  \"warnings\": [";
+  for (std::size_t i = 0; i < s.warnings.size(); ++i) j += std::string(i ? ", " : "") + json_string(s.warnings[i]);
+  j += "],\n";
   j += "  \"particles\": {";
   std::size_t total = 0;
   for (int k = 0; k < 4; ++k) {

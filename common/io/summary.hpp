@@ -18,6 +18,7 @@ struct RunSummary {
   std::string version;   // mpsfsi version (MPSFSI_VERSION)
   std::string status;    // "finished", "failed", "interrupted", ...
   std::string message;   // why it failed, or empty
+  std::vector<std::string> warnings;  // scene_warnings(): what runs, but maybe not as meant
   std::array<std::size_t, 4> counts{};  // particles by Kind: fluid, wall, dummy, solid
   std::int64_t steps = 0;
   double physical_time = 0.0;  // s reached
@@ -31,7 +32,7 @@ struct RunSummary {
 };
 
 // The summary as JSON text:
-//   {"scene", "version", "status", "message",
+//   {"scene", "version", "status", "message", "warnings": [TEXT, ...],
 //    "particles": {"fluid", "wall", "dummy", "solid", "total"},
 //    "steps", "physical_time", "wall_time", "threads",
 //    "phases": {NAME: seconds, ...},

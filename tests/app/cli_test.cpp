@@ -142,6 +142,32 @@ TEST_F(Cli, UnknownPhysicsAndMissingFile) {
   EXPECT_NE(m.output.find("nope.yaml"), std::string::npos) << m.output;
 }
 
+// A scene that runs but not as its author may mean (scene_warnings): the
+// warning is printed by check and run, and listed in summary.json. The
+// coupling module the scene format names is refused with what to do.
+TEST_F(Cli, UncoupledFluidAndSolidAreWarnedAboutAndCouplingIsNotBuiltYet) {
+  std::string text = kScene;
+  text += "physics:\n  - fluid: {}\n  - solid:\n      scheme: newmark\n      boundaries:\n"
+          "        - {type: fixed, box: {min: [0.29, 0.29], max: [0.34, 0.305]}}\n";
+  const auto scene = write("fsi.yaml", text);
+  const std::string warning = "'fluid' and 'solid' run uncoupled";
+  const Result c = run_binary("check " + scene.string());
+  EXPECT_EQ(c.rc, 0) << c.output;
+  EXPECT_NE(c.output.find("warning    physics: " + warning), std::string::npos) << c.output;
+  const Result r = run_binary("run " + scene.string() + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("mpsfsi: warning: physics: " + warning), std::string::npos) << r.output;
+  const std::string summary = slurp(dir_ / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"warnings\": [\"physics: " + warning), std::string::npos) << summary;
+
+  const auto coupled = write("coupled.yaml", text + "  - coupling:\n");
+  const Result k = run_binary("check " + coupled.string());
+  EXPECT_EQ(k.rc, 2) << k.output;
+  EXPECT_NE(k.output.find("unknown physics 'coupling'"), std::string::npos) << k.output;
+  EXPECT_NE(k.output.find("the fluid-structure coupling is not built yet: leave it out"), std::string::npos)
+      << k.output;
+}
+
 TEST_F(Cli, VersionHelpAndUsageErrors) {
   const Result v = run_binary("--version");
   EXPECT_EQ(v.rc, 0);
