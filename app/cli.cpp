@@ -16,7 +16,6 @@
 #include "common/driver.hpp"
 #include "common/io/atomic_file.hpp"
 #include "common/scene/scene_spec.hpp"
-#include "common/scene/scene_warnings.hpp"
 
 namespace mpsfsi {
 
@@ -99,9 +98,11 @@ int do_run(Args a) {
   }
   const SceneSpec scene = load_scene(a.scene, a.sets);
   const auto registry = make_registry();
-  // Before the run, so that they are seen while it runs (summary.json lists them too).
-  for (const auto& w : scene_warnings(scene)) std::fprintf(stderr, "mpsfsi: warning: %s\n", w.c_str());
   RunOptions o;
+  // Before the first step, so that they are seen while it runs (summary.json lists them too).
+  o.warnings = [](const std::vector<std::string>& ws) {
+    for (const auto& w : ws) std::fprintf(stderr, "mpsfsi: warning: %s\n", w.c_str());
+  };
   o.out_dir = a.out;
   o.overwrite = a.overwrite;
   o.restart = !a.restart.empty();

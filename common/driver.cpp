@@ -370,6 +370,7 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
     probes.sample(0.0, store);
   }
 
+  if (options.warnings && !sum.warnings.empty()) options.warnings(sum.warnings);
   const auto loop0 = Clock::now();
   try {
     while (ctx.time < end * (1.0 - 1e-12)) {

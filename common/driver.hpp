@@ -52,6 +52,10 @@ struct RunOptions {
   // Runaway check: a particle whose speed times the step exceeds max_courant
   // particle spacings stops the run (exit 3). 0 disables it.
   double max_courant = 1.0;
+  // Called once, when the scene has been validated and the outputs are
+  // prepared, just before the first step, with scene_warnings() (also in the
+  // summary's `warnings`); not called when there are none.
+  std::function<void(const std::vector<std::string>&)> warnings;
 };
 
 // A user error in how the run was asked for (the output directory, ...): exit 2.
