@@ -130,10 +130,12 @@ int main(int argc, char** argv) {
               solver == "amg_hypre" ? cycle.c_str() : "");
   for (int a = 9; a < argc; ++a) std::printf("%s%s", a == 9 ? "fluid keys: " : ", ", argv[a]);
   if (argc > 9) std::printf("\n");
+  double iterations[2] = {-1.0, -1.0};  // warm, cold
   for (bool warm : {true, false}) {
     if (starts.find(warm ? "warm" : "cold") == std::string::npos) continue;
     cfg.warm_start = warm;
     const Result r = run(scene, cfg, 5, steps);
+    iterations[warm ? 0 : 1] = r.iterations;
     std::printf("%s start: %.3e particle-steps/s, %.2f ms/step, %.1f PPE iterations/step\n", warm ? "warm" : "cold",
                 n * steps / r.seconds, 1e3 * r.seconds / steps, r.iterations);
     for (const auto& [name, s] : r.timers.entries())
@@ -150,6 +152,10 @@ int main(int argc, char** argv) {
                   1e3 * rest / steps, n * steps / rest);
     }
   }
+  if (iterations[0] >= 0.0 && iterations[1] > 0.0)
+    std::printf("the warm start cuts the PPE iterations by %.1f %% (%.2f against %.2f per step; the counts are "
+                "deterministic, the times are not)\n",
+                100.0 * (1.0 - iterations[0] / iterations[1]), iterations[0], iterations[1]);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   std::printf("max RSS %.1f MiB = %.0f bytes/particle\n", static_cast<double>(ru.ru_maxrss) / 1024.0,
