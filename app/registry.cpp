@@ -25,6 +25,10 @@ PhysicsRegistry make_registry() {
 #endif
 #ifdef MPSFSI_REGISTER_COUPLING
   register_coupling(r);
+#else
+  r.add_not_built("coupling",
+                  "the fluid-structure coupling is not built yet: leave it out, and 'fluid' and 'solid' run "
+                  "uncoupled (docs/scene-format.md, \"Physics\")");
 #endif
   return r;
 }

@@ -104,19 +104,20 @@ class PhysicsRegistry {
       if (k == section.name) return f(section, scene);
     std::string known;
     for (const auto& [k, f] : factories_) known += (known.empty() ? "" : ", ") + k;
-    // The scene format names a coupling module that is not built yet.
-    const std::string later =
-        section.name == "coupling"
-            ? "; the fluid-structure coupling is not built yet: leave it out, and 'fluid' and 'solid' run "
-              "uncoupled (docs/scene-format.md, \"Physics\")"
-            : "";
+    std::string why;
+    for (const auto& [k, w] : not_built_)
+      if (k == section.name) why = "; " + w;
     throw SceneError(section.loc, section.key_path,
                      "unknown physics '" + section.name + "'; expected one of: " +
-                         (known.empty() ? std::string("(none built)") : known) + later);
+                         (known.empty() ? std::string("(none built)") : known) + why);
   }
+  // A module the scene format names that this build does not have: a scene
+  // that lists it is refused with `why` (what to do instead) appended.
+  void add_not_built(std::string name, std::string why) { not_built_.emplace_back(std::move(name), std::move(why)); }
 
  private:
   std::vector<std::pair<std::string, Factory>> factories_;
+  std::vector<std::pair<std::string, std::string>> not_built_;
 };
 
 }  // namespace mpsfsi

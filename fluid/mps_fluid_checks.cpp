@@ -10,7 +10,7 @@
 
 #include "common/gauge.hpp"
 #include "common/io/atomic_file.hpp"
-#include "common/io/summary.hpp"
+#include "common/io/csv_number.hpp"
 #include "fluid/fluid_measure.hpp"
 #include "fluid/moving_wall.hpp"
 #include "fluid/mps_fluid.hpp"
@@ -163,20 +163,19 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
 
 void MpsFluid::finish(RunContext& ctx) {
   if (ctx.out_dir.empty()) return;
-  // Shortest round-trip numbers, empty cells where a value is not finite (as
-  // the probes write them); each file written atomically, and a file that
-  // cannot be written is an IoError naming it (exit 1).
-  auto num = [](double v) { return std::isfinite(v) ? json_number(v) : std::string(); };
+  // Numbers as every CSV of a run writes them (common/io/csv_number.hpp);
+  // each file written atomically, and a file that cannot be written is an
+  // IoError naming it (exit 1).
   std::string text = "time,dt,unknowns,surface,iterations,residual,converged,collisions,courant\n";
   for (const auto& r : records_)
-    text += num(r.time) + ',' + num(r.dt) + ',' + std::to_string(r.unknowns) + ',' + std::to_string(r.surface) +
-            ',' + std::to_string(r.iterations) + ',' + num(r.residual) + ',' + (r.converged ? "1" : "0") + ',' +
-            std::to_string(r.collisions) + ',' + num(r.courant) + '\n';
+    text += csv_number(r.time) + ',' + csv_number(r.dt) + ',' + std::to_string(r.unknowns) + ',' +
+            std::to_string(r.surface) + ',' + std::to_string(r.iterations) + ',' + csv_number(r.residual) + ',' +
+            (r.converged ? "1" : "0") + ',' + std::to_string(r.collisions) + ',' + csv_number(r.courant) + '\n';
   write_file_atomic(ctx.out_dir / "fluid_ppe.csv", text);
   auto history = [&](const char* file, const char* header, const std::vector<std::pair<double, double>>& h) {
     if (h.empty()) return;
     std::string t = header;
-    for (const auto& [a, b] : h) t += num(a) + ',' + num(b) + '\n';
+    for (const auto& [a, b] : h) t += csv_number(a) + ',' + csv_number(b) + '\n';
     write_file_atomic(ctx.out_dir / file, t);
   };
   history("fluid_front.csv", "time,front_x\n", front_);

@@ -1,12 +1,12 @@
 #include "common/io/probes.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "common/gauge.hpp"
 #include "common/io/atomic_file.hpp"
+#include "common/io/csv_number.hpp"
 #include "common/kernel.hpp"
 
 namespace mpsfsi {
@@ -36,13 +36,6 @@ struct FieldView {
     return kNaN;
   }
 };
-
-void append_number(std::string& s, double v) {
-  if (!std::isfinite(v)) return;  // empty cell, never "nan"
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  s.append(buf, r.ptr);
-}
 
 // A probe name as a file name: anything but [A-Za-z0-9_.-] becomes '_'.
 std::string file_stem(const std::string& name) {
@@ -360,10 +353,10 @@ void ProbeSet::sample_one(Probe& p, double t, const ParticleStore& store) {
 }
 
 void ProbeSet::append_row(Probe& p, double t) {
-  append_number(p.rows_text, t);
+  append_csv_number(p.rows_text, t);
   for (double v : p.last_row) {
     p.rows_text += ',';
-    append_number(p.rows_text, v);
+    append_csv_number(p.rows_text, v);
   }
   p.rows_text += '\n';
   ++p.rows;

@@ -98,9 +98,13 @@ inline void expect_left_wall_force(const HydrostaticRun& r) {
 // All walls against the weight of the water (rho g l0^2 per fluid particle),
 // within 2% (the bottom pressure check's tolerance). A known gap (measured
 // 6.5% plain, 7.4% scene.yaml; docs/fluid.md, "Force on a wall region"):
-// skipped with the measured value.
+// skipped with the measured value while it stays below 10%; beyond that the
+// gap has grown (e.g. p_j dropped from the pair sum halves the force) and the
+// test fails.
 inline void expect_weight_on_the_walls(const HydrostaticRun& r) {
   const double err = std::abs(-r.wall_force.y - r.water_weight) / r.water_weight;
+  ASSERT_LE(err, 0.10) << "the walls carry " << -r.wall_force.y << " N/m against the water's weight "
+                       << r.water_weight << " N/m: beyond the known gap of 6.5-7.4%";
   if (err > 0.02)
     GTEST_SKIP() << "known gap: the walls carry " << -r.wall_force.y << " N/m against the water's weight "
                  << r.water_weight << " N/m (" << 100 * err << "%); docs/fluid.md, \"Force on a wall region\"";
