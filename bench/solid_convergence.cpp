@@ -20,6 +20,7 @@
 
 #include "common/allocator_tuning.hpp"
 #include "common/blas_spin.hpp"
+#include "common/io/svg_plot.hpp"
 #include "common/neighbour_search.hpp"
 #include "common/phase_timer.hpp"
 #include "common/physics.hpp"
@@ -84,53 +85,12 @@ Row run(const std::string& scene, const std::string& name, const std::string& ch
 
 using Series = std::vector<std::pair<double, double>>;
 
-// A log-log plot of y against x, one polyline with markers per series, decade grid lines
-// and a legend.
+// A log-log plot of y against x, one polyline with markers per series (common/io/svg_plot).
 std::string svg_loglog(const std::string& title, const std::string& xlabel, const std::string& ylabel,
                        const std::vector<std::pair<std::string, Series>>& series) {
-  Series pts;
-  for (const auto& [label, s] : series) pts.insert(pts.end(), s.begin(), s.end());
-  const double W = 560, H = 400, L = 70, R = 20, T = 40, B = 55;
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (auto [x, y] : pts) {
-    x0 = std::min(x0, std::log10(x)); x1 = std::max(x1, std::log10(x));
-    y0 = std::min(y0, std::log10(y)); y1 = std::max(y1, std::log10(y));
-  }
-  x0 = std::floor(x0); x1 = std::ceil(x1); y0 = std::floor(y0); y1 = std::ceil(y1);
-  if (x1 <= x0) x1 = x0 + 1;
-  if (y1 <= y0) y1 = y0 + 1;
-  auto X = [&](double x) { return L + (std::log10(x) - x0) / (x1 - x0) * (W - L - R); };
-  auto Y = [&](double y) { return H - B - (std::log10(y) - y0) / (y1 - y0) * (H - T - B); };
-  std::ostringstream o;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' "
-    << "font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << W / 2 << "' y='22' text-anchor='middle' font-size='14'>" << title << "</text>\n";
-  for (int d = static_cast<int>(x0); d <= static_cast<int>(x1); ++d) {
-    const double px = X(std::pow(10.0, d));
-    o << "<line x1='" << px << "' y1='" << T << "' x2='" << px << "' y2='" << H - B << "' stroke='#ddd'/>\n";
-    o << "<text x='" << px << "' y='" << H - B + 16 << "' text-anchor='middle'>1e" << d << "</text>\n";
-  }
-  for (int d = static_cast<int>(y0); d <= static_cast<int>(y1); ++d) {
-    const double py = Y(std::pow(10.0, d));
-    o << "<line x1='" << L << "' y1='" << py << "' x2='" << W - R << "' y2='" << py << "' stroke='#ddd'/>\n";
-    o << "<text x='" << L - 6 << "' y='" << py + 4 << "' text-anchor='end'>1e" << d << "</text>\n";
-  }
-  o << "<rect x='" << L << "' y='" << T << "' width='" << W - L - R << "' height='" << H - T - B
-    << "' fill='none' stroke='black'/>\n";
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const char* c = colours[k % 3];
-    o << "<polyline fill='none' stroke='" << c << "' stroke-width='2' points='";
-    for (auto [x, y] : series[k].second) o << X(x) << ',' << Y(y) << ' ';
-    o << "'/>\n";
-    for (auto [x, y] : series[k].second) o << "<circle cx='" << X(x) << "' cy='" << Y(y) << "' r='4' fill='" << c << "'/>\n";
-    o << "<text x='" << W - R - 8 << "' y='" << T + 16 + 16 * static_cast<double>(k) << "' text-anchor='end' fill='" << c
-      << "'>" << series[k].first << "</text>\n";
-  }
-  o << "<text x='" << (L + W - R) / 2 << "' y='" << H - 15 << "' text-anchor='middle'>" << xlabel << "</text>\n";
-  o << "<text x='18' y='" << (T + H - B) / 2 << "' text-anchor='middle' transform='rotate(-90 18 " << (T + H - B) / 2
-    << ")'>" << ylabel << "</text>\n</svg>\n";
-  return o.str();
+  std::vector<PlotSeries> plot;
+  for (const auto& [label, s] : series) plot.push_back({label, s, true});
+  return svg_plot({title, xlabel, ylabel, true, true}, plot);
 }
 
 }  // namespace

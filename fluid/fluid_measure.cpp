@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
-#include <stdexcept>
 
 #include "common/kernel.hpp"
 
@@ -36,39 +33,6 @@ double pressure_at_point(std::span<const Role> role, std::span<const Vec2> pos, 
     swp += w * p[i];
   }
   return sw > 0.0 ? swp / sw : std::numeric_limits<double>::quiet_NaN();
-}
-
-double Curve::at(double t) const {
-  if (x.empty()) return std::numeric_limits<double>::quiet_NaN();
-  if (t <= x.front()) return y.front();
-  if (t >= x.back()) return y.back();
-  std::size_t k = 1;
-  while (x[k] < t) ++k;
-  const double a = (t - x[k - 1]) / (x[k] - x[k - 1]);
-  return y[k - 1] + a * (y[k] - y[k - 1]);
-}
-
-Curve read_curve_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the reference curve");
-  Curve c;
-  std::string line;
-  bool header = false;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) { header = true; continue; }
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream s(line);
-    double a, b;
-    if (!(s >> a >> b))
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected two numbers 'T,Z'");
-    c.x.push_back(a);
-    c.y.push_back(b);
-  }
-  if (c.x.size() < 2) throw std::runtime_error(path + ": a reference curve needs at least two rows");
-  return c;
 }
 
 double wave_number(double omega, double depth, double g) {

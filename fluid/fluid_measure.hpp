@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/reference_curve.hpp"
 #include "common/neighbour_list.hpp"
 #include "common/vec.hpp"
 #include "fluid/mps_kernels.hpp"
@@ -26,14 +27,6 @@ double leading_edge(const NeighbourList& nd, std::span<const Role> role, std::sp
 // re = radius. Returns NaN when none is within the radius.
 double pressure_at_point(std::span<const Role> role, std::span<const Vec2> pos, std::span<const double> p,
                          Vec2 x, double radius);
-
-// A reference curve (T, Z) from a CSV file with '#' comments and a header
-// line; throws std::runtime_error naming the file on a read error.
-struct Curve {
-  std::vector<double> x, y;
-  double at(double t) const;  // linear interpolation, clamped at the ends
-};
-Curve read_curve_csv(const std::string& path);
 
 // The dam-break check's error (docs/fluid.md, "Checks"): a run's front history
 // (t, front x) against a reference curve ref (T, Z), Z = (front - wall_x)/L,

@@ -1,7 +1,6 @@
 #include "fluid/register_fluid.hpp"
 
-#include <filesystem>
-
+#include "common/reference_curve.hpp"
 #include "common/scene/scene_reader.hpp"
 #include "fluid/mps_fluid.hpp"
 #include "fluid/ppe_solver.hpp"
@@ -21,17 +20,16 @@ int region_or_fail(SceneReader& r, const std::string& key, const SceneSpec& scen
   return k;
 }
 
-// The `reference` key of a check: a CSV file, relative to the scene's folder.
-// scene.used.yaml gets the resolved absolute path, so that a restart from the
-// output directory (which reads scene.used.yaml) finds the file too.
-std::string resolve_reference(SceneReader& r, const SceneSpec& scene) {
-  std::filesystem::path ref = r.get_string("reference", std::nullopt);
-  if (ref.is_relative()) ref = std::filesystem::path(scene.file).parent_path() / ref;
-  if (!std::filesystem::exists(ref))
-    r.fail("reference", "file '" + ref.string() + "' does not exist; give a CSV 'T,Z' (path relative to the scene)");
-  ref = std::filesystem::absolute(ref).lexically_normal();
-  r.node()["reference"] = ref.string();
-  return ref.string();
+// The `reference` key of a check: a CSV file (relative to the scene's folder), read once
+// here so that a malformed file is the scene's error before anything runs.
+std::string resolve_reference(SceneReader& r) {
+  const std::string ref = r.get_file("reference", "a CSV 'T,Z'");
+  try {
+    (void)read_curve_csv(ref);
+  } catch (const std::exception& e) {
+    r.fail("reference", std::string(e.what()) + "; give a CSV with a header line and rows 'T,Z'");
+  }
+  return ref;
 }
 
 void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
@@ -56,7 +54,7 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     SceneReader d = c.child("dam_break");
     auto& dc = cfg.dam_break;
     dc.enabled = true;
-    dc.reference_file = resolve_reference(d, scene);
+    dc.reference_file = resolve_reference(d);
     for (std::size_t k = 0, n = d.sequence_size("also_against"); k < n; ++k) {
       SceneReader a = d.item("also_against", k);
       DamBreakExtraReference e;
@@ -65,7 +63,7 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
         a.fail("name", "'" + e.name + "' is not a check name: use lower-case letters, digits and '_' only");
       for (const auto& other : dc.also_against)
         if (other.name == e.name) a.fail("name", "'" + e.name + "' is given twice in also_against; name each curve once");
-      e.file = resolve_reference(a, scene);
+      e.file = resolve_reference(a);
       e.tolerance = a.get_double("tolerance", 0.05, Bounds::positive(), "1");
       a.finish();
       dc.also_against.push_back(std::move(e));

@@ -3,14 +3,17 @@
 // the case reports (probe CSV, creep-crack Φ(t/t_f) CSV and SVG). docs/solid.md, "Cases".
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "common/io/atomic_file.hpp"
+#include "common/io/svg_plot.hpp"
+#include "common/reference_curve.hpp"
 #include "solid/analytic.hpp"
 #include "solid/solid_physics.hpp"
-#include "solid/svg_plot.hpp"
 
 namespace mpsfsi {
 
@@ -29,6 +32,20 @@ double measured_frequency(const std::vector<std::pair<double, double>>& s) {
   }
   if (up.size() < 2) return 0.0;
   return static_cast<double>(up.size() - 1) / (up.back() - up.front());
+}
+
+// The creep crack's Φ(t/t_f) of Eq. (35): Φ = 0.25 (ζ - ζ0)/ζ0, ζ the opening series, ζ0
+// its first (elastic) value; t_f the fracture time, or the last time when there was none.
+Curve creep_crack_phi(const std::vector<std::pair<double, double>>& zeta, std::optional<double> fracture_time) {
+  Curve c;
+  if (zeta.empty()) return c;
+  const double tf = fracture_time ? *fracture_time : zeta.back().first;
+  const double z0 = zeta.front().second;
+  for (const auto& [t, z] : zeta) {
+    c.x.push_back(t / tf);
+    c.y.push_back(0.25 * (z - z0) / z0);
+  }
+  return c;
 }
 
 }  // namespace
@@ -127,6 +144,17 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
     out.push_back(Check::make("solid.creep_crack_fractured", fracture_time_ ? 1.0 : 0.0, 1.0, 0.0, false,
                               fracture_time_ ? "fracture at t_f = " + std::to_string(*fracture_time_)
                                              : std::string("no fracture within the run")));
+    if (!cfg_.creep_crack.reference_file.empty()) {
+      int points = 0;
+      const double rms = rms_difference(creep_crack_phi(series_, fracture_time_), cfg_.creep_crack.reference, points);
+      const bool ok = fracture_time_ && points > 0;
+      out.push_back(Check::make(
+          "solid.creep_crack_master_curve", ok ? rms : 1e300, 0.0, cfg_.creep_crack.tolerance, false,
+          "RMS of Phi(t/t_f) - Phi_ref at the reference's points (" + std::to_string(points) + " of " +
+              std::to_string(cfg_.creep_crack.reference.x.size()) + " within the run; " +
+              (fracture_time_ ? std::string() : std::string("no fracture, so no t_f; ")) +
+              std::filesystem::path(cfg_.creep_crack.reference_file).filename().string() + ")"));
+    }
   }
 }
 
@@ -135,18 +163,25 @@ void SolidPhysics::finish(RunContext& ctx) {
   std::ostringstream os;
   os.precision(10);
   if (cfg_.creep_crack.enabled) {
-    const double tf = fracture_time_ ? *fracture_time_ : series_.back().first;
-    const double z0 = series_.front().second;
+    const Curve phi = creep_crack_phi(series_, fracture_time_);
     os << "# creep crack: zeta = opening of the probe particles a, b along a->b; zeta0 = the elastic value "
           "at the first step; Phi = 0.25 (zeta - zeta0)/zeta0 (Eq. 35); t_f = fracture time\n";
     os << "t,t_over_tf,zeta,Phi\n";
-    for (const auto& [t, z] : series_) os << t << ',' << t / tf << ',' << z << ',' << 0.25 * (z - z0) / z0 << '\n';
+    for (std::size_t k = 0; k < series_.size(); ++k)
+      os << series_[k].first << ',' << phi.x[k] << ',' << series_[k].second << ',' << phi.y[k] << '\n';
     write_file_atomic(ctx.out_dir / "solid_creep_crack.csv", os.str());
-    std::vector<std::pair<double, double>> pts;
-    for (const auto& [t, z] : series_) pts.emplace_back(t / tf, 0.25 * (z - z0) / z0);
+    std::vector<PlotSeries> plot(1);
+    plot[0].label = "computed, Eq. (35)";
+    for (std::size_t k = 0; k < phi.x.size(); ++k) plot[0].points.emplace_back(phi.x[k], phi.y[k]);
+    if (const auto& ref = cfg_.creep_crack.reference; !cfg_.creep_crack.reference_file.empty()) {
+      PlotSeries r{std::filesystem::path(cfg_.creep_crack.reference_file).filename().string(), {}, true};
+      for (std::size_t k = 0; k < ref.x.size(); ++k) r.points.emplace_back(ref.x[k], ref.y[k]);
+      plot.push_back(std::move(r));
+    }
     write_file_atomic(ctx.out_dir / "solid_creep_crack.svg",
-                      svg_line_plot("creep crack: normalised opening (Eq. 35) against t/t_f", "t / t_f",
-                                    "Phi = 0.25 (zeta - zeta0)/zeta0", pts));
+                      svg_plot({"creep crack: normalised opening (Eq. 35) against t/t_f", "t / t_f",
+                                "Phi = 0.25 (zeta - zeta0)/zeta0"},
+                               plot));
   } else {
     os << "t,value\n";
     for (const auto& [t, v] : series_) os << t << ',' << v << '\n';

@@ -1,6 +1,6 @@
 #include "solid/solid_config.hpp"
 
-#include <filesystem>
+#include <exception>
 
 #include "common/scene/scene_reader.hpp"
 
@@ -87,7 +87,7 @@ void read_boundary(SceneReader& r, const SceneSpec& scene, SolidConfig& cfg) {
   cfg.boundaries.push_back(std::move(b));
 }
 
-void read_checks(SceneReader& c, const SceneSpec& scene, SolidConfig& cfg) {
+void read_checks(SceneReader& c, SolidConfig& cfg) {
   if (c.has("timoshenko")) {
     SceneReader t = c.child("timoshenko");
     auto& k = cfg.timoshenko;
@@ -106,11 +106,7 @@ void read_checks(SceneReader& c, const SceneSpec& scene, SolidConfig& cfg) {
     SceneReader t = c.child("fe_reference");
     auto& k = cfg.fe_reference;
     k.enabled = true;
-    std::filesystem::path f = t.get_string("file", std::nullopt);
-    if (f.is_relative()) f = std::filesystem::path(scene.file).parent_path() / f;
-    if (!std::filesystem::exists(f))
-      t.fail("file", "file '" + f.string() + "' does not exist; give a CSV 'y,ux,uy' (path relative to the scene)");
-    k.file = f.string();
+    k.file = t.get_file("file", "a CSV 'y,ux,uy'");
     k.x = t.get_double("x", std::nullopt, {}, "m");
     k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");
@@ -145,6 +141,23 @@ void read_checks(SceneReader& c, const SceneSpec& scene, SolidConfig& cfg) {
     k.enabled = true;
     k.a = t.get_vec2("a", std::nullopt, {}, "m");
     k.b = t.get_vec2("b", std::nullopt, {}, "m");
+    if (t.has("reference")) {
+      const std::string what = "a CSV with a header line and rows 't_over_tf,Phi'";
+      k.reference_file = t.get_file("reference", what);
+      try {
+        k.reference = read_curve_csv(k.reference_file);
+      } catch (const std::exception& e) {
+        t.fail("reference", std::string(e.what()) + "; give " + what);
+      }
+      if (k.reference.x.front() < 0.0 || k.reference.x.back() > 1.0)
+        t.fail("reference", "'" + k.reference_file + "' has t/t_f from " + std::to_string(k.reference.x.front()) +
+                                " to " + std::to_string(k.reference.x.back()) +
+                                "; a master curve's first column is t/t_f, within [0, 1]");
+      k.tolerance = t.get_double("tolerance", std::nullopt, Bounds::positive(), "1 (units of Phi)");
+    } else if (t.has("tolerance")) {
+      t.fail("tolerance", "a tolerance needs a reference curve to compare with: add 'reference: FILE.csv' "
+                          "(t_over_tf,Phi) or remove 'tolerance'");
+    }
     t.finish();
   }
   c.finish();
@@ -202,7 +215,7 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
     f.finish();
   }
   SceneReader c = r.child("checks");
-  read_checks(c, scene, cfg);
+  read_checks(c, cfg);
   r.finish();
   return cfg;
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/reference_curve.hpp"
 #include "common/scene/scene_spec.hpp"
 #include "common/vec.hpp"
 #include "solid/bonds.hpp"
@@ -81,6 +82,11 @@ struct FrequencyCheck {
 struct CreepCrackCheck {
   bool enabled = false;
   Vec2 a{}, b{};  // the two points whose distance is ζ (Fig. 14: opening across the crack)
+  // Optional: a master curve Φ(t/t_f) (e.g. Yokobori's, as digitised) drawn beside the
+  // computed Φ in the SVG and compared with it: RMS of Φ - Φ_ref at its points <= tolerance.
+  std::string reference_file;  // absolute; empty: none
+  Curve reference;
+  double tolerance = 0.0;      // required with a reference, in units of Φ
 };
 
 struct SolidConfig {

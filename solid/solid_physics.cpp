@@ -12,7 +12,6 @@
 #include "solid/loads.hpp"
 #include "solid/register_solid.hpp"
 #include "solid/surface_correction.hpp"
-#include "solid/svg_plot.hpp"
 
 namespace mpsfsi {
 

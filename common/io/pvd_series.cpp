@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/io/atomic_file.hpp"
+#include "common/io/xml_escape.hpp"
 
 namespace mpsfsi {
 
@@ -17,22 +18,6 @@ std::string format_time(double t) {
 }
 
 }  // namespace
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 PvdSeries::PvdSeries(std::filesystem::path pvd_file) : file_(std::move(pvd_file)) {}
 

@@ -31,7 +31,4 @@ class PvdSeries {
   std::vector<std::pair<double, std::string>> frames_;
 };
 
-// Escapes &, <, >, " and ' for an XML attribute value.
-std::string xml_escape(const std::string& s);
-
 }  // namespace mpsfsi

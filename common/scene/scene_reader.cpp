@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 #include "common/scene/suggest.hpp"
 #include "common/scene/yaml_util.hpp"
@@ -187,6 +189,19 @@ std::string SceneReader::get_string(const std::string& key, std::optional<std::s
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end())
     fail(key, "'" + s + "' is not allowed" + did_you_mean(s, allowed) + "; expected " + expected);
   return s;
+}
+
+std::string SceneReader::get_file(const std::string& key, const std::string& what) {
+  std::filesystem::path f = get_string(key, std::nullopt);
+  if (f.empty()) fail(key, "expected a file name: " + what);
+  if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(f, ec))
+    fail(key, "file '" + f.string() + "' does not exist or is not a file; give " + what +
+                  " (a path relative to the scene's folder, or an absolute one)");
+  f = std::filesystem::absolute(f, ec).lexically_normal();
+  node_[key] = f.string();
+  return f.string();
 }
 
 Vec2 SceneReader::get_vec2(const std::string& key, std::optional<Vec2> def, Bounds b,

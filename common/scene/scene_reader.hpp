@@ -65,6 +65,11 @@ class SceneReader {
   // allowed: if not empty, the value must be one of these.
   std::string get_string(const std::string& key, std::optional<std::string> def,
                          const std::vector<std::string>& allowed = {});
+  // A required file name, relative to the scene file's folder or absolute; it must name an
+  // existing file. The node gets the absolute path, so that scene.used.yaml (and a restart,
+  // which reads it from the output folder) finds the same file. what: the expected content
+  // for the message, e.g. "a CSV 'T,Z'".
+  std::string get_file(const std::string& key, const std::string& what);
   Vec2 get_vec2(const std::string& key, std::optional<Vec2> def, Bounds b = {},
                 const std::string& unit = "");
   std::vector<Vec2> get_vec2_list(const std::string& key, std::size_t min_count);

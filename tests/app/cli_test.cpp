@@ -168,6 +168,26 @@ TEST_F(Cli, UncoupledFluidAndSolidAreWarnedAboutAndCouplingIsNotBuiltYet) {
       << k.output;
 }
 
+// scene.used.yaml is a scene that runs again, from wherever the output folder is: a
+// check's reference file, named relative to the case's scene, is written there as an
+// absolute path (SceneReader::get_file). Before, the tensile plate's scene.used.yaml
+// named '../../../shared/refdata/...' relative to the output folder and was refused.
+TEST_F(Cli, UsedSceneOfACaseWithAReferenceFileRunsAgainFromTheOutputFolder) {
+  const std::string scene = quote(std::string(MPSFSI_SOURCE_DIR) + "/cases/tensile_plate/scene.yaml");
+  const fs::path out = dir_ / "first";
+  const Result r = run_binary("run " + scene + " -q --out " + quote(out.string()));
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const std::string used = slurp(out / "scene.used.yaml");
+  const auto at = used.find("fe_reference: {file: ");
+  ASSERT_NE(at, std::string::npos) << used;
+  EXPECT_EQ(used.compare(at + 21, 1, "/"), 0) << "the reference is not an absolute path: " << used.substr(at, 80);
+  const Result again = run_binary("run " + quote((out / "scene.used.yaml").string()) + " -q --out " +
+                                  quote((dir_ / "again").string()));
+  EXPECT_EQ(again.rc, 0) << again.output;
+  // The check ran against the file again (17 reference points on x = 32).
+  EXPECT_NE(slurp(dir_ / "again" / "summary.json").find("(17 reference points"), std::string::npos);
+}
+
 TEST_F(Cli, VersionHelpAndUsageErrors) {
   const Result v = run_binary("--version");
   EXPECT_EQ(v.rc, 0);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "common/scene/suggest.hpp"
@@ -131,6 +133,25 @@ TEST(SceneReader, NotAMap) {
   EXPECT_NE(error_of([] { reader("- 1\n- 2\n", "physics[0].fluid"); })
                 .find("t.yaml:1: physics[0].fluid: expected a map"),
             std::string::npos);
+}
+
+// get_file: relative to the scene file's folder, must exist, and the node keeps the
+// absolute path (what scene.used.yaml writes, so a run from the output folder finds it).
+TEST(SceneReader, FileIsResolvedAgainstTheSceneAndWrittenBackAbsolute) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mpsfsi_get_file";
+  std::filesystem::create_directories(dir / "data");
+  std::ofstream(dir / "data" / "curve.csv") << "x,y\n0,0\n1,1\n";
+  SceneReader r(YAML::Load("reference: data/curve.csv\nmissing: data/nope.csv\n"), (dir / "scene.yaml").string(), "");
+  const std::string f = r.get_file("reference", "a CSV 'x,y'");
+  EXPECT_EQ(std::filesystem::path(f), (dir / "data" / "curve.csv").lexically_normal());
+  EXPECT_EQ(r.node()["reference"].as<std::string>(), f);
+  const std::string m = error_of([&] { r.get_file("missing", "a CSV 'x,y'"); });
+  EXPECT_NE(m.find("missing: file '" + (dir / "data" / "nope.csv").string() +
+                   "' does not exist or is not a file; give a CSV 'x,y'"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(error_of([&] { r.get_file("data", "a CSV"); }).find("required key 'data' is missing"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SceneSuggest, EditDistance) {

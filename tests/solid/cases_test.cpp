@@ -5,7 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "common/reference_curve.hpp"
 
 #include "solid_case_runner.hpp"
 
@@ -142,8 +147,23 @@ TEST(Cases, ViscoplasticBar) {
 namespace mpsfsi {
 namespace {
 
+// Φ(t/t_f) of Eq. (35), 0.25 (ζ - ζ0)/ζ0, from the run's opening series (re-derived here
+// from the paper, not from the module's own helper).
+Curve phi_of(test::CaseRun& r) {
+  Curve c;
+  const auto& s = r.solid().probe_series();
+  const double tf = *r.solid().fracture_time(), z0 = s.front().second;
+  for (const auto& [t, z] : s) {
+    c.x.push_back(t / tf);
+    c.y.push_back(0.25 * (z - z0) / z0);
+  }
+  return c;
+}
+
+double mean_rate(const Curve& c, double from, double to) { return (c.at(to) - c.at(from)) / (to - from); }
+
 TEST(Cases, CreepCrackFailsAtFiniteTime) {
-  auto r = test::run_case(std::string(MPSFSI_SOURCE_DIR) + "/cases/creep_crack/scene.yaml");
+  auto r = test::run_case(kCases + "creep_crack/scene.yaml");
   print(*r);
   const auto tf = r->solid().fracture_time();
   const auto& s = r->solid().probe_series();
@@ -155,6 +175,51 @@ TEST(Cases, CreepCrackFailsAtFiniteTime) {
   // Deformation grows under constant load: the opening increases monotonically until t_f.
   for (std::size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k].second, s[k - 1].second - 1e-12 * std::abs(s[k].second));
   EXPECT_GT(s.back().second, 1.5 * s.front().second);  // creep more than half the elastic opening
+
+  // The shape of a creep curve to fracture, which Yokobori's master curve has (paper Fig. 15;
+  // its points are not in the refdata, docs/solid.md "Creep crack"): a primary stage whose
+  // rate falls, a secondary one, and a tertiary one that accelerates into fracture. Measured
+  // mean dPhi/d(t/t_f): 1.11 over [0, 0.1], 0.65 over [0.4, 0.6], 6.6 over the last tenth
+  // (t/t_f 0.8875-0.9875). Asserted: primary above secondary by 20 % and tertiary at least
+  // 3x secondary, well inside what was measured (1.7x and 10x) but far from a straight line
+  // (1x) or a creep without fracture (the last tenth no faster than the middle).
+  const Curve phi = phi_of(*r);
+  const double end = phi.x.back();
+  const double primary = mean_rate(phi, 0.0, 0.1), secondary = mean_rate(phi, 0.4, 0.6),
+               tertiary = mean_rate(phi, end - 0.1, end);
+  std::printf("  dPhi/d(t/t_f): primary %.3f, secondary %.3f, tertiary %.3f (to t/t_f = %.4f)\n", primary,
+              secondary, tertiary, end);
+  EXPECT_GT(primary, 1.2 * secondary);
+  EXPECT_GT(tertiary, 3.0 * secondary);
+}
+
+// A master curve given as `reference` is compared point by point: here the run's own Φ
+// raised by 0.05 at t/t_f = 0.1, 0.2, ..., 0.9 (and one point past the run's end, which is
+// left out) must read RMS 0.05 from 9 points. A wrong normalisation of t or Φ, or a
+// reference read in the wrong column, would not.
+TEST(Cases, CreepCrackMasterCurveIsComparedAtItsPoints) {
+  auto first = test::run_case(kCases + "creep_crack/scene.yaml");
+  ASSERT_TRUE(first->solid().fracture_time().has_value());
+  const Curve phi = phi_of(*first);
+  const auto dir = std::filesystem::temp_directory_path() / "mpsfsi_master_curve";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "master.csv";
+  {
+    std::ofstream o(file);
+    o.precision(17);
+    o << "# test reference\nt_over_tf,Phi\n";
+    for (int k = 1; k <= 9; ++k) o << 0.1 * k << ',' << phi.at(0.1 * k) + 0.05 << '\n';
+    o << 0.999 << ',' << 5.0 << '\n';
+  }
+  auto r = test::run_case(kCases + "creep_crack/scene.yaml",
+                          {"physics.0.solid.checks.creep_crack.reference=" + file.string(),
+                           "physics.0.solid.checks.creep_crack.tolerance=0.06"});
+  std::filesystem::remove_all(dir);
+  const Check* c = r->check("solid.creep_crack_master_curve");
+  ASSERT_NE(c, nullptr);
+  EXPECT_NEAR(c->measured, 0.05, 1e-9);  // rounding of the CSV's 17 digits and of the interpolation
+  EXPECT_TRUE(c->pass);
+  EXPECT_NE(c->note.find("9 of 10 within the run"), std::string::npos) << c->note;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "common/neighbour_search.hpp"
@@ -176,6 +178,38 @@ TEST(SolidSceneErrors, GhostSurfaceLimitsNameTheFix) {
   EXPECT_EQ(error_of("      surface: ghost\n" + fixed +
                      ", {type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 10]}]\n"),
             "");
+}
+
+// The creep crack's master curve (`checks.creep_crack.reference`): a file that is not there
+// or not a curve of t/t_f, and a tolerance without a curve or a curve without a tolerance,
+// are the scene's errors, named by key, before anything runs.
+TEST(SolidSceneErrors, CreepCrackMasterCurveFileAndTolerance) {
+  const auto dir = std::filesystem::temp_directory_path() / "mpsfsi_solid_master_curve";
+  std::filesystem::create_directories(dir);
+  const auto put = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const std::string good = put("good.csv", "t_over_tf,Phi\n0,0\n0.5,0.4\n1,2\n");
+  const std::string late = put("late.csv", "t_over_tf,Phi\n0,0\n1.5,1\n");
+  const std::string text = put("text.csv", "t_over_tf,Phi\n0,0\n0.5,x\n");
+  const std::string head = "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n"
+                           "      checks:\n        creep_crack: {a: [4, -0.5], b: [4, 0.5]";
+  const auto with = [&](const std::string& keys) { return error_of(head + keys + "}\n"); };
+  EXPECT_EQ(with(", reference: " + good + ", tolerance: 0.1"), "");
+  const std::string missing = with(", reference: " + (dir / "nope.csv").string() + ", tolerance: 0.1");
+  EXPECT_NE(missing.find("checks.creep_crack.reference: file '"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("does not exist"), std::string::npos) << missing;
+  const std::string bad_row = with(", reference: " + text + ", tolerance: 0.1");
+  EXPECT_NE(bad_row.find(text + ":3: expected two finite numbers"), std::string::npos) << bad_row;
+  const std::string beyond = with(", reference: " + late + ", tolerance: 0.1");
+  EXPECT_NE(beyond.find("a master curve's first column is t/t_f, within [0, 1]"), std::string::npos) << beyond;
+  const std::string lone_tol = with(", tolerance: 0.1");
+  EXPECT_NE(lone_tol.find("checks.creep_crack.tolerance: a tolerance needs a reference curve"), std::string::npos)
+      << lone_tol;
+  const std::string no_tol = with(", reference: " + good);
+  EXPECT_NE(no_tol.find("required key 'tolerance' is missing"), std::string::npos) << no_tol;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
