@@ -18,30 +18,46 @@ double Curve::at(double t) const {
   return y[k - 1] + a * (y[k] - y[k - 1]);
 }
 
-Curve read_curve_csv(const std::string& path) {
+std::vector<std::vector<double>> read_numeric_csv(const std::string& path, std::size_t columns,
+                                                  std::vector<int>* lines) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the reference curve");
-  Curve c;
+  if (!in) throw std::runtime_error(path + ": cannot open the file");
+  std::vector<std::vector<double>> rows;
   std::string line;
   bool header = false;
   int line_no = 0;
+  const std::string expected = "expected " + std::to_string(columns) + " finite numbers separated by commas";
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
     if (!header) { header = true; continue; }
-    const std::string where = path + ":" + std::to_string(line_no) + ": ";
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream s(line);
-    double a, b;
+    std::vector<double> row(columns);
+    for (double& v : row)
+      if (!(s >> v) || !std::isfinite(v)) throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " + expected);
     std::string rest;
-    if (!(s >> a >> b) || (s >> rest) || !std::isfinite(a) || !std::isfinite(b))
-      throw std::runtime_error(where + "expected two finite numbers 'x,y'");
-    if (!c.x.empty() && !(a > c.x.back()))
-      throw std::runtime_error(where + "x = " + std::to_string(a) + " does not increase (the row before has " +
-                               std::to_string(c.x.back()) + "); sort the rows by x");
-    c.x.push_back(a);
-    c.y.push_back(b);
+    if (s >> rest) throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " + expected + ", got more");
+    rows.push_back(std::move(row));
+    if (lines) lines->push_back(line_no);
+  }
+  if (rows.empty()) throw std::runtime_error(path + ": no rows after the header line; " + expected + " per row");
+  return rows;
+}
+
+Curve read_curve_csv(const std::string& path) {
+  Curve c;
+  std::vector<int> lines;
+  const auto rows = read_numeric_csv(path, 2, &lines);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (k > 0 && !(rows[k][0] > c.x.back()))
+      throw std::runtime_error(path + ":" + std::to_string(lines[k]) + ": x = " + std::to_string(rows[k][0]) +
+                               " does not increase (the row before has " + std::to_string(c.x.back()) +
+                               "); sort the rows by x");
+    c.x.push_back(rows[k][0]);
+    c.y.push_back(rows[k][1]);
   }
   if (c.x.size() < 2) throw std::runtime_error(path + ": a reference curve needs at least two rows after its header");
   return c;

@@ -3,6 +3,7 @@
 // physics modules' checks.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,16 @@ struct Curve {
   double at(double t) const;  // linear interpolation, clamped at the ends; NaN when empty
 };
 
-// '#' lines and blank lines are comments; the first other line is a header (its names are
-// not read); every later line holds two numbers "x,y". Throws std::runtime_error whose
-// text begins "PATH:LINE: " (or "PATH: ") and says what is wrong: a file that cannot be
-// opened, a row that is not two finite numbers, an x that does not increase, fewer than
-// two rows.
+// A numeric CSV table: '#' lines and blank lines are comments; the first other line is a
+// header (its names are not read, only their number: `columns`); every later line holds
+// `columns` finite numbers. Throws std::runtime_error whose text begins "PATH:LINE: " (or
+// "PATH: ") and says what is wrong: a file that cannot be opened, a row that is not
+// `columns` finite numbers, no row at all. lines, if given, gets each row's line number.
+std::vector<std::vector<double>> read_numeric_csv(const std::string& path, std::size_t columns,
+                                                  std::vector<int>* lines = nullptr);
+
+// A curve: read_numeric_csv with the columns x,y, and also an x that does not increase or
+// fewer than two rows.
 Curve read_curve_csv(const std::string& path);
 
 // RMS over the reference's points x_k that lie within [curve.x.front(), curve.x.back()] of

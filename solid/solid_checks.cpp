@@ -5,7 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
-#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -89,17 +88,10 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
   }
   if (cfg_.fe_reference.enabled) {
     const auto& c = cfg_.fe_reference;
-    std::ifstream in(c.file);
-    std::string line;
     double err = 0.0, umax = 0.0;
     const std::size_t centre = nearest(c.origin);
     int matched = 0;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#' || line[0] == 'y') continue;
-      std::replace(line.begin(), line.end(), ',', ' ');
-      std::istringstream ss(line);
-      double y, ux, uy;
-      if (!(ss >> y >> ux >> uy)) continue;
+    for (const auto& [y, ux, uy] : c.rows) {
       const std::size_t k = nearest(Vec2{c.x, y});
       if (norm(b.x0[k] - Vec2{c.x, y}) > 0.5 * l0_) continue;  // no particle at this y
       const Vec2 d = u[k] - u[centre];

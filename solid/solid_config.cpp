@@ -107,6 +107,11 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     auto& k = cfg.fe_reference;
     k.enabled = true;
     k.file = t.get_file("file", "a CSV 'y,ux,uy'");
+    try {
+      for (const auto& row : read_numeric_csv(k.file, 3)) k.rows.push_back({row[0], row[1], row[2]});
+    } catch (const std::exception& e) {
+      t.fail("file", std::string(e.what()) + "; give a CSV with a header line and rows 'y,ux,uy'");
+    }
     k.x = t.get_double("x", std::nullopt, {}, "m");
     k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");

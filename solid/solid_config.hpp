@@ -1,6 +1,7 @@
 // SolidConfig: the validated `physics: - solid:` section of a scene (docs/solid.md).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,7 @@ struct TimoshenkoCheck {
 struct FeReferenceCheck {
   bool enabled = false;
   std::string file;
+  std::vector<std::array<double, 3>> rows;  // (y, ux, uy) of the file, read with the scene
   double x = 0.0;       // edge where the reference applies, m
   Vec2 origin{};        // reference point (centre), displacements relative to it
   double tolerance = 0.03;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace mpsfsi {
 namespace {
@@ -49,13 +50,30 @@ TEST_F(ReferenceCurveFile, ReadsRowsAfterCommentsAndTheHeader) {
 }
 
 TEST_F(ReferenceCurveFile, NamesTheLineAndWhatIsWrong) {
-  EXPECT_EQ(error_reading("T,Z\n0,1\n0.5,abc\n"), ":3: expected two finite numbers 'x,y'");
-  EXPECT_EQ(error_reading("T,Z\n0,1\n0.5\n"), ":3: expected two finite numbers 'x,y'");
-  EXPECT_EQ(error_reading("T,Z\n0,1\n0.5,1,7\n"), ":3: expected two finite numbers 'x,y'");
-  EXPECT_EQ(error_reading("T,Z\n0,1\n0.5,nan\n"), ":3: expected two finite numbers 'x,y'");
-  EXPECT_EQ(error_reading("T,Z\n0,1\n1,2\n1,3\n").rfind(":4: x = 1.000000 does not increase", 0), 0u);
+  const std::string two = "expected 2 finite numbers separated by commas";
+  EXPECT_EQ(error_reading("T,Z\n0,1\n0.5,abc\n"), ":3: " + two);
+  EXPECT_EQ(error_reading("T,Z\n0,1\n0.5\n"), ":3: " + two);
+  EXPECT_EQ(error_reading("T,Z\n0,1\n0.5,1,7\n"), ":3: " + two + ", got more");
+  EXPECT_EQ(error_reading("T,Z\n0,1\n0.5,nan\n"), ":3: " + two);
+  EXPECT_EQ(error_reading("# c\nT,Z\n0,1\n1,2\n\n1,3\n").rfind(":6: x = 1.000000 does not increase", 0), 0u);
   EXPECT_EQ(error_reading("T,Z\n0,1\n"), ": a reference curve needs at least two rows after its header");
+  EXPECT_EQ(error_reading("T,Z\n"), ": no rows after the header line; " + two + " per row");
   EXPECT_THROW((void)read_curve_csv((dir_ / "nope.csv").string()), std::runtime_error);
+}
+
+TEST_F(ReferenceCurveFile, ATableOfThreeColumnsGivesItsRowsAndTheirLines) {
+  std::vector<int> lines;
+  const auto rows = read_numeric_csv(write("# FE\ny,ux,uy\n-16,1e-3,2e-5\n# between\n0,1.5e-3,0\n"), 3, &lines);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][1], 1.5e-3);
+  EXPECT_EQ(lines, (std::vector<int>{3, 5}));
+  const std::string p = write("y,ux,uy\n-16,1e-3\n");
+  try {
+    (void)read_numeric_csv(p, 3);
+    ADD_FAILURE() << "a row of two numbers was read as three";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), p + ":2: expected 3 finite numbers separated by commas");
+  }
 }
 
 TEST(ReferenceCurve, InterpolatesLinearlyAndClampsAtTheEnds) {

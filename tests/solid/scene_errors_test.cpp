@@ -180,7 +180,8 @@ TEST(SolidSceneErrors, GhostSurfaceLimitsNameTheFix) {
             "");
 }
 
-// The creep crack's master curve (`checks.creep_crack.reference`): a file that is not there
+// The creep crack's master curve (`checks.creep_crack.reference`; and the FE reference's
+// file, whose bad row is named too): a file that is not there
 // or not a curve of t/t_f, and a tolerance without a curve or a curve without a tolerance,
 // are the scene's errors, named by key, before anything runs.
 TEST(SolidSceneErrors, CreepCrackMasterCurveFileAndTolerance) {
@@ -201,12 +202,18 @@ TEST(SolidSceneErrors, CreepCrackMasterCurveFileAndTolerance) {
   EXPECT_NE(missing.find("checks.creep_crack.reference: file '"), std::string::npos) << missing;
   EXPECT_NE(missing.find("does not exist"), std::string::npos) << missing;
   const std::string bad_row = with(", reference: " + text + ", tolerance: 0.1");
-  EXPECT_NE(bad_row.find(text + ":3: expected two finite numbers"), std::string::npos) << bad_row;
+  EXPECT_NE(bad_row.find(text + ":3: expected 2 finite numbers"), std::string::npos) << bad_row;
   const std::string beyond = with(", reference: " + late + ", tolerance: 0.1");
   EXPECT_NE(beyond.find("a master curve's first column is t/t_f, within [0, 1]"), std::string::npos) << beyond;
   const std::string lone_tol = with(", tolerance: 0.1");
   EXPECT_NE(lone_tol.find("checks.creep_crack.tolerance: a tolerance needs a reference curve"), std::string::npos)
       << lone_tol;
+  const std::string fe = put("fe.csv", "y,ux,uy\n-0.5,0,0\n0.5,1e-3\n");
+  const std::string fe_row =
+      error_of("      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n"
+               "      checks:\n        fe_reference: {file: " + fe + ", x: 4}\n");
+  EXPECT_NE(fe_row.find("checks.fe_reference.file: " + fe + ":3: expected 3 finite numbers"), std::string::npos)
+      << fe_row;
   const std::string no_tol = with(", reference: " + good);
   EXPECT_NE(no_tol.find("required key 'tolerance' is missing"), std::string::npos) << no_tol;
   std::filesystem::remove_all(dir);
