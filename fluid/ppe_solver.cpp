@@ -191,14 +191,21 @@ class ThrowOnFailure final : public PpeSolver {
     char res[64], tol[32];
     std::snprintf(res, sizeof res, "%.3e", info.residual);
     std::snprintf(tol, sizeof tol, "%.3e", tol_);
+    const std::string reached = std::string("relative residual ") + res + " after " +
+                                std::to_string(info.iterations) + " iterations (max_iterations " +
+                                std::to_string(max_it_) + ") is above the tolerance " + tol;
+    // Stopped before max_iterations with a finite residual: the solver can make it no
+    // smaller (a direct solve's rounding, or a Krylov residual stalled at rounding after
+    // its restarts), so more iterations would not help.
     const std::string what =
         !std::isfinite(info.residual)
             ? "the residual is not finite (the solve broke down); reduce time.dt or check for particles "
               "that overlap"
-            : std::string("relative residual ") + res + " after " + std::to_string(info.iterations) +
-                  " iterations (max_iterations " + std::to_string(max_it_) + ") is above the tolerance " + tol +
-                  "; raise physics.fluid.max_iterations, loosen physics.fluid.tolerance or use a smaller "
-                  "time.dt";
+        : info.iterations < max_it_
+            ? reached + "; the residual no longer falls (rounding: this system reaches about " + res +
+                  " in double precision), so loosen physics.fluid.tolerance (the cases use 1e-8)"
+            : reached + "; raise physics.fluid.max_iterations, loosen physics.fluid.tolerance or use a smaller "
+                        "time.dt";
     throw std::runtime_error("fluid: the pressure Poisson solve (solver '" + inner_->name() + "', " +
                              std::to_string(sys.rows()) + " unknowns) did not converge: " + what);
   }

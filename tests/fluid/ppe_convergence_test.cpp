@@ -51,6 +51,29 @@ TEST_P(PpeNonConvergence, MaxIterationsOneStopsTheRunWithExit3) {
   EXPECT_NE(m.find("raise physics.fluid.max_iterations"), std::string::npos) << m;
 }
 
+// A tolerance below what double precision reaches on the system (the cases' hydrostatic
+// tank stalls at a relative residual of 2.5e-15 to 4.9e-15 with every iterative solver):
+// the solve stops before max_iterations, after its restarts, and the message says that
+// more iterations would not help. (CHOLMOD ignores the tolerance: a direct solve is
+// exact to rounding.)
+TEST_P(PpeNonConvergence, ToleranceBelowRoundingIsNamedAsSuch) {
+  const std::string solver = GetParam();
+  const SceneSpec scene = load_scene(std::string(MPSFSI_SOURCE_DIR) + "/cases/hydrostatic/scene.yaml",
+                                     {"physics.fluid.tolerance=1e-17", "physics.fluid.solver=" + solver,
+                                      "time.end=0.004", "output.every=0.004"});
+  PhysicsRegistry reg;
+  register_fluid(reg);
+  RunOptions o;
+  o.out_dir = dir_;
+  const RunOutcome r = run_scene(scene, reg, o);
+  EXPECT_EQ(r.exit_code, kExitBlowUp);
+  const std::string& m = r.summary.message;
+  std::printf("message: %s\n", m.c_str());
+  EXPECT_NE(m.find("above the tolerance 1.000e-17; the residual no longer falls"), std::string::npos) << m;
+  EXPECT_NE(m.find("loosen physics.fluid.tolerance"), std::string::npos) << m;
+  EXPECT_EQ(m.find("raise physics.fluid.max_iterations"), std::string::npos) << m;
+}
+
 std::vector<const char*> iterative_solvers() {
   std::vector<const char*> v{"cg_ic", "cg_diag", "cg_ic_eigen"};
   for (const auto& n : ppe_solver_names())
