@@ -226,6 +226,7 @@ SceneReport inspect_scene(const SceneSpec& scene, const PhysicsRegistry& registr
     }
   }
   validate_output_fields(scene, store);
+  validate_probe_fields(scene, store);
   for (int k = 0; k < kKindCount; ++k) r.counts[static_cast<std::size_t>(k)] = store.count(static_cast<Kind>(k));
   r.total = store.size();
   r.warnings = scene_warnings(scene);
@@ -320,6 +321,7 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   auto modules = make_modules(scene, registry);
   for (auto& m : modules) m->setup(ctx);
   validate_output_fields(scene, store);
+  validate_probe_fields(scene, store);
   for (int k = 0; k < kKindCount; ++k) sum.counts[static_cast<std::size_t>(k)] = store.count(static_cast<Kind>(k));
   ProbeLog probes(scene, options.out_dir);
 

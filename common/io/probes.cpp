@@ -115,6 +115,21 @@ struct ProbeSet::Probe {
   std::size_t cached_index = 0;  // particle: where the id was last found
 };
 
+void validate_probe_fields(const SceneSpec& scene, const ParticleStore& store) {
+  for (std::size_t i = 0; i < scene.probes.size(); ++i) {
+    const ProbeSpec& s = scene.probes[i];
+    if (s.type == ProbeType::gauge) continue;  // reads kinds and positions only
+    for (const std::string& f : {s.field, std::string(s.type == ProbeType::body ? "region" : "")}) {
+      if (f.empty() || store.has_field(f)) continue;
+      std::string list;
+      for (const FieldInfo& fi : store.fields()) list += (list.empty() ? "" : ", ") + fi.name;
+      throw_scene_error(s.loc, "probes[" + std::to_string(i) + "].field",
+                        "no particle field '" + f + "' in this run (the physics that registers it is not in the "
+                        "scene, or the name is misspelt); the fields are: " + list);
+    }
+  }
+}
+
 ProbeSet::ProbeSet(const SceneSpec& scene, fs::path out_dir) : out_dir_(std::move(out_dir)), spacing_(scene.spacing) {
   probes_.reserve(scene.probes.size());
   for (std::size_t i = 0; i < scene.probes.size(); ++i) {

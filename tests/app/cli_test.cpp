@@ -188,6 +188,26 @@ TEST_F(Cli, UsedSceneOfACaseWithAReferenceFileRunsAgainFromTheOutputFolder) {
   EXPECT_NE(slurp(dir_ / "again" / "summary.json").find("(17 reference points"), std::string::npos);
 }
 
+// A probe of a field that no module of the run registers (here 'force': the fluid registers
+// 'fluid_force') is the scene's error: check and run refuse it with exit 2, the probe's
+// file:line and the fields there are, and run writes nothing. Before, check passed it and
+// run stopped at the first sample as an "internal error" (exit 1) with frames written.
+TEST_F(Cli, ProbeOfAFieldTheRunLacksIsRefusedBeforeAnythingRuns) {
+  const auto scene = write("probe.yaml", std::string(kScene) +
+                                             "  - {name: f, type: body, field: force, region: water}\n"
+                                             "physics:\n  - fluid: {}\n");
+  const std::string where = scene.string() + ":14: probes[1].field: no particle field 'force' in this run";
+  const Result c = run_binary("check " + scene.string());
+  EXPECT_EQ(c.rc, 2) << c.output;
+  EXPECT_NE(c.output.find(where), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("fluid_force"), std::string::npos) << c.output;  // the fields there are
+  const fs::path out = dir_ / "out";
+  const Result r = run_binary("run " + scene.string() + " --out " + out.string());
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(r.output.find(where), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(Cli, VersionHelpAndUsageErrors) {
   const Result v = run_binary("--version");
   EXPECT_EQ(v.rc, 0);

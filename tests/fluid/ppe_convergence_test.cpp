@@ -20,7 +20,10 @@ namespace fs = std::filesystem;
 class PpeNonConvergence : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mpsfsi_ppe_nonconv_" + std::string(GetParam()));
+    // One folder per test and solver: ctest runs the tests of a suite in parallel.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::temp_directory_path() /
+           ("mpsfsi_ppe_nonconv_" + test.substr(0, test.find('/')) + "_" + std::string(GetParam()));
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
