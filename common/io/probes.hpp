@@ -66,10 +66,11 @@ struct ProbeState {
   std::vector<double> last_row;  // its values (what last_value() reads)
 };
 
-// Every probe's field (and, for a body probe, the "region" field) exists in the store:
-// call it once the physics modules have registered their fields, so that `mpsfsi check`
-// and `run` refuse a probe of a field the run does not have as the scene's error
-// (file:line of the probe, key probes[k].field, the fields there are) before anything runs.
+// Every probe's field (and, for a body probe, the "region" field) exists in the store, and
+// every check of component 1 reads a probe of a vector field: call it once the physics
+// modules have registered their fields, so that `mpsfsi check` and `run` refuse such a
+// scene (file:line of the probe or check, key probes[k].field or checks[k].component, and
+// the fix) before anything runs.
 void validate_probe_fields(const SceneSpec& scene, const ParticleStore& store);
 
 class ProbeSet {

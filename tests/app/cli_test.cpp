@@ -206,6 +206,19 @@ TEST_F(Cli, ProbeOfAFieldTheRunLacksIsRefusedBeforeAnythingRuns) {
   EXPECT_EQ(r.rc, 2) << r.output;
   EXPECT_NE(r.output.find(where), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
+
+  // A check of the y component of a scalar probe: refused the same way (it measured NaN
+  // at the end of the run before).
+  const auto scalar = write("scalar.yaml", std::string(kScene) +
+                                               "  - {name: p, type: point, field: pressure, at: [0.05, 0.01]}\n"
+                                               "checks:\n  - {name: c, probe: p, component: 1, reference: 1, "
+                                               "tolerance: 0.1}\nphysics:\n  - fluid: {}\n");
+  const Result y = run_binary("check " + scalar.string());
+  EXPECT_EQ(y.rc, 2) << y.output;
+  EXPECT_NE(y.output.find(scalar.string() + ":16: checks[0].component: component 1 (y) does not exist: probe 'p' "
+                                            "samples the field 'pressure', which has one component"),
+            std::string::npos)
+      << y.output;
 }
 
 TEST_F(Cli, VersionHelpAndUsageErrors) {
