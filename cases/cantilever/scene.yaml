@@ -4,8 +4,11 @@
 # Timoshenko field there, P in +y). Load: parabolic shear traction at x = 4 with
 # resultant P = 1000. Check: tip deflection v(4, 0) against Timoshenko (refdata
 # README: v E / P = 271.60), sigma_x and tau_xy on x = 2 against theory.
-# spacing 0.25 gives 17 x 5 = 85 particles; the ladder (scripts/solid_convergence.sh)
-# overrides spacing down to 1/32 (4257 particles).
+# spacing 0.125 gives 33 x 9 = 297 particles, the coarsest lattice on which the stress
+# checks have points >= 2 spacings from the free edges (at the paper's 85 particles,
+# spacing 0.25, only y = 0 is, so those two checks cannot be evaluated there and fail;
+# the tip check holds there too). The ladder (scripts/solid_convergence.sh) sets the
+# spacing from 1/4 (85 particles) to 1/32 (4257).
 # Surface treatment (docs/solid.md): particles sit on the lattice nodes including the
 # surfaces, as the paper's counts imply. `surface: ghost` gives every particle its full
 # lattice neighbourhood: ghost particles beyond the free sides continue the displacement
@@ -21,7 +24,7 @@
 # 5.7 % (the paper's literal model: `surface: literal`, `distribution: edge`, the defaults).
 name: cantilever
 description: end-loaded cantilever against Timoshenko (paper Fig. 5-7)
-spacing: 0.25
+spacing: 0.125
 domain: {min: [-1, -2], max: [5, 2]}
 time: {end: 1.0, dt: 1.0}
 materials:
