@@ -154,6 +154,13 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
     SceneReader w = r.item("moving_walls", k);
     MovingWallConfig m;
     m.region_index = region_or_fail(w, "region", scene, m.region);
+    const Kind kind = scene.regions[static_cast<std::size_t>(m.region_index)].kind;
+    if (kind != Kind::wall && kind != Kind::dummy)
+      w.fail("region", "region '" + m.region + "' is of kind " + std::string(kind_name(kind)) +
+                           "; a moving wall moves the particles of a wall region (kind: wall or shape: wall)");
+    for (const auto& other : cfg.moving_walls)
+      if (other.region_index == m.region_index)
+        w.fail("region", "region '" + m.region + "' is given two motions; give each wall region one");
     w.get_string("motion", std::string("piston"), {"piston"});
     m.amplitude = w.get_double("amplitude", std::nullopt, Bounds::any(), "m");
     m.period = w.get_double("period", std::nullopt, Bounds::positive(), "s");

@@ -89,6 +89,16 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
   const std::string e = error_of("{moving_walls: [{region: paddle, amplitude: 0.01, period: 1}]}");
   EXPECT_NE(e.find("paddle"), std::string::npos);
   EXPECT_NE(e.find("tank"), std::string::npos);  // lists the regions that exist
+  // A moving wall must move a wall region, once (a fluid region ran, with its particles
+  // never moved by the piston, and the wave check read -inf).
+  EXPECT_NE(error_of("{moving_walls: [{region: water, amplitude: 0.01, period: 1}]}")
+                .find("moving_walls[0].region: region 'water' is of kind fluid; a moving wall moves the particles "
+                      "of a wall region"),
+            std::string::npos);
+  EXPECT_NE(error_of("{moving_walls: [{region: tank, amplitude: 0.01, period: 1}, "
+                     "{region: tank, amplitude: 0.02, period: 2}]}")
+                .find("moving_walls[1].region: region 'tank' is given two motions"),
+            std::string::npos);
   EXPECT_NE(error_of("{checks: {dam_break: {reference: nope.csv, column_width: 0.1}}}").find("nope.csv"),
             std::string::npos);
   EXPECT_NE(error_of("{checks: {wave: {gauge_x: 1, depth: 0.3, window_from: 1, window_to: 2}}}").find("moving wall"),
