@@ -20,6 +20,18 @@ int region_or_fail(SceneReader& r, const std::string& key, const SceneSpec& scen
   return k;
 }
 
+// A region that must hold wall particles (kind wall, or a `wall` shape, or dummy).
+// what: what needs it, e.g. "a moving wall moves the particles of".
+int wall_region_or_fail(SceneReader& r, const std::string& key, const SceneSpec& scene, std::string& name,
+                        const std::string& what) {
+  const int k = region_or_fail(r, key, scene, name);
+  const Kind kind = scene.regions[static_cast<std::size_t>(k)].kind;
+  if (kind != Kind::wall && kind != Kind::dummy)
+    r.fail(key, "region '" + name + "' is of kind " + std::string(kind_name(kind)) + "; " + what +
+                    " a wall region (shape: wall, or kind wall or dummy)");
+  return k;
+}
+
 // The `reference` key of a check: a CSV file (relative to the scene's folder), read once
 // here so that a malformed file is the scene's error before anything runs.
 std::string resolve_reference(SceneReader& r) {
@@ -38,7 +50,8 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     SceneReader h = c.child("hydrostatic");
     auto& hc = cfg.hydrostatic;
     hc.enabled = true;
-    hc.wall_region_index = region_or_fail(h, "wall_region", scene, hc.wall_region);
+    hc.wall_region_index = wall_region_or_fail(h, "wall_region", scene, hc.wall_region,
+                                               "the hydrostatic check reads the pressure profile of");
     hc.x_min = h.get_double("x_min", -big, {}, "m");
     hc.x_max = h.get_double("x_max", big, {}, "m");
     hc.y_min = h.get_double("y_min", -big, {}, "m");
@@ -153,11 +166,7 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   for (std::size_t k = 0; k < nw; ++k) {
     SceneReader w = r.item("moving_walls", k);
     MovingWallConfig m;
-    m.region_index = region_or_fail(w, "region", scene, m.region);
-    const Kind kind = scene.regions[static_cast<std::size_t>(m.region_index)].kind;
-    if (kind != Kind::wall && kind != Kind::dummy)
-      w.fail("region", "region '" + m.region + "' is of kind " + std::string(kind_name(kind)) +
-                           "; a moving wall moves the particles of a wall region (kind: wall or shape: wall)");
+    m.region_index = wall_region_or_fail(w, "region", scene, m.region, "a moving wall moves the particles of");
     for (const auto& other : cfg.moving_walls)
       if (other.region_index == m.region_index)
         w.fail("region", "region '" + m.region + "' is given two motions; give each wall region one");

@@ -93,7 +93,11 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
   // never moved by the piston, and the wave check read -inf).
   EXPECT_NE(error_of("{moving_walls: [{region: water, amplitude: 0.01, period: 1}]}")
                 .find("moving_walls[0].region: region 'water' is of kind fluid; a moving wall moves the particles "
-                      "of a wall region"),
+                      "of a wall region (shape: wall, or kind wall or dummy)"),
+            std::string::npos);
+  EXPECT_NE(error_of("{checks: {hydrostatic: {wall_region: water}}}")
+                .find("hydrostatic.wall_region: region 'water' is of kind fluid; the hydrostatic check reads the "
+                      "pressure profile of a wall region"),
             std::string::npos);
   EXPECT_NE(error_of("{moving_walls: [{region: tank, amplitude: 0.01, period: 1}, "
                      "{region: tank, amplitude: 0.02, period: 2}]}")
