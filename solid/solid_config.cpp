@@ -87,6 +87,11 @@ void read_boundary(SceneReader& r, const SceneSpec& scene, SolidConfig& cfg) {
   cfg.boundaries.push_back(std::move(b));
 }
 
+// Records a point that must name a solid particle (ParticlePoint).
+void must_be_on_solid(SceneReader& t, const std::string& key, Vec2 at, SolidConfig& cfg) {
+  cfg.particle_points.push_back({at, t.loc(key), t.key_path(key)});
+}
+
 void read_checks(SceneReader& c, SolidConfig& cfg) {
   if (c.has("timoshenko")) {
     SceneReader t = c.child("timoshenko");
@@ -100,6 +105,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.stress_tolerance = t.get_double("stress_tolerance", 0.05, Bounds::positive(), "1");
     k.stress_x = t.get_double("stress_x", 0.5 * k.L, {}, "m");
     k.edge_margin = t.get_double("edge_margin", 2.0, Bounds::non_negative(), "spacings");
+    must_be_on_solid(t, "L", k.origin + Vec2{k.L, 0.0}, cfg);  // the tip, origin + (L, 0)
     t.finish();
   }
   if (c.has("fe_reference")) {
@@ -114,6 +120,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     }
     k.x = t.get_double("x", std::nullopt, {}, "m");
     k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
+    must_be_on_solid(t, "origin", k.origin, cfg);
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");
     t.finish();
   }
@@ -125,6 +132,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.stress = t.get_double("stress", std::nullopt, {}, "stress");
     k.yield_stress = t.get_double("yield_stress", std::nullopt, Bounds::non_negative(), "stress");
     k.at = t.get_vec2("at", std::nullopt, {}, "m");
+    must_be_on_solid(t, "at", k.at, cfg);
     k.component = t.get_string("component", std::string("y"), {"x", "y"}) == "x" ? 0 : 1;
     k.tolerance = t.get_double("tolerance", 0.01, Bounds::positive(), "1");
     t.finish();
@@ -136,6 +144,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.L = t.get_double("L", std::nullopt, Bounds::positive(), "m");
     k.h = t.get_double("h", std::nullopt, Bounds::positive(), "m");
     k.at = t.get_vec2("at", std::nullopt, {}, "m");
+    must_be_on_solid(t, "at", k.at, cfg);
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");
     k.energy_tolerance = t.get_double("energy_tolerance", 0.01, Bounds::positive(), "1");
     t.finish();
@@ -146,6 +155,8 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.enabled = true;
     k.a = t.get_vec2("a", std::nullopt, {}, "m");
     k.b = t.get_vec2("b", std::nullopt, {}, "m");
+    must_be_on_solid(t, "a", k.a, cfg);
+    must_be_on_solid(t, "b", k.b, cfg);
     if (t.has("reference")) {
       const std::string what = "a CSV with a header line and rows 't_over_tf,Phi'";
       k.reference_file = t.get_file("reference", what);

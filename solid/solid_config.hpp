@@ -91,6 +91,15 @@ struct CreepCrackCheck {
   double tolerance = 0.0;      // required with a reference, in units of Φ
 };
 
+// A point of the scene that names a solid particle (a check's `at`, the beam's tip): the
+// nearest solid particle must lie within one spacing of it, else SolidPhysics::setup
+// refuses the scene at `loc` / `key` (a typo would otherwise pick a far particle).
+struct ParticlePoint {
+  Vec2 at{};
+  SourceLoc loc;
+  std::string key;
+};
+
 struct SolidConfig {
   double re_spacings = 3.0;
   Plane plane = Plane::stress;
@@ -111,6 +120,7 @@ struct SolidConfig {
   CreepBarCheck creep_bar;
   FrequencyCheck frequency;
   CreepCrackCheck creep_crack;
+  std::vector<ParticlePoint> particle_points;  // the checks' points, validated at setup
 };
 
 // Reads and validates the section; throws SceneError.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -35,10 +36,25 @@ std::size_t SolidPhysics::nearest(const Vec2& x) const {
   return best;
 }
 
+void SolidPhysics::check_on_solid(const Vec2& at, std::size_t k, const SourceLoc& loc, const std::string& key) const {
+  const Vec2 x = model_->bonds().x0[k];
+  if (norm(x - at) <= l0_ * (1.0 + 1e-9)) return;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "no solid particle within one spacing (%g) of (%g, %g); the nearest is at (%g, %g), %g away: "
+                "give a point on the solid",
+                l0_, at.x, at.y, x.x, x.y, norm(x - at));
+  throw SceneError(loc, key, buf);
+}
+
 std::vector<std::size_t> SolidPhysics::select(const Selection& s, const ParticleStore& p) const {
   std::vector<std::size_t> out;
   const auto& b = model_->bonds();
-  if (s.has_at) return {nearest(s.at)};
+  if (s.has_at) {
+    const std::size_t k = nearest(s.at);
+    check_on_solid(s.at, k, s.loc, s.key_path + ".at");
+    return {k};
+  }
   const double tol = 1e-9 * l0_;
   std::span<const std::int32_t> region;
   if (s.region >= 0) region = p.field<std::int32_t>("region");
@@ -150,6 +166,7 @@ void SolidPhysics::setup(RunContext& ctx) {
   // to its loads at every step. Zero unless someone writes it.
   p.add_field<Vec2>("external_force");
   store_ = &p;
+  for (const ParticlePoint& q : cfg_.particle_points) check_on_solid(q.at, nearest(q.at), q.loc, q.key);
   if (cfg_.creep_bar.enabled) probe_k_ = nearest(cfg_.creep_bar.at);
   if (cfg_.frequency.enabled) probe_k_ = nearest(cfg_.frequency.at);
   if (cfg_.creep_crack.enabled) {

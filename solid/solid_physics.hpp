@@ -44,6 +44,9 @@ class SolidPhysics : public Physics {
   [[noreturn]] void fail(const std::string& what) const;
   std::vector<std::size_t> select(const Selection& s, const ParticleStore& p) const;
   std::size_t nearest(const Vec2& x) const;
+  // Throws SceneError at loc/key when particle k (the nearest to `at`) is more than one
+  // spacing from it.
+  void check_on_solid(const Vec2& at, std::size_t k, const SourceLoc& loc, const std::string& key) const;
   void apply_loads(double t);
   void write_fields(RunContext& ctx);
   void record(double t);

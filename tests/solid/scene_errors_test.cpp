@@ -180,6 +180,28 @@ TEST(SolidSceneErrors, GhostSurfaceLimitsNameTheFix) {
             "");
 }
 
+// A point that names a particle (a point load's `at`, a check's point, the beam's tip
+// origin + L) must lie within one spacing of the solid: a typo used to pick the nearest
+// particle, however far.
+TEST(SolidSceneErrors, PointsThatNameAParticleMustLieOnTheSolid) {
+  const std::string fixed = "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}";
+  const std::string far_load = error_of(fixed + ", {type: point_load, at: [40, 0], force: [0, 1]}]\n");
+  EXPECT_NE(far_load.find("t.yaml:"), std::string::npos) << far_load;
+  EXPECT_NE(far_load.find("boundaries[1].at: no solid particle within one spacing (0.25) of (40, 0); the nearest "
+                          "is at (4, 0), 36 away"),
+            std::string::npos)
+      << far_load;
+  // Within a spacing: the nearest particle, as before.
+  EXPECT_EQ(error_of(fixed + ", {type: point_load, at: [3.9, 0.1], force: [0, 1]}]\n"), "");
+  const std::string tip = error_of(fixed + "]\n      checks:\n        timoshenko: {P: 1, L: 40, h: 1}\n");
+  EXPECT_NE(tip.find("checks.timoshenko.L: no solid particle within one spacing"), std::string::npos) << tip;
+  const std::string probe =
+      error_of(fixed + "]\n      checks:\n        frequency: {L: 4, h: 1, at: [4, 2]}\n");
+  EXPECT_NE(probe.find("checks.frequency.at: no solid particle within one spacing (0.25) of (4, 2)"),
+            std::string::npos)
+      << probe;
+}
+
 // The creep crack's master curve (`checks.creep_crack.reference`; and the FE reference's
 // file, whose bad row is named too): a file that is not there
 // or not a curve of t/t_f, and a tolerance without a curve or a curve without a tolerance,
