@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "common/reference_curve.hpp"
 #include "common/neighbour_list.hpp"
+#include "common/reference_curve.hpp"
 #include "common/vec.hpp"
 #include "fluid/mps_kernels.hpp"
 

@@ -14,8 +14,9 @@ bool drawable(const PlotAxes& a, double x, double y) {
   return std::isfinite(x) && std::isfinite(y) && (!a.log || (x > 0.0 && y > 0.0));
 }
 
-// Widens [lo, hi] to multiples of a round step (1, 2 or 5 times a power of ten) that
-// divides it into 4 to 10 intervals; n gets their number.
+// Widens [lo, hi] to multiples of a round step (1, 2 or 5 times a power of ten, the
+// smallest not below a fifth of the range), which divides it into 2 to 6 intervals; n
+// gets their number.
 void nice_range(double& lo, double& hi, int& n) {
   const double raw = (hi - lo) / 5.0, mag = std::pow(10.0, std::floor(std::log10(raw)));
   double step = 10.0 * mag;

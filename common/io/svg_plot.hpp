@@ -20,9 +20,9 @@ struct PlotAxes {
   bool legend_right = false;  // the legend in the top right corner (default: top left)
 };
 
-// The whole SVG document. Linear axes span the data's range with 5 grid intervals; log axes
-// span whole decades. Series take the colours blue, red, green, black in turn; text is
-// XML-escaped.
+// The whole SVG document. Linear axes span the data's range widened to round grid steps
+// (1, 2 or 5 times a power of ten); log axes span whole decades. Series take the colours
+// blue, red, green, black in turn; text is XML-escaped.
 std::string svg_plot(const PlotAxes& axes, const std::vector<PlotSeries>& series);
 
 }  // namespace mpsfsi
