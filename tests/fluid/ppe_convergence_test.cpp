@@ -27,21 +27,24 @@ class PpeNonConvergence : public ::testing::TestWithParam<const char*> {
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+  // The hydrostatic case for two steps with the solver under test and `setting`.
+  RunOutcome run_tank(const std::string& setting) const {
+    const SceneSpec scene = load_scene(std::string(MPSFSI_SOURCE_DIR) + "/cases/hydrostatic/scene.yaml",
+                                       {setting, "physics.fluid.solver=" + std::string(GetParam()),
+                                        "time.end=0.004", "output.every=0.004"});
+    PhysicsRegistry reg;
+    register_fluid(reg);
+    RunOptions o;
+    o.out_dir = dir_;
+    return run_scene(scene, reg, o);
+  }
   fs::path dir_;
 };
 
 TEST_P(PpeNonConvergence, MaxIterationsOneStopsTheRunWithExit3) {
   const std::string solver = GetParam();
-  // The hydrostatic case for two steps: one Krylov iteration cannot reach a
-  // relative residual of 1e-8 on its ~500 unknowns.
-  const SceneSpec scene = load_scene(std::string(MPSFSI_SOURCE_DIR) + "/cases/hydrostatic/scene.yaml",
-                                     {"physics.fluid.max_iterations=1", "physics.fluid.solver=" + solver,
-                                      "time.end=0.004", "output.every=0.004"});
-  PhysicsRegistry reg;
-  register_fluid(reg);
-  RunOptions o;
-  o.out_dir = dir_;
-  const RunOutcome r = run_scene(scene, reg, o);
+  // One Krylov iteration cannot reach a relative residual of 1e-8 on the tank's ~500 unknowns.
+  const RunOutcome r = run_tank("physics.fluid.max_iterations=1");
   EXPECT_EQ(r.exit_code, kExitBlowUp);
   EXPECT_EQ(r.summary.status, "failed");
   const std::string& m = r.summary.message;
@@ -60,15 +63,7 @@ TEST_P(PpeNonConvergence, MaxIterationsOneStopsTheRunWithExit3) {
 // more iterations would not help. (CHOLMOD ignores the tolerance: a direct solve is
 // exact to rounding.)
 TEST_P(PpeNonConvergence, ToleranceBelowRoundingIsNamedAsSuch) {
-  const std::string solver = GetParam();
-  const SceneSpec scene = load_scene(std::string(MPSFSI_SOURCE_DIR) + "/cases/hydrostatic/scene.yaml",
-                                     {"physics.fluid.tolerance=1e-17", "physics.fluid.solver=" + solver,
-                                      "time.end=0.004", "output.every=0.004"});
-  PhysicsRegistry reg;
-  register_fluid(reg);
-  RunOptions o;
-  o.out_dir = dir_;
-  const RunOutcome r = run_scene(scene, reg, o);
+  const RunOutcome r = run_tank("physics.fluid.tolerance=1e-17");
   EXPECT_EQ(r.exit_code, kExitBlowUp);
   const std::string& m = r.summary.message;
   std::printf("message: %s\n", m.c_str());
