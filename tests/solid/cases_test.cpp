@@ -179,7 +179,7 @@ TEST(Cases, CreepCrackFailsAtFiniteTime) {
   // The shape of a creep curve to fracture, which Yokobori's master curve has (paper Fig. 15;
   // its points are not in the refdata, docs/solid.md "Creep crack"): a primary stage whose
   // rate falls, a secondary one, and a tertiary one that accelerates into fracture. Measured
-  // mean dPhi/d(t/t_f): 1.11 over [0, 0.1], 0.65 over [0.4, 0.6], 6.6 over the last tenth
+  // mean dPhi/d(t/t_f): 1.10 over [0, 0.1], 0.665 over [0.4, 0.6], 6.57 over the last tenth
   // (t/t_f 0.8875-0.9875). Asserted: primary above secondary by 20 % and tertiary at least
   // 3x secondary, well inside what was measured (1.7x and 10x) but far from a straight line
   // (1x) or a creep without fracture (the last tenth no faster than the middle).
