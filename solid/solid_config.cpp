@@ -157,6 +157,8 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.b = t.get_vec2("b", std::nullopt, {}, "m");
     must_be_on_solid(t, "a", k.a, cfg);
     must_be_on_solid(t, "b", k.b, cfg);
+    k.b_loc = t.loc("b");
+    k.b_key = t.key_path("b");
     if (t.has("reference")) {
       const std::string what = "a CSV with a header line and rows 't_over_tf,Phi'";
       k.reference_file = t.get_file("reference", what);

@@ -84,6 +84,8 @@ struct FrequencyCheck {
 struct CreepCrackCheck {
   bool enabled = false;
   Vec2 a{}, b{};  // the two points whose distance is ζ (Fig. 14: opening across the crack)
+  SourceLoc b_loc;   // of `b`, for the error when a and b name the same particle
+  std::string b_key;
   // Optional: a master curve Φ(t/t_f) (e.g. Yokobori's, as digitised) drawn beside the
   // computed Φ in the SVG and compared with it: RMS of Φ - Φ_ref at its points <= tolerance.
   std::string reference_file;  // absolute; empty: none

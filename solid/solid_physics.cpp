@@ -172,6 +172,10 @@ void SolidPhysics::setup(RunContext& ctx) {
   if (cfg_.creep_crack.enabled) {
     probe_k_ = nearest(cfg_.creep_crack.a);
     probe_b_ = nearest(cfg_.creep_crack.b);
+    if (probe_b_ == probe_k_)  // ζ would be 0 and Φ = 0/0
+      throw SceneError(cfg_.creep_crack.b_loc, cfg_.creep_crack.b_key,
+                       "a and b name the same solid particle; zeta is the distance between two particles "
+                       "across the crack (Fig. 14): give b on the other side");
   }
   // Initial state and factorisation.
   try {

@@ -236,6 +236,10 @@ TEST(SolidSceneErrors, CreepCrackMasterCurveFileAndTolerance) {
                "      checks:\n        fe_reference: {file: " + fe + ", x: 4}\n");
   EXPECT_NE(fe_row.find("checks.fe_reference.file: " + fe + ":3: expected 3 finite numbers"), std::string::npos)
       << fe_row;
+  // a and b on one particle: zeta = 0 and Phi = 0/0 in every row of the CSV, before.
+  const std::string same = error_of("      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n"
+                                    "      checks:\n        creep_crack: {a: [4, 0.5], b: [3.95, 0.5]}\n");
+  EXPECT_NE(same.find("checks.creep_crack.b: a and b name the same solid particle"), std::string::npos) << same;
   const std::string no_tol = with(", reference: " + good);
   EXPECT_NE(no_tol.find("required key 'tolerance' is missing"), std::string::npos) << no_tol;
   std::filesystem::remove_all(dir);
