@@ -173,6 +173,11 @@ void MpsFluid::step(RunContext& ctx, double dt) {
                 << " s (viscous limit " << visc << " s); use dt: {mode: adaptive} or a smaller time.dt\n";
     ++dt_violations_;
   }
+  // Each particle carries an l0 x l0 square of water (per unit thickness).
+  double ke = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (role_[i] == Role::fluid) ke += norm2(u[i]);
+  rec.kinetic_energy = 0.5 * rho_ * l0_ * l0_ * ke;
   records_.push_back(rec);
   accumulate_checks(ctx);
 }

@@ -38,6 +38,7 @@ struct FluidStepRecord {
   std::size_t collisions = 0;
   double courant = 0.0;  // dt |u|max / l0 with the velocities after the step (the
                          // limit check uses those at its start)
+  double kinetic_energy = 0.0;  // J/m: sum over fluid particles of rho l0^2 |u|^2 / 2 after the step
 };
 
 class MpsFluid final : public Physics {
@@ -114,6 +115,7 @@ class MpsFluid final : public Physics {
   // (fluid/mps_fluid_rk2.cpp).
   void rk2_step(RunContext& ctx, double dt, FluidStepRecord& rec);
   void accumulate_checks(RunContext& ctx);
+  Check kinetic_energy_check() const;  // the hydrostatic check's kinetic_energy (mps_fluid_checks.cpp)
   // The configured pressure gradient (cfg_.gradient) of p into out.
   void gradient(const NeighbourList& nd, std::span<const Vec2> pos, std::span<const double> p, std::span<Vec2> out);
 

@@ -85,6 +85,37 @@ MpsFluid::HydrostaticResult MpsFluid::hydrostatic_result(const RunContext& ctx) 
   return r;
 }
 
+// The fluid's kinetic energy after settling: its mean over [late_from, end]
+// against its peak over [0, peak_until] (the settling of the initial lattice),
+// from the step records. NaN (failing) when a window has no steps or a record
+// has no energy (a run restarted from a checkpoint older than version 3).
+Check MpsFluid::kinetic_energy_check() const {
+  const auto& hc = cfg_.hydrostatic;
+  double peak = 0.0, late = 0.0;
+  int n_peak = 0, n_late = 0;
+  bool known = true;
+  for (const auto& r : records_) {
+    // Times are sums of steps: a step that ends within 1e-9 s of a window's
+    // edge belongs to the window.
+    if (r.time <= hc.energy_peak_until + 1e-9) { peak = std::max(peak, r.kinetic_energy); ++n_peak; }
+    if (r.time >= hc.energy_late_from - 1e-9) { late += r.kinetic_energy; ++n_late; }
+    known = known && std::isfinite(r.kinetic_energy);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "mean kinetic energy of the fluid over [%g s, end] (%.6g J/m, %d steps) divided by its peak over "
+                "[0, %g s] (%.6g J/m, %d steps): it must decay after settling",
+                hc.energy_late_from, n_late > 0 ? late / n_late : nan, n_late, hc.energy_peak_until, peak, n_peak);
+  std::string note = buf;
+  if (n_late == 0 || n_peak == 0)
+    note += "; a window has no steps: the run ends at " + csv_number(records_.empty() ? 0.0 : records_.back().time) +
+            " s, so run past late_from (time.end) or move the windows";
+  if (!known) note += "; a step record has no kinetic energy (restarted from a checkpoint older than version 3)";
+  const double ratio = known && n_peak > 0 && n_late > 0 && peak > 0.0 ? late / n_late / peak : nan;
+  return Check::make("fluid.hydrostatic.kinetic_energy_decay", ratio, 0.0, hc.energy_max_ratio, false, note);
+}
+
 void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
   out.push_back(Check::make("fluid.dt_limit_violations", static_cast<double>(dt_violations_), 0.0, 0.0, false,
                             "steps whose Courant number (max " + std::to_string(max_courant_) +
@@ -95,13 +126,20 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
                             "steps whose PPE did not reach the tolerance within max_iterations"));
   if (cfg_.hydrostatic.enabled) {
     const HydrostaticResult h = hydrostatic_result(ctx);
+    // No sample: the run ended before average_from (a shortened run).
+    const std::string unsampled =
+        h.samples > 0 ? std::string()
+                      : "; no step to average: the run ends at " +
+                            csv_number(records_.empty() ? 0.0 : records_.back().time) + " s, before average_from " +
+                            csv_number(cfg_.hydrostatic.average_from) + " s";
     out.push_back(Check::make("fluid.hydrostatic.wall_profile_rms", h.profile_rms, 0.0, cfg_.hydrostatic.tolerance,
                               false,
                               "RMS over the wall profile of (time-averaged p - rho g (y_s - y)), divided by rho g H; "
-                              "y_s the mean height of the surface particles + l0/2"));
+                              "y_s the mean height of the surface particles + l0/2" + unsampled));
     out.push_back(Check::make("fluid.hydrostatic.bottom_pressure", h.bottom_pressure, h.bottom_reference,
                               cfg_.hydrostatic.tolerance, true,
-                              "time-averaged pressure of the bottom wall layer against rho g (y_s - y_b)"));
+                              "time-averaged pressure of the bottom wall layer against rho g (y_s - y_b)" + unsampled));
+    if (cfg_.hydrostatic.energy_enabled) out.push_back(kinetic_energy_check());
   }
   if (cfg_.dam_break.enabled && !front_.empty()) {
     const auto& dc = cfg_.dam_break;
@@ -166,11 +204,12 @@ void MpsFluid::finish(RunContext& ctx) {
   // Numbers as every CSV of a run writes them (common/io/csv_number.hpp);
   // each file written atomically, and a file that cannot be written is an
   // IoError naming it (exit 1).
-  std::string text = "time,dt,unknowns,surface,iterations,residual,converged,collisions,courant\n";
+  std::string text = "time,dt,unknowns,surface,iterations,residual,converged,collisions,courant,kinetic_energy\n";
   for (const auto& r : records_)
     text += csv_number(r.time) + ',' + csv_number(r.dt) + ',' + std::to_string(r.unknowns) + ',' +
             std::to_string(r.surface) + ',' + std::to_string(r.iterations) + ',' + csv_number(r.residual) + ',' +
-            (r.converged ? "1" : "0") + ',' + std::to_string(r.collisions) + ',' + csv_number(r.courant) + '\n';
+            (r.converged ? "1" : "0") + ',' + std::to_string(r.collisions) + ',' + csv_number(r.courant) + ',' +
+            csv_number(r.kinetic_energy) + '\n';
   write_file_atomic(ctx.out_dir / "fluid_ppe.csv", text);
   auto history = [&](const char* file, const char* header, const std::vector<std::pair<double, double>>& h) {
     if (h.empty()) return;

@@ -3,7 +3,9 @@
 // written field by field (no struct padding in the checkpoint, so that equal
 // states give equal bytes).
 #include <cstdint>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "fluid/mps_fluid.hpp"
 
@@ -14,7 +16,10 @@ namespace {
 // 2 (session 9): the PPE solver's name and its kept state follow the
 // records below (PpeSolver::save_state). Version 1 streams, which end before
 // them, are still read: the solver then starts afresh, as it did then.
-constexpr std::uint32_t kStateVersion = 2;
+// 3 (session 22): the records' kinetic energies follow the solver's state.
+// Version 1 and 2 streams end before them; their records then carry NaN (a
+// kinetic-energy check over them cannot be evaluated, and says so).
+constexpr std::uint32_t kStateVersion = 3;
 
 void put_history(StateWriter& w, const std::vector<std::pair<double, double>>& h) {
   w.put<std::uint64_t>(h.size());
@@ -60,11 +65,14 @@ void MpsFluid::save_state(StateWriter& w) const {
   w.put(max_courant_);
   w.put_string(solver_->name());
   solver_->save_state(w);
+  std::vector<double> energy(records_.size());
+  for (std::size_t k = 0; k < records_.size(); ++k) energy[k] = records_[k].kinetic_energy;
+  w.put_vector(energy);
 }
 
 void MpsFluid::load_state(StateReader& r) {
   const auto version = r.get<std::uint32_t>();
-  if (version != kStateVersion && version != 1)
+  if (version < 1 || version > kStateVersion)
     r.fail("fluid state version " + std::to_string(version) + ", this build reads 1 to " + std::to_string(kStateVersion));
   const auto particles = r.get<std::uint64_t>();
   if (particles != particles_)
@@ -103,6 +111,16 @@ void MpsFluid::load_state(StateReader& r) {
       r.fail("the fluid state is for the PPE solver '" + solver + "', this run's physics.fluid.solver is '" +
              solver_->name() + "'; restart with the solver the checkpoint was written with");
     solver_->load_state(r);
+  }
+  if (version >= 3) {
+    std::vector<double> energy;
+    r.get_vector(energy);
+    if (energy.size() != records_.size())
+      r.fail("kinetic energies for " + std::to_string(energy.size()) + " steps, the state has " +
+             std::to_string(records_.size()) + " step records");
+    for (std::size_t k = 0; k < records_.size(); ++k) records_[k].kinetic_energy = energy[k];
+  } else {
+    for (FluidStepRecord& rec : records_) rec.kinetic_energy = std::numeric_limits<double>::quiet_NaN();
   }
   rebuild_pending_ = true;
 }

@@ -61,6 +61,16 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     hc.bottom_x_max = h.get_double("bottom_x_max", big, {}, "m");
     hc.average_from = h.get_double("average_from", 0.0, Bounds::non_negative(), "s");
     hc.tolerance = h.get_double("tolerance", 0.02, Bounds::positive(), "1");
+    if (h.has("kinetic_energy")) {
+      SceneReader k = h.child("kinetic_energy");
+      hc.energy_enabled = true;
+      hc.energy_peak_until = k.get_double("peak_until", std::nullopt, Bounds::positive(), "s");
+      hc.energy_late_from = k.get_double("late_from", std::nullopt, Bounds::positive(), "s");
+      hc.energy_max_ratio = k.get_double("max_ratio", 0.1, Bounds::positive(), "1");
+      if (hc.energy_late_from <= hc.energy_peak_until)
+        k.fail("late_from", "must be later than peak_until: the late mean is compared with the settling peak before it");
+      k.finish();
+    }
     h.finish();
   }
   if (c.has("dam_break")) {

@@ -38,3 +38,7 @@ physics:
           bottom_x_max: 0.2
           average_from: 0.5    # s: pressure averaged over [0.5, 1.5] s
           tolerance: 0.02
+          # Issue 4: the kinetic energy decays after settling. The mean over the
+          # last 0.3 s must be below a tenth of the peak of the first 0.3 s (the
+          # settling of the initial lattice); fails here: the paper's defaults do not decay.
+          kinetic_energy: {peak_until: 0.3, late_from: 1.2, max_ratio: 0.1}

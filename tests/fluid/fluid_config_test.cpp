@@ -109,6 +109,26 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
             std::string::npos);
 }
 
+// The hydrostatic check's kinetic_energy criterion.
+TEST(FluidConfig, HydrostaticKineticEnergy) {
+  const std::string h = "{checks: {hydrostatic: {wall_region: tank, kinetic_energy: ";
+  const FluidConfig c = read(h + "{peak_until: 0.002, late_from: 0.008}}}}");
+  EXPECT_TRUE(c.hydrostatic.energy_enabled);
+  EXPECT_EQ(c.hydrostatic.energy_peak_until, 0.002);
+  EXPECT_EQ(c.hydrostatic.energy_late_from, 0.008);
+  EXPECT_EQ(c.hydrostatic.energy_max_ratio, 0.1);  // documented default
+  EXPECT_FALSE(read("{checks: {hydrostatic: {wall_region: tank}}}").hydrostatic.energy_enabled);
+  EXPECT_NE(error_of(h + "{peak_until: 0.005, late_from: 0.004}}}}")
+                .find("kinetic_energy.late_from: must be later than peak_until"),
+            std::string::npos);
+  // late_from at or past time.end is not an error (a shortened run, --set
+  // time.end=...): the check then fails and says why (KineticEnergyCheck...).
+  EXPECT_TRUE(read(h + "{peak_until: 0.002, late_from: 0.01}}}}").hydrostatic.energy_enabled);
+  EXPECT_NE(error_of(h + "{late_from: 0.008}}}}").find("peak_until"), std::string::npos);  // required
+  EXPECT_NE(error_of(h + "{peak_until: 0.002, late_from: 0.008, max_ratio: 0}}}}").find("max_ratio"),
+            std::string::npos);
+}
+
 // The dam-break check's further curves (also_against): each has its own name,
 // its file resolved to an absolute path, and a tolerance; mistakes name the key.
 TEST(FluidConfig, DamBreakAlsoAgainst) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -79,6 +80,7 @@ TEST(FluidState, DamBreakRestartReproducesTheRunExactly) {
     EXPECT_EQ(ra.residual, rb.residual) << k;
     EXPECT_EQ(ra.courant, rb.courant) << k;
     EXPECT_EQ(ra.unknowns, rb.unknowns) << k;
+    EXPECT_EQ(ra.kinetic_energy, rb.kinetic_energy) << k;
   }
   EXPECT_EQ(a.fluid->front_history(), b.fluid->front_history());
   EXPECT_EQ(a.fluid->front_history().size(), 30u);
@@ -87,7 +89,11 @@ TEST(FluidState, DamBreakRestartReproducesTheRunExactly) {
 }
 
 TEST(FluidState, HydrostaticAveragesContinueAcrossTheRestart) {
-  const std::vector<std::string> set = {"physics.0.fluid.checks.hydrostatic.average_from=0"};
+  // The kinetic-energy windows inside the 20 steps: the peak before the
+  // restart (t <= 0.01 s, step 5), the late mean across it (t >= 0.012 s).
+  const std::vector<std::string> set = {"physics.0.fluid.checks.hydrostatic.average_from=0",
+                                        "physics.0.fluid.checks.hydrostatic.kinetic_energy.peak_until=0.01",
+                                        "physics.0.fluid.checks.hydrostatic.kinetic_energy.late_from=0.012"};
   test::CaseRun a("cases/hydrostatic/scene.yaml", set);
   steps(a, 10);
   const std::string state = test::state_blob(*a.fluid);
@@ -103,6 +109,39 @@ TEST(FluidState, HydrostaticAveragesContinueAcrossTheRestart) {
   EXPECT_EQ(ha.bottom_pressure, hb.bottom_pressure);
   EXPECT_EQ(ha.profile_rms, hb.profile_rms);
   expect_same_checks(a, b);
+  std::vector<Check> cb;
+  b.fluid->checks(*b.ctx, cb);
+  ASSERT_EQ(cb.back().name, "fluid.hydrostatic.kinetic_energy_decay");
+  EXPECT_TRUE(std::isfinite(cb.back().measured)) << cb.back().note;  // measured, not NaN: both windows have steps
+  EXPECT_GT(cb.back().measured, 0.0);
+}
+
+TEST(FluidState, AVersion2StreamRestartsWithoutItsKineticEnergies) {
+  // A checkpoint of version 2 ends before the records' kinetic energies. It
+  // is still read; the run continues bitwise (the energies are output only),
+  // and the kinetic-energy check, which needs the energies of the steps
+  // before the restart, says that it cannot be evaluated.
+  const std::vector<std::string> set = {"physics.0.fluid.checks.hydrostatic.kinetic_energy.peak_until=0.01",
+                                        "physics.0.fluid.checks.hydrostatic.kinetic_energy.late_from=0.012"};
+  test::CaseRun a("cases/hydrostatic/scene.yaml", set);
+  steps(a, 10);
+  std::string v2 = test::state_blob(*a.fluid);
+  v2.resize(v2.size() - sizeof(std::uint64_t) - 10 * sizeof(double));  // the energies' count and values
+  const std::uint32_t version = 2;
+  std::memcpy(v2.data(), &version, sizeof version);
+  test::CaseRun b("cases/hydrostatic/scene.yaml", set);
+  test::restore_into(a, v2, b);
+  steps(a, 10);
+  steps(b, 10);
+  expect_same_fields(a.particles, b.particles);
+  EXPECT_TRUE(std::isnan(b.fluid->records()[9].kinetic_energy));
+  EXPECT_EQ(b.fluid->records()[10].kinetic_energy, a.fluid->records()[10].kinetic_energy);
+  std::vector<Check> cb;
+  b.fluid->checks(*b.ctx, cb);
+  ASSERT_EQ(cb.back().name, "fluid.hydrostatic.kinetic_energy_decay");
+  EXPECT_TRUE(std::isnan(cb.back().measured));
+  EXPECT_FALSE(cb.back().pass);
+  EXPECT_NE(cb.back().note.find("older than version 3"), std::string::npos) << cb.back().note;
 }
 
 TEST(FluidState, WithoutTheSavedNeighbourPositionsTheRestartDiffers) {

@@ -29,7 +29,15 @@ struct HydrostaticRun {
   double rho = 0.0, g = 0.0, l0 = 0.0;
   MpsFluid::HydrostaticResult result;
   std::vector<Check> checks;
+  Check energy_check;  // fluid.hydrostatic.kinetic_energy_decay (name empty if the scene has none)
 };
+
+// The check's ratio is the one computed here from the velocities, step by
+// step (the same windows; the sums differ only in their order: 1e-12).
+inline void expect_energy_check_agrees(const HydrostaticRun& r) {
+  ASSERT_EQ(r.energy_check.name, "fluid.hydrostatic.kinetic_energy_decay") << "the scene has no kinetic_energy check";
+  EXPECT_NEAR(r.energy_check.measured, r.ke_late_mean / r.ke_early_peak, 1e-12 * r.ke_late_mean / r.ke_early_peak);
+}
 
 inline std::unique_ptr<HydrostaticRun> run_hydrostatic(const std::string& scene, const char* label) {
   auto r = std::make_unique<HydrostaticRun>();
@@ -60,8 +68,11 @@ inline std::unique_ptr<HydrostaticRun> run_hydrostatic(const std::string& scene,
       }
       ++nf;
     }
-    if (t <= 0.3) r->ke_early_peak = std::max(r->ke_early_peak, ke);
-    if (t >= end - 0.3) { late += ke; ++nl; }
+    // The windows of the scenes' kinetic_energy check (peak_until 0.3 s,
+    // late_from 1.2 s = end - 0.3 s), with its rule for a step ending within
+    // 1e-9 s of an edge.
+    if (t <= 0.3 + 1e-9) r->ke_early_peak = std::max(r->ke_early_peak, ke);
+    if (t >= end - 0.3 - 1e-9) { late += ke; ++nl; }
   });
   r->ke_late_mean = late / nl;
   r->rho = rho;
@@ -73,6 +84,8 @@ inline std::unique_ptr<HydrostaticRun> run_hydrostatic(const std::string& scene,
   r->wall_force = r->wall_force / static_cast<double>(nf);
   r->result = run.fluid->hydrostatic_result(*run.ctx);
   run.fluid->checks(*run.ctx, r->checks);
+  for (const Check& c : r->checks)
+    if (c.name == "fluid.hydrostatic.kinetic_energy_decay") r->energy_check = c;
   const auto& h = r->result;
   std::printf("%s: profile RMS %.4f (%d points), bottom p %.1f Pa vs %.1f Pa (%.4f), y_s %.4f m, "
               "KE peak t<=0.3 s %.3e J/m, mean over the last 0.3 s %.3e J/m\n",

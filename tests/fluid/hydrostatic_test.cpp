@@ -37,6 +37,9 @@ TEST_F(HydrostaticCase, KineticEnergyDecays) {
   // settling of the initial lattice). Measured: 0.85% of it (scene.yaml's
   // gc_minimum + hyperviscosity; the paper's defaults in plain.yaml do not decay).
   EXPECT_LT(r_->ke_late_mean, 0.1 * r_->ke_early_peak);
+  // summary.json carries the same criterion (the scene's kinetic_energy check)
+  test::expect_energy_check_agrees(*r_);
+  EXPECT_TRUE(r_->energy_check.pass) << r_->energy_check.note;
 }
 
 // The force of the water on the walls (the fluid_force field, summed).

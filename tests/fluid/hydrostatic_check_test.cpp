@@ -1,0 +1,61 @@
+// The hydrostatic check on a run too short for its windows (a user's
+// `--set time.end=...` quick look): each check fails and says why, instead of
+// a bare NaN.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "tests/fluid/case_runner.hpp"
+
+namespace mpsfsi {
+namespace {
+
+const Check& named(const std::vector<Check>& cs, const std::string& name) {
+  for (const Check& c : cs)
+    if (c.name == name) return c;
+  throw std::runtime_error("no check " + name);
+}
+
+TEST(HydrostaticCheck, ARunEndingBeforeItsWindowsSaysSo) {
+  test::CaseRun run("cases/hydrostatic/scene.yaml");  // average_from 0.5 s, kinetic energy from 1.2 s
+  run.steps(5);                                      // to t = 0.01 s
+  std::vector<Check> cs;
+  run.fluid->checks(*run.ctx, cs);
+  for (const char* name : {"fluid.hydrostatic.wall_profile_rms", "fluid.hydrostatic.bottom_pressure"}) {
+    const Check& c = named(cs, name);
+    EXPECT_TRUE(std::isnan(c.measured)) << name;
+    EXPECT_FALSE(c.pass) << name;
+    EXPECT_NE(c.note.find("no step to average: the run ends at 0.01 s, before average_from 0.5 s"), std::string::npos)
+        << c.note;
+  }
+  const Check& e = named(cs, "fluid.hydrostatic.kinetic_energy_decay");
+  EXPECT_TRUE(std::isnan(e.measured));
+  EXPECT_FALSE(e.pass);
+  EXPECT_NE(e.note.find("(nan J/m, 0 steps)"), std::string::npos) << e.note;
+  EXPECT_NE(e.note.find("a window has no steps: the run ends at 0.01 s"), std::string::npos) << e.note;
+}
+
+TEST(HydrostaticCheck, KineticEnergyIsHalfRhoL0SquaredUSquaredOverTheFluid) {
+  // After one step from rest every fluid particle has some velocity; the
+  // record's energy is sum rho l0^2 |u|^2 / 2 over the fluid particles (the
+  // wall and dummy particles at rest add nothing), to rounding.
+  test::CaseRun run("cases/hydrostatic/scene.yaml");
+  run.steps(3);
+  auto u = run.particles.field<Vec2>("velocity");
+  const auto kind = run.particles.kind();
+  double ke = 0.0;
+  int fluid = 0;
+  for (std::size_t i = 0; i < run.particles.size(); ++i)
+    if (kind[i] == Kind::fluid) {
+      ke += 0.5 * 1000.0 * 0.01 * 0.01 * norm2(u[i]);  // rho = 1000 kg/m^3, l0 = 0.01 m (the scene)
+      ++fluid;
+    }
+  EXPECT_EQ(fluid, 441);
+  ASSERT_GT(ke, 0.0);
+  EXPECT_NEAR(run.fluid->records().back().kinetic_energy, ke, 1e-12 * ke);
+}
+
+}  // namespace
+}  // namespace mpsfsi
