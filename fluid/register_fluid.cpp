@@ -44,8 +44,20 @@ std::string resolve_reference(SceneReader& r) {
   return ref;
 }
 
+// The hydrostatic, dam-break and wave checks measure against formulas in g
+// (rho g h, T = t sqrt(2g/L), the dispersion relation): without gravity they
+// are NaN or meaningless, so such a scene is refused.
+void require_gravity(SceneReader& c, const SceneSpec& scene, const char* check) {
+  if (norm(scene.body_force) == 0.0)
+    c.fail(check, std::string("the ") + check +
+                      " check compares with a formula in the gravity g, and the scene's body_force is [0, 0]; "
+                      "give body_force (e.g. [0, -9.81]) or remove the check");
+}
+
 void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
   const double big = 1e300;
+  for (const char* check : {"hydrostatic", "dam_break", "wave"})
+    if (c.has(check)) require_gravity(c, scene, check);
   if (c.has("hydrostatic")) {
     SceneReader h = c.child("hydrostatic");
     auto& hc = cfg.hydrostatic;

@@ -226,6 +226,8 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
     if (norm2(s.b - s.a) == 0.0) c.fail("to", "a crack needs two different end points");
     c.finish();
     cfg.cracks.push_back(s);
+    cfg.crack_locs.push_back(c.loc("to"));
+    cfg.crack_keys.push_back(c.key_path("to"));
   }
   if (r.has("fracture")) {
     SceneReader f = r.child("fracture");

@@ -116,6 +116,8 @@ struct SolidConfig {
   bool initial_static = false;   // dynamic: start from the static solution under the loads
   std::vector<BoundarySpec> boundaries;
   std::vector<CrackSegment> cracks;
+  std::vector<SourceLoc> crack_locs;      // of each crack's `to`, for errors
+  std::vector<std::string> crack_keys;
   double fracture_strain = 0.0;  // 0 = no fracture
   TimoshenkoCheck timoshenko;
   FeReferenceCheck fe_reference;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/io/atomic_file.hpp"
+#include "common/io/csv_number.hpp"
 #include "solid/analytic.hpp"
 #include "solid/loads.hpp"
 #include "solid/register_solid.hpp"
@@ -106,6 +107,20 @@ void SolidPhysics::setup(RunContext& ctx) {
     vp.push_back(v);
   }
   Bonds bonds = build_bonds(p.position(), members, cfg_.re_spacings * l0_, l0_, cfg_.cracks);
+  // A crack that cuts no bond (drawn off the solid, or along a row of bonds) would
+  // change nothing; say so instead of running the uncracked solid.
+  for (std::size_t c = 0; c < cfg_.cracks.size(); ++c) {
+    bool cuts = false;
+    for (std::size_t k = 0; k < bonds.size() && !cuts; ++k)
+      for (std::size_t e = bonds.offset[k]; e < bonds.offset[k + 1] && !cuts; ++e)
+        cuts = segments_cross(bonds.x0[k], bonds.x0[bonds.j[e]], cfg_.cracks[c].a, cfg_.cracks[c].b);
+    if (!cuts)
+      throw SceneError(cfg_.crack_locs[c], cfg_.crack_keys[c],
+                       "the crack from (" + csv_number(cfg_.cracks[c].a.x) + ", " + csv_number(cfg_.cracks[c].a.y) +
+                           ") to (" + csv_number(cfg_.cracks[c].b.x) + ", " + csv_number(cfg_.cracks[c].b.y) +
+                           ") cuts no bond of the solid: it lies off the solid or along its particles; "
+                           "draw it across the solid, between rows of particles");
+  }
   phi_.assign(bonds.size(), 1.0);
   if (cfg_.surface == SurfaceModel::trapezoid) phi_ = apply_trapezoid_surface(bonds);
   for (std::size_t k = 0; k < rho.size(); ++k) rho[k] *= phi_[k];  // mass of the particle's cell share
@@ -194,7 +209,8 @@ void SolidPhysics::setup(RunContext& ctx) {
     }
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const SceneError*>(&e)) throw;
-    fail(e.what());
+    fail(std::string(e.what()) +
+         (cfg_.cracks.empty() ? "" : "; with cracks, check that none cuts a part of the solid off its supports"));
   }
   model_->update_stress();
   write_fields(ctx);

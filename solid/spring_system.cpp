@@ -230,6 +230,29 @@ struct SpringSolver::Impl {
     if (enveloped) envelope.solve(b);
     else band.solve(b);
   }
+  // x := A_ff^-1 x with the factor made (Cholesky or LU).
+  void solve_free(Eigen::VectorXd& x, bool cholesky) const {
+    if (banded) {
+      const std::span<double> r(x.data(), static_cast<std::size_t>(x.size()));
+      if (cholesky) band_llt.solve(r);
+      else band_solve(r);
+    } else {
+      x = cholesky ? Eigen::VectorXd(llt.solve(x)) : Eigen::VectorXd(lu.solve(x));
+    }
+  }
+  // Condition estimate: kappa >= |x| |A| / |b| for A x = b with b = 1; a rigid-body mode
+  // makes it huge (1e13 and beyond), a well-posed solid keeps it many decades below.
+  bool singular_by_condition(bool cholesky) const {
+    const int nf = static_cast<int>(Aff.rows());
+    if (nf == 0) return false;
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(nf);
+    solve_free(x, cholesky);
+    double anorm = 0.0;
+    for (int c = 0; c < nf; ++c)
+      for (SparseMatrixD::InnerIterator it(Aff, c); it; ++it) anorm = std::max(anorm, std::abs(it.value()));
+    const double kappa = x.lpNorm<Eigen::Infinity>() * anorm * 30.0;
+    return !std::isfinite(kappa) || kappa > 1e13;
+  }
 };
 
 namespace {
@@ -373,8 +396,12 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
       // A singular positive semi-definite matrix (a free rigid-body mode) may factorise
       // with tiny pivots: CHOLMOD's estimate (min/max diagonal of L)² exposes it (the band
       // Cholesky's the same). A well posed 1e5-particle solid stays far above 1e-14.
+      // Between 1e-14 and 1e-8 the condition estimate decides, as for the LU below: a
+      // plate cut in two by a crack, one half held only against sliding, factorised with
+      // 4.9e-14 and gave displacements of 5e12 (session 22); well-posed solids gave
+      // 3.3e-5 (the 1e5-particle beam) to 0.12.
       const double rc = impl_->banded ? impl_->band_llt.rcond() : impl_->llt.rcond();
-      if (!(rc > 1e-14)) {
+      if (!(rc > 1e-14) || (rc < 1e-8 && impl_->singular_by_condition(true))) {
         factor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         throw std::runtime_error(
             "the solid's stiffness matrix is singular: some part of the solid can move as a rigid "
@@ -412,17 +439,7 @@ void SpringSolver::factorize(const SparseMatrixD& A, std::span<const std::uint8_
     // in the tests and cases, against 4.8e-14 for a free rotation; below 1e-8 (too close
     // to that to tell by pivots) the condition estimate decides, as for UMFPACK.
     const bool clear = impl_->banded && ok && impl_->pivot_ratio() > 1e-8;
-    if (ok && nf > 0 && !clear) {
-      // Condition estimate: κ >= |x| |A| / |b| for A x = b; a rigid-body mode makes it huge.
-      Eigen::VectorXd x = Eigen::VectorXd::Ones(nf);
-      if (impl_->banded) impl_->band_solve(std::span<double>(x.data(), static_cast<std::size_t>(nf)));
-      else x = impl_->lu.solve(Eigen::VectorXd(x));
-      double anorm = 0.0;
-      for (int c = 0; c < nf; ++c)
-        for (SparseMatrixD::InnerIterator it(Aff, c); it; ++it) anorm = std::max(anorm, std::abs(it.value()));
-      const double kappa = x.lpNorm<Eigen::Infinity>() * anorm * 30.0;
-      if (!std::isfinite(kappa) || kappa > 1e13) ok = false;
-    }
+    if (ok && nf > 0 && !clear && impl_->singular_by_condition(false)) ok = false;
   }
   factor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!ok)
@@ -438,16 +455,8 @@ void SpringSolver::solve(std::span<const double> b, std::span<const double> u_fi
   for (int k = 0; k < nf; ++k) rhs[k] = b[free_[k]];
   for (std::size_t k = 0; k < fixed_.size(); ++k) uc[static_cast<int>(k)] = u_fixed[fixed_[k]];
   if (uc.size() > 0) rhs -= impl_->Afc * uc;
-  Eigen::VectorXd x;
-  if (impl_->banded) {
-    const std::span<double> r(rhs.data(), static_cast<std::size_t>(nf));
-    if (used_ == LinearSolver::cholmod) impl_->band_llt.solve(r);
-    else impl_->band_solve(r);
-    x = std::move(rhs);
-  } else {
-    x = used_ == LinearSolver::cholmod ? Eigen::VectorXd(impl_->llt.solve(rhs)) : Eigen::VectorXd(impl_->lu.solve(rhs));
-  }
-  for (int k = 0; k < nf; ++k) u[free_[k]] = x[k];
+  impl_->solve_free(rhs, used_ == LinearSolver::cholmod);
+  for (int k = 0; k < nf; ++k) u[free_[k]] = rhs[k];
   for (std::size_t k = 0; k < fixed_.size(); ++k) u[fixed_[k]] = u_fixed[fixed_[k]];
 }
 

@@ -109,6 +109,27 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
             std::string::npos);
 }
 
+// The checks measured against formulas in g refuse a scene without gravity
+// (the dam break's T = t sqrt(2g/L) was 0 at every step, and the check read
+// "0 reference points").
+TEST(FluidConfig, GravityChecksNeedGravity) {
+  std::string base = kBase;
+  base.replace(base.find("body_force: [0, -9.81]"), 22, "body_force: [0, 0]");
+  for (const std::string check : {"hydrostatic: {wall_region: tank}", "dam_break: {reference: x.csv, column_width: 0.1}",
+                                  "wave: {gauge_x: 1, depth: 0.3, window_from: 1, window_to: 2}"}) {
+    std::string e;
+    try {
+      const SceneSpec s = parse_scene(base + "{checks: {" + check + "}}\n", "test.yaml");
+      read_fluid_config(s.physics.at(0), s);
+    } catch (const SceneError& err) {
+      e = err.what();
+    }
+    EXPECT_NE(e.find("check compares with a formula in the gravity g, and the scene's body_force is [0, 0]"),
+              std::string::npos)
+        << check << ": " << e;
+  }
+}
+
 // The hydrostatic check's kinetic_energy criterion.
 TEST(FluidConfig, HydrostaticKineticEnergy) {
   const std::string h = "{checks: {hydrostatic: {wall_region: tank, kinetic_energy: ";

@@ -78,6 +78,29 @@ TEST(SolidSceneErrors, FreeRotationIsReportedNotSolved) {
   EXPECT_NE(e.find("singular"), std::string::npos) << e;
 }
 
+// A crack that cuts no bond ran the uncracked solid without a word (session 22).
+TEST(SolidSceneErrors, CrackThatCutsNoBond) {
+  const std::string fixed = "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n";
+  const std::string e = error_of(fixed + "      cracks: [{from: [1, -0.4], to: [1, 0.4]}, {from: [10, 0], to: [11, 0]}]\n");
+  EXPECT_NE(e.find("t.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("cracks[1].to: the crack from (10, 0) to (11, 0) cuts no bond of the solid"), std::string::npos)
+      << e;
+  // An edge crack into the beam between two columns cuts bonds: no error.
+  EXPECT_EQ(error_of(fixed + "      cracks: [{from: [1.1, -0.6], to: [1.1, 0.1]}]\n"), "");
+}
+
+// A crack that cuts the free end off the support: the matrix is singular (it
+// factorised with a pivot ratio of 4.9e-14, just above the old 1e-14 bound, on
+// the creep-crack plate cut in two, and gave displacements of 5e12).
+TEST(SolidSceneErrors, CrackThatSeparatesAPartIsSingular) {
+  const std::string e = error_of(
+      "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}, "
+      "{type: point_load, at: [4, 0], force: [0, 100]}]\n"
+      "      cracks: [{from: [2.1, -1], to: [2.1, 1]}]\n");
+  EXPECT_NE(e.find("singular"), std::string::npos) << e;
+  EXPECT_NE(e.find("with cracks, check that none cuts a part of the solid off its supports"), std::string::npos) << e;
+}
+
 TEST(SolidSceneErrors, ValidSectionHasNoError) {
   EXPECT_EQ(error_of("      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n"), "");
 }
