@@ -145,6 +145,23 @@ void SolidPhysics::setup(RunContext& ctx) {
     if (s.empty())
       throw SceneError(b.select.loc, b.select.key_path,
                        "the " + b.select.describe + " selects no solid particle; check the coordinates");
+    if (b.type == BoundaryType::traction) {
+      // A traction acts on the surface: a selected particle with all its lattice
+      // neighbours (n_i = n0) lies inside the solid (a box drawn over an area, not
+      // along the loaded edge), and the load would be spread over the area.
+      const Bonds& bo = model_->bonds();
+      std::size_t inside = 0, first = 0;
+      for (auto k : s)
+        if (bo.n[k] >= bo.n0 * (1.0 - 1e-9) && inside++ == 0) first = k;
+      if (inside > 0)
+        throw SceneError(b.select.loc, b.select.key_path,
+                         "a traction acts on the solid's surface, and the " + b.select.describe + " selects " +
+                             std::to_string(inside) + " particle(s) inside the solid, e.g. particle " +
+                             std::to_string(bo.particle[first]) + " at (" + csv_number(bo.x0[first].x) + ", " +
+                             csv_number(bo.x0[first].y) +
+                             "); select only the particles of the loaded edge (a box of zero width along it), "
+                             "or use a body_force for a load on the volume");
+    }
     if (b.type == BoundaryType::fixed) {
       for (auto k : s) {
         if (b.fix_x) model_->fix(k, 0, b.value.x);

@@ -101,6 +101,20 @@ TEST(SolidSceneErrors, CrackThatSeparatesAPartIsSingular) {
   EXPECT_NE(e.find("with cracks, check that none cuts a part of the solid off its supports"), std::string::npos) << e;
 }
 
+// A traction over an area (a box drawn over the beam instead of along its end)
+// spread the load over interior particles without a word (session 22).
+TEST(SolidSceneErrors, TractionOnInteriorParticles) {
+  const std::string fixed = "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}, ";
+  const std::string e = error_of(fixed + "{type: traction, box: {min: [3, -0.5], max: [4, 0.5]}, value: [0, 100]}]\n");
+  // Inside = all 28 lattice neighbours (up to 2 l0 in x and y, w(re = 3 l0) = 0): on the
+  // 5-row beam at l0 = 0.25 the middle row y = 0, and of the box's columns x = 3, 3.25, 3.5.
+  EXPECT_NE(e.find("boundaries[1]: a traction acts on the solid's surface, and the box selects 3 particle(s) inside "
+                   "the solid, e.g. particle 46 at (3, 0)"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(error_of(fixed + "{type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 100]}]\n"), "");
+}
+
 TEST(SolidSceneErrors, ValidSectionHasNoError) {
   EXPECT_EQ(error_of("      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n"), "");
 }
@@ -181,9 +195,11 @@ TEST(SolidSceneErrors, GhostSurfaceLimitsNameTheFix) {
   EXPECT_NE(e1.find("scheme: static"), std::string::npos) << e1;
   const std::string e2 = error_of("      surface: ghost\n      cracks: [{from: [2, -0.5], to: [2, 0]}]\n" + fixed + "]\n");
   EXPECT_NE(e2.find("crack"), std::string::npos) << e2;
-  // A traction whose selection is not one side of the rectangle.
+  // A traction whose selection is not one side of the rectangle (two rows by the top
+  // right corner; a box with interior particles is refused for every surface model,
+  // TractionOnInteriorParticles).
   const std::string e3 = error_of("      surface: ghost\n" + fixed +
-                                  ", {type: traction, box: {min: [3, -0.5], max: [4, 0.5]}, value: [0, 10]}]\n");
+                                  ", {type: traction, box: {min: [3.5, 0.25], max: [4, 0.5]}, value: [0, 10]}]\n");
   EXPECT_NE(e3.find("boundaries"), std::string::npos) << e3;
   EXPECT_NE(e3.find("one side"), std::string::npos) << e3;
   // A traction on a fixed side.
