@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -22,6 +23,23 @@ namespace mpsfsi {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A finite number >= 0 (CLI11's own range check printed its bound, 1.8e308, in full
+// and let "nan" through).
+const CLI::Validator kNonNegative(
+    [](std::string& v) -> std::string {
+      double x = 0.0;
+      try {
+        std::size_t used = 0;
+        x = std::stod(v, &used);
+        if (used != v.size()) return "'" + v + "' is not a number";
+      } catch (const std::exception&) {
+        return "'" + v + "' is not a number";
+      }
+      if (!std::isfinite(x) || x < 0.0) return "'" + v + "' must be a finite number >= 0";
+      return "";
+    },
+    "NUMBER >= 0");
 
 constexpr const char* kFooter = R"(Examples:
   mpsfsi check cases/default/scene.yaml
@@ -156,14 +174,14 @@ int run_cli(int argc, char** argv) {
   run->add_option("--checkpoint-every", a.checkpoint_every,
                   "Write a checkpoint every SECONDS of physical (simulated) time into OUT/checkpoint/ "
                   "(0: none; with --restart the default is the interval of the interrupted run)")
-      ->check(CLI::Range(0.0, 1e300));
+      ->check(kNonNegative);
   run->add_option("--restart", a.restart,
                   "Continue the run in DIR from its latest checkpoint (bitwise identical to an "
                   "uninterrupted run of the same scene)");
   run->add_option("--max-courant", a.max_courant,
                   "Stop the run (exit 3) when a particle moves more than this many spacings in one step "
                   "(0: no limit)")
-      ->check(CLI::Range(0.0, 1e300));
+      ->check(kNonNegative);
 
   auto* check = app.add_subcommand("check", "Validate a scene and print what it would build");
   check->add_option("scene", a.scene, "Scene file (YAML)")->required();

@@ -207,6 +207,9 @@ ProbeSpec read_probe(SceneReader& r, std::size_t k, const SceneSpec& scene) {
     case ProbeType::line:
       p.from = r.get_vec2("from", std::nullopt, Bounds::any(), "m");
       p.to = r.get_vec2("to", std::nullopt, Bounds::any(), "m");
+      if (p.to.x == p.from.x && p.to.y == p.from.y)
+        r.fail("to", "is the same point as from; a line probe samples between two different points "
+                     "(for one point use type: point)");
       p.samples = r.get_int("samples", 20, 2, 1000000);
       p.radius = r.get_double("radius", 0.0, Bounds::non_negative(), "m");
       break;

@@ -233,6 +233,16 @@ TEST_F(Cli, VersionHelpAndUsageErrors) {
   EXPECT_EQ(u.rc, 2) << u.output;
   const Result t = run_binary("run x.yaml --out y --threads 0");
   EXPECT_EQ(t.rc, 2) << t.output;
+  // Interval options: a finite number >= 0, said in a line (the range check printed
+  // its bound, 1.8e308, in full, and let nan through).
+  for (const char* bad : {"--checkpoint-every -1", "--max-courant nan", "--max-courant 1x"}) {
+    const Result r = run_binary(std::string("run x.yaml --out y ") + bad);
+    EXPECT_EQ(r.rc, 2) << bad << ": " << r.output;
+    EXPECT_TRUE(r.output.find("must be a finite number >= 0") != std::string::npos ||
+                r.output.find("is not a number") != std::string::npos)
+        << bad << ": " << r.output;
+    EXPECT_EQ(r.output.find("179769"), std::string::npos) << r.output;
+  }
 }
 
 TEST(Progress, LineShowsTimeRateAndEta) {

@@ -161,6 +161,10 @@ TEST(SceneParse, SetIsValidatedLikeTheFile) {
   EXPECT_NE(error_of([] { load_scene(kExample, {"a..b=3"}); }).find("empty part"), std::string::npos);
   EXPECT_NE(error_of([] { load_scene(kExample, {"spacing.x=3"}); }).find("'spacing' is a value"),
             std::string::npos);
+  // A line probe between one point and itself (session 22: it sampled that point N times).
+  EXPECT_NE(error_of([] { load_scene(kExample, {"probes.front.to=[0,0.005]"}); })
+                .find("probes[1].to: is the same point as from; a line probe samples between two different points"),
+            std::string::npos);
   EXPECT_NE(error_of([] { load_scene(kExample, {"time.end=[1"}); }).find("not valid YAML"),
             std::string::npos);
 }
