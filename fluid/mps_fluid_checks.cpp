@@ -190,12 +190,28 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
   if (cfg_.wave.enabled && !cfg_.moving_walls.empty()) {
     const auto& wc = cfg_.wave;
     double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
+    int in_window = 0, read = 0;
     for (const auto& [t, y] : gauge_)
-      if (t >= wc.window_from && t <= wc.window_to) { hi = std::max(hi, y); lo = std::min(lo, y); }
+      if (t >= wc.window_from && t <= wc.window_to) {
+        ++in_window;
+        if (!std::isfinite(y)) continue;  // no fluid particle at the gauge at that step
+        ++read;
+        hi = std::max(hi, y);
+        lo = std::min(lo, y);
+      }
     const auto& mw = cfg_.moving_walls.front();
     const double href = piston_wave_height(2.0 * mw.amplitude, piston_omega(mw), wc.depth, norm(g_));
-    out.push_back(Check::make("fluid.wave.height", hi - lo, href, wc.tolerance, true,
-                              "crest-to-trough height at the gauge in the window vs linear piston wave-maker theory"));
+    std::string note = "crest-to-trough height at the gauge in the window vs linear piston wave-maker theory";
+    if (in_window == 0)
+      note += "; no step in the window: the run ends at " + csv_number(gauge_.empty() ? 0.0 : gauge_.back().first) +
+              " s, before window_from " + csv_number(wc.window_from) + " s";
+    else if (read == 0)
+      note += "; no fluid particle within a spacing of gauge_x at any step of the window: put the gauge over the water";
+    else if (read < in_window)
+      note += "; " + std::to_string(in_window - read) + " of " + std::to_string(in_window) +
+              " steps had no fluid particle at the gauge and were left out";
+    out.push_back(Check::make("fluid.wave.height", read > 0 ? hi - lo : std::numeric_limits<double>::quiet_NaN(),
+                              href, wc.tolerance, true, note));
   }
 }
 

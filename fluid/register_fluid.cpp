@@ -115,6 +115,8 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     auto& wc = cfg.wave;
     wc.enabled = true;
     wc.gauge_x = w.get_double("gauge_x", std::nullopt, {}, "m");
+    if (wc.gauge_x < scene.domain_min.x || wc.gauge_x > scene.domain_max.x)
+      w.fail("gauge_x", "is outside the domain's x range: no fluid can be there; put the gauge over the water");
     wc.depth = w.get_double("depth", std::nullopt, Bounds::positive(), "m");
     wc.floor_y = w.get_double("floor_y", 0.0, {}, "m");
     wc.window_from = w.get_double("window_from", std::nullopt, Bounds::non_negative(), "s");

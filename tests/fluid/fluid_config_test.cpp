@@ -105,7 +105,11 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
             std::string::npos);
   EXPECT_NE(error_of("{checks: {dam_break: {reference: nope.csv, column_width: 0.1}}}").find("nope.csv"),
             std::string::npos);
-  EXPECT_NE(error_of("{checks: {wave: {gauge_x: 1, depth: 0.3, window_from: 1, window_to: 2}}}").find("moving wall"),
+  EXPECT_NE(error_of("{moving_walls: [{region: tank, amplitude: 0.01, period: 1}], "
+                     "checks: {wave: {gauge_x: 1, depth: 0.3, window_from: 1, window_to: 2}}}")
+                .find("wave.gauge_x: is outside the domain's x range"),
+            std::string::npos);
+  EXPECT_NE(error_of("{checks: {wave: {gauge_x: 0.3, depth: 0.3, window_from: 1, window_to: 2}}}").find("moving wall"),
             std::string::npos);
 }
 

@@ -1,6 +1,6 @@
-// The hydrostatic check on a run too short for its windows (a user's
-// `--set time.end=...` quick look): each check fails and says why, instead of
-// a bare NaN.
+// The fluid's checks on a run too short for their windows (a user's
+// `--set time.end=...` quick look) or with a gauge off the water: each check
+// fails and says why, instead of a bare NaN.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,6 +35,32 @@ TEST(HydrostaticCheck, ARunEndingBeforeItsWindowsSaysSo) {
   EXPECT_FALSE(e.pass);
   EXPECT_NE(e.note.find("(nan J/m, 0 steps)"), std::string::npos) << e.note;
   EXPECT_NE(e.note.find("a window has no steps: the run ends at 0.01 s"), std::string::npos) << e.note;
+}
+
+TEST(WaveCheck, AWindowAfterTheRunOrAGaugeOffTheWaterSaysSo) {
+  {
+    test::CaseRun run("cases/wave_tank/scene.yaml");  // window 2.6 - 4.0 s
+    run.steps(5);
+    std::vector<Check> cs;
+    run.fluid->checks(*run.ctx, cs);
+    const Check& w = named(cs, "fluid.wave.height");
+    EXPECT_TRUE(std::isnan(w.measured));
+    EXPECT_FALSE(w.pass);
+    EXPECT_NE(w.note.find("no step in the window: the run ends at 0.01 s, before window_from 2.6 s"), std::string::npos)
+        << w.note;
+  }
+  {
+    // x = 2.55 m: inside the domain, beyond the far wall (its first layer at 2.50 m).
+    test::CaseRun run("cases/wave_tank/scene.yaml", {"physics.0.fluid.checks.wave.gauge_x=2.55",
+                                                     "physics.0.fluid.checks.wave.window_from=0.002"});
+    run.steps(5);
+    std::vector<Check> cs;
+    run.fluid->checks(*run.ctx, cs);
+    const Check& w = named(cs, "fluid.wave.height");
+    EXPECT_TRUE(std::isnan(w.measured));
+    EXPECT_NE(w.note.find("no fluid particle within a spacing of gauge_x at any step of the window"), std::string::npos)
+        << w.note;
+  }
 }
 
 TEST(HydrostaticCheck, KineticEnergyIsHalfRhoL0SquaredUSquaredOverTheFluid) {
