@@ -145,13 +145,32 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
     const auto& dc = cfg_.dam_break;
     const FrontGeometry geo{dc.column_width, dc.wall_x, norm(g_), dc.t_max};
     const std::string what = "RMS(Z - Z_ref)/RMS(Z_ref) for T <= t_max, Z = (front - wall_x)/L, T = t sqrt(2g/L)";
+    // "c reference points". A run that ends before the last of those with T <= t_max
+    // (a shortened run) compares only its start: the check then fails (measured NaN),
+    // and the note gives the partial RMS and how many points it reached.
+    const double t_end = front_.back().first * std::sqrt(2.0 * norm(g_) / dc.column_width);
+    auto points_note = [&](const Curve& ref, int c, double& rms) {
+      int eligible = 0;
+      for (const double T : ref.x) eligible += T > 0.0 && T <= dc.t_max ? 1 : 0;
+      std::string n = "; " + std::to_string(c) + " reference points";
+      if (c < eligible) {
+        char buf[240];
+        std::snprintf(buf, sizeof buf,
+                      " of the %d with T <= t_max: the run ends at T = %.3g, so the check is not evaluated (RMS over "
+                      "those %d: %.4g); run to T = t_max",
+                      eligible, t_end, c, rms);
+        n += buf;
+        rms = std::numeric_limits<double>::quiet_NaN();
+      }
+      return n;
+    };
     std::string note = what;
     double err = std::numeric_limits<double>::quiet_NaN();
     try {
       const Curve ref = read_curve_csv(dc.reference_file);
       int c = 0;
       err = front_rms(front_, ref, geo, 1.0, c);
-      note += "; " + std::to_string(c) + " reference points";
+      note += points_note(ref, c, err);
       // Diagnostic only (docs/fluid.md, "Dam break: the front's shape against
       // the references"): the time factor, 1 to 1.5, that fits best, when it
       // fits to less than half the error.
@@ -179,8 +198,9 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
       std::string n = what + "; against " + extra.file;
       try {
         int c = 0;
-        e = front_rms(front_, read_curve_csv(extra.file), geo, 1.0, c);
-        n += "; " + std::to_string(c) + " reference points";
+        const Curve ref = read_curve_csv(extra.file);
+        e = front_rms(front_, ref, geo, 1.0, c);
+        n += points_note(ref, c, e);
       } catch (const std::exception& ex) {
         n = ex.what();
       }

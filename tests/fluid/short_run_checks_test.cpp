@@ -63,6 +63,24 @@ TEST(WaveCheck, AWindowAfterTheRunOrAGaugeOffTheWaterSaysSo) {
   }
 }
 
+TEST(DamBreakCheck, ARunEndingBeforeTMaxIsNotEvaluated) {
+  // The check is an RMS over T <= t_max = 3; a run to t = 0.1 s (T = 1.4) reaches
+  // 3 of the refdata curve's 7 points. It passed or failed on those before.
+  test::CaseRun run("cases/dam_break/scene.yaml");
+  run.run_to(0.1);
+  std::vector<Check> cs;
+  run.fluid->checks(*run.ctx, cs);
+  for (const char* name : {"fluid.dam_break.front_rms", "fluid.dam_break.front_rms_koshizuka_oka_mps"}) {
+    const Check& c = named(cs, name);
+    EXPECT_TRUE(std::isnan(c.measured)) << name;
+    EXPECT_FALSE(c.pass) << name;
+    EXPECT_NE(c.note.find("with T <= t_max: the run ends at T = 1.4, so the check is not evaluated (RMS over those"),
+              std::string::npos)
+        << c.note;
+  }
+  EXPECT_NE(named(cs, "fluid.dam_break.front_rms").note.find("3 reference points of the 7"), std::string::npos);
+}
+
 TEST(HydrostaticCheck, KineticEnergyIsHalfRhoL0SquaredUSquaredOverTheFluid) {
   // After one step from rest every fluid particle has some velocity; the
   // record's energy is sum rho l0^2 |u|^2 / 2 over the fluid particles (the
