@@ -3,7 +3,9 @@
 // the case reports (probe CSV, creep-crack Φ(t/t_f) CSV and SVG). docs/solid.md, "Cases".
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -18,8 +20,10 @@ namespace mpsfsi {
 
 namespace {
 
-// Zero crossings (upward) of v(t) − mean, linear interpolation; frequency in Hz.
-double measured_frequency(const std::vector<std::pair<double, double>>& s) {
+// Zero crossings (upward) of v(t) − mean, linear interpolation; frequency in Hz (0 with
+// fewer than two crossings); `crossings` their number.
+double measured_frequency(const std::vector<std::pair<double, double>>& s, int& crossings) {
+  crossings = 0;
   if (s.size() < 4) return 0.0;
   double mean = 0.0;
   for (const auto& [t, v] : s) mean += v;
@@ -29,6 +33,7 @@ double measured_frequency(const std::vector<std::pair<double, double>>& s) {
     const double a = s[k - 1].second - mean, b = s[k].second - mean;
     if (a < 0.0 && b >= 0.0) up.push_back(s[k - 1].first + (s[k].first - s[k - 1].first) * (-a) / (b - a));
   }
+  crossings = static_cast<int>(up.size());
   if (up.size() < 2) return 0.0;
   return static_cast<double>(up.size() - 1) / (up.back() - up.front());
 }
@@ -123,14 +128,37 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
     const double I = c.h * c.h * c.h / 12.0, A = c.h, beta_l = 1.8751040687119611;
     const double f_eb = beta_l * beta_l / (2.0 * 3.14159265358979323846) *
                         std::sqrt(E * I / (ms.density * A * std::pow(c.L, 4)));
-    out.push_back(Check::make("solid.cantilever_first_frequency", measured_frequency(series_), f_eb, c.tolerance,
-                              true, "first bending frequency against Euler-Bernoulli clamped-free (1.8751^2/2pi) "
-                                    "sqrt(EI/(rho A L^4))"));
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    int crossings = 0;
+    const double f = measured_frequency(series_, crossings);
+    const double t_end = series_.empty() ? 0.0 : series_.back().first - series_.front().first;
+    std::string note = "first bending frequency against Euler-Bernoulli clamped-free (1.8751^2/2pi) "
+                       "sqrt(EI/(rho A L^4)); " + std::to_string(crossings) + " upward zero crossings of v(t) at `at`";
+    char buf[240];
+    if (crossings < 2) {
+      std::snprintf(buf, sizeof buf, ": fewer than two, so no period; run at least two periods (t >= %.3g s)",
+                    2.0 / f_eb);
+      note += buf;
+    }
+    out.push_back(Check::make("solid.cantilever_first_frequency", crossings >= 2 ? f : nan, f_eb, c.tolerance, true,
+                              note));
+    // Issue 3: no energy growth over energy_periods (20) periods of the measured
+    // oscillation; a shorter run is not evaluated.
     double growth = 0.0;
     if (!energy_.empty() && energy_.front().second > 0.0)
       for (const auto& [t, e] : energy_) growth = std::max(growth, e / energy_.front().second - 1.0);
-    out.push_back(Check::make("solid.energy_growth", growth, 0.0, c.energy_tolerance, false,
-                              "max over time of E(t)/E(0) - 1, E = kinetic + elastic"));
+    const double periods = crossings >= 2 ? t_end * f : 0.0;
+    std::snprintf(buf, sizeof buf, "max over time of E(t)/E(0) - 1, E = kinetic + elastic, over %.2f periods", periods);
+    std::string enote = buf;
+    if (periods < c.energy_periods * (1.0 - 1e-9)) {
+      std::snprintf(buf, sizeof buf,
+                    ": fewer than energy_periods (%g), so the check is not evaluated (growth so far %.3g); run to "
+                    "t >= %.3g s",
+                    c.energy_periods, growth, c.energy_periods / (f > 0.0 ? f : f_eb));
+      enote += buf;
+      growth = nan;
+    }
+    out.push_back(Check::make("solid.energy_growth", growth, 0.0, c.energy_tolerance, false, enote));
   }
   if (cfg_.creep_crack.enabled) {
     out.push_back(Check::make("solid.creep_crack_fractured", fracture_time_ ? 1.0 : 0.0, 1.0, 0.0, false,

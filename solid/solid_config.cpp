@@ -147,6 +147,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     must_be_on_solid(t, "at", k.at, cfg);
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");
     k.energy_tolerance = t.get_double("energy_tolerance", 0.01, Bounds::positive(), "1");
+    k.energy_periods = t.get_double("energy_periods", 20.0, Bounds::positive(), "periods");
     t.finish();
   }
   if (c.has("creep_crack")) {

@@ -79,6 +79,7 @@ struct FrequencyCheck {
   Vec2 at{};
   double tolerance = 0.03;
   double energy_tolerance = 0.01;  // allowed relative growth of the total energy
+  double energy_periods = 20.0;    // the energy check needs a run of at least this many periods
 };
 
 struct CreepCrackCheck {

@@ -4,6 +4,7 @@
 // cases are (.ci/run); the dynamic schemes run there in SolidCheckpoint.*ContinuesBitwise.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "solid_case_runner.hpp"
@@ -34,6 +35,31 @@ TEST(DynamicCase, ExplicitAndNewmarkAgreeAndConserveEnergy) {
     GTEST_SKIP() << "known gap: first frequency " << fn->measured << " Hz vs beam theory " << fn->reference
                  << " Hz (error " << 100 * fn->error << " %, issue 3 asks 3 %): the same surface-row stiffness "
                  << "and mass excess as the static cantilever";
+}
+
+// A run shorter than the checks need is not evaluated, and says so: the energy over
+// fewer than 20 periods, the frequency from fewer than two upward zero crossings
+// (session 22: they read "pass" and 0 Hz).
+TEST(DynamicCase, AShortRunIsNotEvaluated) {
+  auto four = test::run_case(kCases + "dynamic_newmark.yaml", {"time.end=0.5"});  // 4.1 periods
+  const Check* e4 = four->check("solid.energy_growth");
+  ASSERT_TRUE(e4);
+  EXPECT_TRUE(std::isnan(e4->measured));
+  EXPECT_FALSE(e4->pass);
+  EXPECT_NE(e4->note.find("over 4.09 periods: fewer than energy_periods (20), so the check is not evaluated"),
+            std::string::npos)
+      << e4->note;
+  EXPECT_TRUE(four->check("solid.cantilever_first_frequency")->pass);  // 4 crossings: a frequency
+  auto part = test::run_case(kCases + "dynamic_newmark.yaml", {"time.end=0.1"});  // 0.8 periods
+  const Check* f = part->check("solid.cantilever_first_frequency");
+  ASSERT_TRUE(f);
+  EXPECT_TRUE(std::isnan(f->measured));
+  EXPECT_NE(f->note.find("1 upward zero crossings of v(t) at `at`: fewer than two, so no period"), std::string::npos)
+      << f->note;
+  // energy_periods: 4 accepts the 4.1-period run
+  auto four_ok = test::run_case(kCases + "dynamic_newmark.yaml",
+                                {"time.end=0.5", "physics.0.solid.checks.frequency.energy_periods=4"});
+  EXPECT_TRUE(four_ok->check("solid.energy_growth")->pass) << four_ok->check("solid.energy_growth")->note;
 }
 
 }  // namespace
