@@ -112,10 +112,13 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
   if (cfg_.creep_bar.enabled && !series_.empty()) {
     const auto& c = cfg_.creep_bar;
     const MaterialSpec& ms = *mat_[probe_k_];
+    // The bar's material law (setup checked a given yield_stress against it); below
+    // the yield stress the bar does not creep.
+    const double over = std::max(0.0, c.stress - ms.yield_stress);
     double err = 0.0;
     for (const auto& [t, v] : series_) {
       if (t <= 0.0) continue;
-      const double ref = c.length * (c.stress / ms.young + ms.fluidity * (c.stress - c.yield_stress) * t);
+      const double ref = c.length * (c.stress / ms.young + ms.fluidity * over * t);
       err = std::max(err, std::abs(std::abs(v) - ref) / std::abs(ref));
     }
     out.push_back(Check::make("solid.viscoplastic_bar_end_displacement", err, 0.0, c.tolerance, false,

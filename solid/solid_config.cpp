@@ -130,7 +130,11 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.enabled = true;
     k.length = t.get_double("length", std::nullopt, Bounds::positive(), "m");
     k.stress = t.get_double("stress", std::nullopt, {}, "stress");
-    k.yield_stress = t.get_double("yield_stress", std::nullopt, Bounds::non_negative(), "stress");
+    if (t.has("yield_stress")) {
+      k.yield_stress = t.get_double("yield_stress", std::nullopt, Bounds::non_negative(), "stress");
+      k.yield_loc = t.loc("yield_stress");
+      k.yield_key = t.key_path("yield_stress");
+    }
     k.at = t.get_vec2("at", std::nullopt, {}, "m");
     must_be_on_solid(t, "at", k.at, cfg);
     k.component = t.get_string("component", std::string("y"), {"x", "y"}) == "x" ? 0 : 1;

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -66,7 +67,13 @@ struct FeReferenceCheck {
 
 struct CreepBarCheck {
   bool enabled = false;
-  double length = 0.0, stress = 0.0, yield_stress = 0.0;
+  double length = 0.0, stress = 0.0;
+  // The yield stress of the reference: the material's (NaN: not given). Given, it
+  // must be the material's (it was read apart from it, and a typo there made the
+  // reference another bar's); yield_loc/yield_key locate it for that error.
+  double yield_stress = std::numeric_limits<double>::quiet_NaN();
+  SourceLoc yield_loc;
+  std::string yield_key;
   Vec2 at{};
   int component = 1;
   double tolerance = 0.01;

@@ -199,7 +199,17 @@ void SolidPhysics::setup(RunContext& ctx) {
   p.add_field<Vec2>("external_force");
   store_ = &p;
   for (const ParticlePoint& q : cfg_.particle_points) check_on_solid(q.at, nearest(q.at), q.loc, q.key);
-  if (cfg_.creep_bar.enabled) probe_k_ = nearest(cfg_.creep_bar.at);
+  if (cfg_.creep_bar.enabled) {
+    probe_k_ = nearest(cfg_.creep_bar.at);
+    const CreepBarCheck& c = cfg_.creep_bar;
+    const MaterialSpec& ms = *mat_[probe_k_];
+    if (!std::isnan(c.yield_stress) && c.yield_stress != ms.yield_stress)
+      throw SceneError(c.yield_loc, c.yield_key,
+                       "the check's yield stress " + csv_number(c.yield_stress) + " is not that of the bar's material '" +
+                           ms.name + "' (" + csv_number(ms.yield_stress) +
+                           "); the reference u(t) = l[s/E + gamma (s - sY) t] is the material's law: remove the key "
+                           "(it defaults to the material's) or make the two equal");
+  }
   if (cfg_.frequency.enabled) probe_k_ = nearest(cfg_.frequency.at);
   if (cfg_.creep_crack.enabled) {
     probe_k_ = nearest(cfg_.creep_crack.a);

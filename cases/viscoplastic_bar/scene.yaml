@@ -31,4 +31,5 @@ physics:
         - {type: fixed, components: x, at: [1.25, 10]}
         - {type: traction, box: {min: [0, 0], max: [2.5, 0]}, value: [0, -30], distribution: consistent}
       checks:
-        creep_bar: {length: 10, stress: 30, yield_stress: 20, at: [1.25, 0], component: y, tolerance: 0.01}
+        # E, gamma and sigma_Y of the reference are the bar material's.
+        creep_bar: {length: 10, stress: 30, at: [1.25, 0], component: y, tolerance: 0.01}

@@ -141,6 +141,31 @@ TEST(Cases, ViscoplasticBar) {
   EXPECT_LT(err, 0.01);  // issue 3: within 1 % at every output time (measured 0.66 %)
 }
 
+// The creep_bar reference is the bar material's law (session 22: the check read its
+// own yield_stress, and a value that differed from the material's compared the run
+// with another bar). Below the yield stress the bar does not creep: the reference is
+// the elastic l s/E, which the run meets.
+TEST(Cases, ViscoplasticBarReferenceIsTheMaterialsLaw) {
+  const std::string scene = kCases + "viscoplastic_bar/scene.yaml";
+  try {
+    test::run_case(scene, {"physics.0.solid.checks.creep_bar.yield_stress=100"});
+    FAIL() << "a yield_stress other than the material's was accepted";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("creep_bar.yield_stress: the check's yield stress 100 is not that of the bar's material 'bar' "
+                     "(20)"),
+              std::string::npos)
+        << m;
+  }
+  auto same = test::run_case(scene, {"physics.0.solid.checks.creep_bar.yield_stress=20"});  // equal: accepted
+  EXPECT_LT(check_error(*same, "solid.viscoplastic_bar_end_displacement"), 0.01);
+  // sigma_Y above the load: elastic only, u = l s/E = 0.03 mm at every time (measured error
+  // 0.38 %, the elastic solve's; a reference that still crept with sigma_Y = 20 would be
+  // off by 0.3 mm, ten times u, after a day).
+  auto elastic = test::run_case(scene, {"materials.bar.yield_stress=1e9"});
+  EXPECT_LT(check_error(*elastic, "solid.viscoplastic_bar_end_displacement"), 0.01);
+}
+
 }  // namespace
 }  // namespace mpsfsi
 
