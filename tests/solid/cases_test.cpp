@@ -161,7 +161,7 @@ TEST(Cases, ViscoplasticBarReferenceIsTheMaterialsLaw) {
   EXPECT_LT(check_error(*same, "solid.viscoplastic_bar_end_displacement"), 0.01);
   // sigma_Y above the load: elastic only, u = l s/E = 0.03 mm at every time (measured error
   // 0.38 %, the elastic solve's; a reference that still crept with sigma_Y = 20 would be
-  // off by 0.3 mm, ten times u, after a day).
+  // off by l gamma (30 - 20) t = 0.1 mm, three times u, after a day).
   auto elastic = test::run_case(scene, {"materials.bar.yield_stress=1e9"});
   EXPECT_LT(check_error(*elastic, "solid.viscoplastic_bar_end_displacement"), 0.01);
 }
