@@ -1,7 +1,9 @@
 #include "solid/solid_config.hpp"
 
+#include <cmath>
 #include <exception>
 
+#include "common/io/csv_number.hpp"
 #include "common/scene/scene_reader.hpp"
 
 namespace mpsfsi {
@@ -106,6 +108,29 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.stress_x = t.get_double("stress_x", 0.5 * k.L, {}, "m");
     k.edge_margin = t.get_double("edge_margin", 2.0, Bounds::non_negative(), "spacings");
     must_be_on_solid(t, "L", k.origin + Vec2{k.L, 0.0}, cfg);  // the tip, origin + (L, 0)
+    // The reference is the beam that the scene supports and loads: the prescribed
+    // support (Eq. 31) and the end load must be the check's P, L, h and origin (a
+    // changed load with the check's P left as it was compared the run with another
+    // beam, silently).
+    auto num = [](double v) { return csv_number(v); };
+    double resultant_y = 0.0;
+    bool any_resultant = false;
+    for (std::size_t q = 0; q < cfg.boundaries.size(); ++q) {
+      const BoundarySpec& b = cfg.boundaries[q];
+      if (b.type == BoundaryType::prescribed &&
+          (b.P != k.P || b.L != k.L || b.h != k.h || b.origin.x != k.origin.x || b.origin.y != k.origin.y))
+        t.fail("P", "the check's beam (P " + num(k.P) + ", L " + num(k.L) + ", h " + num(k.h) + ", origin (" +
+                        num(k.origin.x) + ", " + num(k.origin.y) + ")) is not that of the prescribed support boundaries[" +
+                        std::to_string(q) + "] (P " + num(b.P) + ", L " + num(b.L) + ", h " + num(b.h) + ", origin (" +
+                        num(b.origin.x) + ", " + num(b.origin.y) + ")); give both the same beam");
+      if (b.type == BoundaryType::traction && b.resultant) {
+        resultant_y += b.resultant->y;
+        any_resultant = true;
+      }
+    }
+    if (any_resultant && std::abs(resultant_y - k.P) > 1e-9 * std::abs(k.P))
+      t.fail("P", "the check's end load P " + num(k.P) + " is not the tractions' resultant (y: " + num(resultant_y) +
+                      "); give the check the load the beam carries");
     t.finish();
   }
   if (c.has("fe_reference")) {

@@ -115,6 +115,28 @@ TEST(SolidSceneErrors, TractionOnInteriorParticles) {
   EXPECT_EQ(error_of(fixed + "{type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 100]}]\n"), "");
 }
 
+// The Timoshenko check's beam is the one the scene supports and loads (session 22: a
+// changed load or support with the check left as it was compared the run with another
+// beam).
+TEST(SolidSceneErrors, TimoshenkoCheckIsTheScenesBeam) {
+  auto section = [](const char* support_p, const char* resultant) {
+    return std::string("      boundaries:\n"
+                       "        - {type: prescribed, function: timoshenko, P: ") + support_p +
+           ", L: 4, h: 1, box: {min: [0, -0.5], max: [0, 0.5]}}\n"
+           "        - {type: traction, box: {min: [4, -0.5], max: [4, 0.5]}, value: [0, 1500], profile: parabolic, "
+           "resultant: [0, " + resultant + "]}\n"
+           "      checks:\n        timoshenko: {P: 1000, L: 4, h: 1}\n";
+  };
+  EXPECT_EQ(error_of(section("1000", "1000")), "");
+  EXPECT_NE(error_of(section("2000", "1000"))
+                .find("timoshenko.P: the check's beam (P 1000, L 4, h 1, origin (0, 0)) is not that of the prescribed "
+                      "support boundaries[0] (P 2000"),
+            std::string::npos);
+  EXPECT_NE(error_of(section("1000", "2000")).find("timoshenko.P: the check's end load P 1000 is not the tractions' "
+                                                   "resultant (y: 2000)"),
+            std::string::npos);
+}
+
 TEST(SolidSceneErrors, ValidSectionHasNoError) {
   EXPECT_EQ(error_of("      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n"), "");
 }
