@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/scene/scene_error.hpp"
 #include "common/vec.hpp"
 #include "fluid/amg_cycle.hpp"
 
@@ -88,6 +89,8 @@ struct WaveCheckConfig {
   double gauge_x = 0.0;     // m
   double depth = 0.0;       // h, still-water depth, m
   double floor_y = 0.0;     // m: y of the bed surface
+  SourceLoc depth_loc, gauge_loc;  // of `depth` and `gauge_x`: setup checks them against the still water
+  std::string depth_key, gauge_key;
   double window_from = 0.0; // s: wave height measured in [window_from, window_to]
   double window_to = 0.0;
   double tolerance = 0.10;  // relative, on H

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <stdexcept>
 
+#include "common/gauge.hpp"
 #include "common/kernel.hpp"
 #include "common/operators.hpp"
 #include "fluid/blowup_hint.hpp"
@@ -95,6 +97,25 @@ void MpsFluid::setup(RunContext& ctx) {
   number_density(nd, ps.field<double>("number_density"), cfg_.weight_cap * l0_);
   detect_free_surface(nd, role_, ps.field<double>("number_density"), cfg_.beta, n0_n_,
                       cfg_.surface_count_ratio * lattice_neighbours_n_, ps.field<std::uint8_t>("free_surface"));
+  // The wave check's theory is for the still-water depth h it is given: it must be the
+  // tank's at the gauge (the water's surface, l0/2 above the top particles, minus the bed
+  // surface floor_y), within half a spacing. A changed tank with the check's h left as
+  // it was compared the run with another tank's wave.
+  if (cfg_.wave.enabled) {
+    const WaveCheckConfig& wc = cfg_.wave;
+    const double d0 = read_gauge(ps.kind(), ps.position(), wc.gauge_x, l0_).elevation - wc.floor_y;
+    if (!std::isfinite(d0))
+      throw SceneError(wc.gauge_loc, wc.gauge_key,
+                       "no fluid particle within a spacing of gauge_x at the start: put the gauge over the water");
+    if (!(std::abs(d0 - wc.depth) <= 0.5 * l0_)) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "the still water at gauge_x is %.4g m deep (its surface above the bed surface floor_y %.4g m), "
+                    "not %.4g m; give the tank's depth (or floor_y)",
+                    d0, wc.floor_y, wc.depth);
+      throw SceneError(wc.depth_loc, wc.depth_key, buf);
+    }
+  }
 }
 
 double MpsFluid::max_dt(const RunContext& ctx) const {

@@ -119,6 +119,10 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
       w.fail("gauge_x", "is outside the domain's x range: no fluid can be there; put the gauge over the water");
     wc.depth = w.get_double("depth", std::nullopt, Bounds::positive(), "m");
     wc.floor_y = w.get_double("floor_y", 0.0, {}, "m");
+    wc.depth_loc = w.loc("depth");
+    wc.depth_key = w.key_path("depth");
+    wc.gauge_loc = w.loc("gauge_x");
+    wc.gauge_key = w.key_path("gauge_x");
     wc.window_from = w.get_double("window_from", std::nullopt, Bounds::non_negative(), "s");
     wc.window_to = w.get_double("window_to", std::nullopt, Bounds::positive(), "s");
     if (wc.window_to <= wc.window_from) w.fail("window_to", "must be larger than window_from");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/scene/scene_error.hpp"
 #include "tests/fluid/case_runner.hpp"
 
 namespace mpsfsi {
@@ -37,7 +38,7 @@ TEST(HydrostaticCheck, ARunEndingBeforeItsWindowsSaysSo) {
   EXPECT_NE(e.note.find("a window has no steps: the run ends at 0.01 s"), std::string::npos) << e.note;
 }
 
-TEST(WaveCheck, AWindowAfterTheRunOrAGaugeOffTheWaterSaysSo) {
+TEST(WaveCheck, AWindowAfterTheRunSaysSo) {
   {
     test::CaseRun run("cases/wave_tank/scene.yaml");  // window 2.6 - 4.0 s
     run.steps(5);
@@ -49,18 +50,31 @@ TEST(WaveCheck, AWindowAfterTheRunOrAGaugeOffTheWaterSaysSo) {
     EXPECT_NE(w.note.find("no step in the window: the run ends at 0.01 s, before window_from 2.6 s"), std::string::npos)
         << w.note;
   }
-  {
-    // x = 2.55 m: inside the domain, beyond the far wall (its first layer at 2.50 m).
-    test::CaseRun run("cases/wave_tank/scene.yaml", {"physics.0.fluid.checks.wave.gauge_x=2.55",
-                                                     "physics.0.fluid.checks.wave.window_from=0.002"});
-    run.steps(5);
-    std::vector<Check> cs;
-    run.fluid->checks(*run.ctx, cs);
-    const Check& w = named(cs, "fluid.wave.height");
-    EXPECT_TRUE(std::isnan(w.measured));
-    EXPECT_NE(w.note.find("no fluid particle within a spacing of gauge_x at any step of the window"), std::string::npos)
-        << w.note;
-  }
+}
+
+// The theory is for the depth the check is given: at setup it must be the tank's still
+// water at the gauge, and the gauge must stand over water.
+TEST(WaveCheck, DepthAndGaugeAreTheTanks) {
+  auto error_of = [](const std::vector<std::string>& sets) {
+    try {
+      test::CaseRun run("cases/wave_tank/scene.yaml", sets);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of({}), "");
+  EXPECT_NE(error_of({"physics.0.fluid.checks.wave.depth=0.2"})
+                .find("wave.depth: the still water at gauge_x is 0.15 m deep (its surface above the bed surface "
+                      "floor_y -0.005 m), not 0.2 m"),
+            std::string::npos);
+  // deeper water, the check left at 0.15 m
+  EXPECT_NE(error_of({"regions.water.max=[2.49,0.24]"}).find("the still water at gauge_x is 0.25 m deep"),
+            std::string::npos);
+  // x = 2.55 m: inside the domain, beyond the far wall (its first layer at 2.50 m)
+  EXPECT_NE(error_of({"physics.0.fluid.checks.wave.gauge_x=2.55"})
+                .find("wave.gauge_x: no fluid particle within a spacing of gauge_x at the start"),
+            std::string::npos);
 }
 
 TEST(DamBreakCheck, ARunEndingBeforeTMaxIsNotEvaluated) {
