@@ -78,8 +78,10 @@ struct DamBreakCheckConfig {
   std::string reference_file;  // CSV "T,Z" (refdata); relative paths from the scene's folder
   std::vector<DamBreakExtraReference> also_against;
   double column_width = 0.0;   // L, m
+  SourceLoc width_loc;         // of `column_width`: setup checks it against the water column
+  std::string width_key;
   double wall_x = 0.0;         // m: x of the wall the front is measured from
-  double floor_y = 0.0;        // m: y of the floor surface
+  double floor_y = 0.0;        // m: the front is sought within 2 l0 above it (the bottom fluid row)
   double t_max = 3.0;          // largest T = t sqrt(2 g / L) compared
   double tolerance = 0.05;     // on RMS(Z - Z_ref) / RMS(Z_ref)
 };

@@ -97,6 +97,31 @@ void MpsFluid::setup(RunContext& ctx) {
   number_density(nd, ps.field<double>("number_density"), cfg_.weight_cap * l0_);
   detect_free_surface(nd, role_, ps.field<double>("number_density"), cfg_.beta, n0_n_,
                       cfg_.surface_count_ratio * lattice_neighbours_n_, ps.field<std::uint8_t>("free_surface"));
+  // The dam-break references are for a column L wide (from wall_x) and 2L high: the
+  // water as built must be that column, within half a spacing (each particle carries
+  // the l0 x l0 square around it).
+  if (cfg_.dam_break.enabled) {
+    const DamBreakCheckConfig& dc = cfg_.dam_break;
+    double xmax = -std::numeric_limits<double>::infinity(), ymin = std::numeric_limits<double>::infinity();
+    double ymax = -ymin;
+    const auto pos = ps.position();
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (role_[i] == Role::fluid) {
+        xmax = std::max(xmax, pos[i].x);
+        ymin = std::min(ymin, pos[i].y);
+        ymax = std::max(ymax, pos[i].y);
+      }
+    const double width = xmax + 0.5 * l0_ - dc.wall_x, height = ymax - ymin + l0_;
+    if (!(std::abs(width - dc.column_width) <= 0.5 * l0_ && std::abs(height - 2.0 * dc.column_width) <= 0.5 * l0_)) {
+      char buf[300];
+      std::snprintf(buf, sizeof buf,
+                    "the water is %.4g m wide (from wall_x %.4g m) and %.4g m high, not the column L = %.4g m wide "
+                    "and 2L high that the references are for; give the column's width (or wall_x), or make the "
+                    "water region L x 2L",
+                    width, dc.wall_x, height, dc.column_width);
+      throw SceneError(dc.width_loc, dc.width_key, buf);
+    }
+  }
   // The wave check's theory is for the still-water depth h it is given: it must be the
   // tank's at the gauge (the water's surface, l0/2 above the top particles, minus the bed
   // surface floor_y), within half a spacing. A changed tank with the check's h left as

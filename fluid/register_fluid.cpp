@@ -104,6 +104,8 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
       dc.also_against.push_back(std::move(e));
     }
     dc.column_width = d.get_double("column_width", std::nullopt, Bounds::positive(), "m");
+    dc.width_loc = d.loc("column_width");
+    dc.width_key = d.key_path("column_width");
     dc.wall_x = d.get_double("wall_x", 0.0, {}, "m");
     dc.floor_y = d.get_double("floor_y", 0.0, {}, "m");
     dc.t_max = d.get_double("t_max", 3.0, Bounds::positive(), "1");

@@ -95,6 +95,34 @@ TEST(DamBreakCheck, ARunEndingBeforeTMaxIsNotEvaluated) {
   EXPECT_NE(named(cs, "fluid.dam_break.front_rms").note.find("3 reference points of the 7"), std::string::npos);
 }
 
+// The references are for a column L wide and 2L high: the water as built must be it
+// (session 22: a changed column, or a refined lattice with wall_x left at the coarse
+// one's, was normalised by the check's L all the same).
+TEST(DamBreakCheck, TheWaterIsTheReferencesColumn) {
+  auto error_of = [](const std::vector<std::string>& sets) {
+    try {
+      test::CaseRun run("cases/dam_break/scene.yaml", sets);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of({}), "");
+  EXPECT_NE(error_of({"physics.0.fluid.checks.dam_break.column_width=0.2"})
+                .find("dam_break.column_width: the water is 0.1 m wide (from wall_x -0.0025 m) and 0.2 m high, not "
+                      "the column L = 0.2 m wide and 2L high"),
+            std::string::npos);
+  EXPECT_NE(error_of({"regions.water.max=[0.095,0.095]"}).find("0.1 m wide (from wall_x -0.0025 m) and 0.1 m high"),
+            std::string::npos);
+  // L/40 needs the wall's surface at -l0/2 = -0.00125 m (docs/fluid.md): with the L/20
+  // wall_x the column reads 1.25 mm too wide
+  const std::vector<std::string> l40 = {"spacing=0.0025", "regions.water.max=[0.0975,0.1975]"};
+  EXPECT_NE(error_of(l40).find("the water is 0.1013 m wide"), std::string::npos);
+  std::vector<std::string> ok = l40;
+  ok.push_back("physics.0.fluid.checks.dam_break.wall_x=-0.00125");
+  EXPECT_EQ(error_of(ok), "");
+}
+
 TEST(HydrostaticCheck, KineticEnergyIsHalfRhoL0SquaredUSquaredOverTheFluid) {
   // After one step from rest every fluid particle has some velocity; the
   // record's energy is sum rho l0^2 |u|^2 / 2 over the fluid particles (the
