@@ -102,6 +102,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.P = t.get_double("P", std::nullopt, {}, "force");
     k.L = t.get_double("L", std::nullopt, Bounds::positive(), "m");
     k.h = t.get_double("h", std::nullopt, Bounds::positive(), "m");
+    k.beam = {t.loc("L"), t.loc("h"), t.key_path("L"), t.key_path("h")};
     k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
     k.tolerance = t.get_double("tolerance", 0.01, Bounds::positive(), "1");
     k.stress_tolerance = t.get_double("stress_tolerance", 0.05, Bounds::positive(), "1");
@@ -172,6 +173,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.enabled = true;
     k.L = t.get_double("L", std::nullopt, Bounds::positive(), "m");
     k.h = t.get_double("h", std::nullopt, Bounds::positive(), "m");
+    k.beam = {t.loc("L"), t.loc("h"), t.key_path("L"), t.key_path("h")};
     k.at = t.get_vec2("at", std::nullopt, {}, "m");
     must_be_on_solid(t, "at", k.at, cfg);
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");

@@ -49,9 +49,17 @@ struct BoundarySpec {
   double until = -1.0;              // loads: removed after this time (s); < 0 = always
 };
 
+// Where a check's beam length L and depth h were given (setup checks them against the
+// solid's extent).
+struct BeamKeys {
+  SourceLoc l_loc, h_loc;
+  std::string l_key, h_key;
+};
+
 struct TimoshenkoCheck {
   bool enabled = false;
   double P = 0.0, L = 0.0, h = 0.0;
+  BeamKeys beam;
   Vec2 origin{};
   double tolerance = 0.01, stress_tolerance = 0.05, stress_x = 0.0, edge_margin = 0.0;
 };
@@ -83,6 +91,7 @@ struct FrequencyCheck {
   bool enabled = false;
   double expected = 0.0;  // Hz; 0 = Euler-Bernoulli clamped-free from L, h
   double L = 0.0, h = 0.0;
+  BeamKeys beam;
   Vec2 at{};
   double tolerance = 0.03;
   double energy_tolerance = 0.01;  // allowed relative growth of the total energy

@@ -199,6 +199,24 @@ void SolidPhysics::setup(RunContext& ctx) {
   p.add_field<Vec2>("external_force");
   store_ = &p;
   for (const ParticlePoint& q : cfg_.particle_points) check_on_solid(q.at, nearest(q.at), q.loc, q.key);
+  // A beam check's L and h are the solid's length and depth (its particles' extent in x
+  // and y, within a spacing): a changed beam with the check left as it was compared the
+  // run with another beam's theory.
+  auto beam_is_the_solid = [&](double L, double h, const BeamKeys& keys) {
+    Vec2 lo = model_->bonds().x0.front(), hi = lo;
+    for (const Vec2& x : model_->bonds().x0) {
+      lo = {std::min(lo.x, x.x), std::min(lo.y, x.y)};
+      hi = {std::max(hi.x, x.x), std::max(hi.y, x.y)};
+    }
+    const bool l_off = std::abs(hi.x - lo.x - L) > l0_ * (1.0 + 1e-9);
+    if (l_off || std::abs(hi.y - lo.y - h) > l0_ * (1.0 + 1e-9))
+      throw SceneError(l_off ? keys.l_loc : keys.h_loc, l_off ? keys.l_key : keys.h_key,
+                       "the check's beam is " + csv_number(L) + " long and " + csv_number(h) +
+                           " deep, and the solid's particles span " + csv_number(hi.x - lo.x) + " in x and " +
+                           csv_number(hi.y - lo.y) + " in y; give the check the solid's L and h");
+  };
+  if (cfg_.timoshenko.enabled) beam_is_the_solid(cfg_.timoshenko.L, cfg_.timoshenko.h, cfg_.timoshenko.beam);
+  if (cfg_.frequency.enabled) beam_is_the_solid(cfg_.frequency.L, cfg_.frequency.h, cfg_.frequency.beam);
   if (cfg_.creep_bar.enabled) {
     probe_k_ = nearest(cfg_.creep_bar.at);
     const CreepBarCheck& c = cfg_.creep_bar;

@@ -137,6 +137,20 @@ TEST(SolidSceneErrors, TimoshenkoCheckIsTheScenesBeam) {
             std::string::npos);
 }
 
+// A beam check's L and h are the solid's (kBase: a 4 x 1 beam).
+TEST(SolidSceneErrors, BeamChecksAreTheSolidsBeam) {
+  const std::string fixed = "      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n";
+  EXPECT_EQ(error_of(fixed + "      checks:\n        timoshenko: {P: 1, L: 4, h: 1}\n"), "");
+  EXPECT_NE(error_of(fixed + "      checks:\n        timoshenko: {P: 1, L: 4, h: 2}\n")
+                .find("timoshenko.h: the check's beam is 4 long and 2 deep, and the solid's particles span 4 in x and "
+                      "1 in y"),
+            std::string::npos);
+  EXPECT_NE(error_of("      scheme: newmark\n" + fixed +
+                     "      checks:\n        frequency: {L: 3, h: 1, at: [3, 0]}\n")
+                .find("frequency.L: the check's beam is 3 long"),
+            std::string::npos);
+}
+
 TEST(SolidSceneErrors, ValidSectionHasNoError) {
   EXPECT_EQ(error_of("      boundaries: [{type: fixed, box: {min: [0, -0.5], max: [0, 0.5]}}]\n"), "");
 }
