@@ -156,6 +156,8 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.enabled = true;
     k.length = t.get_double("length", std::nullopt, Bounds::positive(), "m");
     k.stress = t.get_double("stress", std::nullopt, {}, "stress");
+    k.length_loc = t.loc("length");
+    k.length_key = t.key_path("length");
     if (t.has("yield_stress")) {
       k.yield_stress = t.get_double("yield_stress", std::nullopt, Bounds::non_negative(), "stress");
       k.yield_loc = t.loc("yield_stress");
@@ -165,6 +167,17 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     must_be_on_solid(t, "at", k.at, cfg);
     k.component = t.get_string("component", std::string("y"), {"x", "y"}) == "x" ? 0 : 1;
     k.tolerance = t.get_double("tolerance", 0.01, Bounds::positive(), "1");
+    // The reference's stress is the bar's load: a uniform traction along the bar.
+    bool loaded = false, any = false;
+    for (const BoundarySpec& b : cfg.boundaries)
+      if (b.type == BoundaryType::traction && !b.parabolic) {
+        any = true;
+        loaded = loaded || std::abs(std::abs(k.component == 0 ? b.value.x : b.value.y) - std::abs(k.stress)) <=
+                               1e-12 * std::abs(k.stress);
+      }
+    if (any && !loaded)
+      t.fail("stress", "no uniform traction of the boundaries pulls the bar with " + csv_number(k.stress) +
+                           " along " + (k.component == 0 ? "x" : "y") + "; give the check the bar's load");
     t.finish();
   }
   if (c.has("frequency")) {

@@ -76,6 +76,8 @@ struct FeReferenceCheck {
 struct CreepBarCheck {
   bool enabled = false;
   double length = 0.0, stress = 0.0;
+  SourceLoc length_loc;  // of `length`: setup checks it against the bar
+  std::string length_key;
   // The yield stress of the reference: the material's (NaN: not given). Given, it
   // must be the material's (it was read apart from it, and a typo there made the
   // reference another bar's); yield_loc/yield_key locate it for that error.

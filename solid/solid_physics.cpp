@@ -217,6 +217,19 @@ void SolidPhysics::setup(RunContext& ctx) {
   };
   if (cfg_.timoshenko.enabled) beam_is_the_solid(cfg_.timoshenko.L, cfg_.timoshenko.h, cfg_.timoshenko.beam);
   if (cfg_.frequency.enabled) beam_is_the_solid(cfg_.frequency.L, cfg_.frequency.h, cfg_.frequency.beam);
+  if (cfg_.creep_bar.enabled) {  // the bar's length along the check's component
+    const CreepBarCheck& c = cfg_.creep_bar;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec2& x : model_->bonds().x0) {
+      lo = std::min(lo, c.component == 0 ? x.x : x.y);
+      hi = std::max(hi, c.component == 0 ? x.x : x.y);
+    }
+    if (std::abs(hi - lo - c.length) > l0_ * (1.0 + 1e-9))
+      throw SceneError(c.length_loc, c.length_key,
+                       "the check's bar is " + csv_number(c.length) + " long, and the solid's particles span " +
+                           csv_number(hi - lo) + " along " + (c.component == 0 ? "x" : "y") +
+                           "; give the check the bar's length");
+  }
   if (cfg_.creep_bar.enabled) {
     probe_k_ = nearest(cfg_.creep_bar.at);
     const CreepBarCheck& c = cfg_.creep_bar;

@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/reference_curve.hpp"
 
@@ -156,6 +159,19 @@ TEST(Cases, ViscoplasticBarReferenceIsTheMaterialsLaw) {
                      "(20)"),
               std::string::npos)
         << m;
+  }
+  // The bar's length and load are the check's too.
+  for (const auto& [set, says] : std::vector<std::pair<std::string, std::string>>{
+           {"physics.0.solid.checks.creep_bar.length=12",
+            "creep_bar.length: the check's bar is 12 long, and the solid's particles span 10 along y"},
+           {"physics.0.solid.checks.creep_bar.stress=40",
+            "creep_bar.stress: no uniform traction of the boundaries pulls the bar with 40 along y"}}) {
+    try {
+      test::run_case(scene, {set});
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
   }
   auto same = test::run_case(scene, {"physics.0.solid.checks.creep_bar.yield_stress=20"});  // equal: accepted
   EXPECT_LT(check_error(*same, "solid.viscoplastic_bar_end_displacement"), 0.01);
