@@ -145,6 +145,8 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
       t.fail("file", std::string(e.what()) + "; give a CSV with a header line and rows 'y,ux,uy'");
     }
     k.x = t.get_double("x", std::nullopt, {}, "m");
+    k.x_loc = t.loc("x");
+    k.x_key = t.key_path("x");
     k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
     must_be_on_solid(t, "origin", k.origin, cfg);
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");

@@ -69,6 +69,8 @@ struct FeReferenceCheck {
   std::string file;
   std::vector<std::array<double, 3>> rows;  // (y, ux, uy) of the file, read with the scene
   double x = 0.0;       // edge where the reference applies, m
+  SourceLoc x_loc;      // of `x`: setup checks that it is an edge of the solid
+  std::string x_key;
   Vec2 origin{};        // reference point (centre), displacements relative to it
   double tolerance = 0.03;
 };

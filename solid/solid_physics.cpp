@@ -107,20 +107,7 @@ void SolidPhysics::setup(RunContext& ctx) {
     vp.push_back(v);
   }
   Bonds bonds = build_bonds(p.position(), members, cfg_.re_spacings * l0_, l0_, cfg_.cracks);
-  // A crack that cuts no bond (drawn off the solid, or along a row of bonds) would
-  // change nothing; say so instead of running the uncracked solid.
-  for (std::size_t c = 0; c < cfg_.cracks.size(); ++c) {
-    bool cuts = false;
-    for (std::size_t k = 0; k < bonds.size() && !cuts; ++k)
-      for (std::size_t e = bonds.offset[k]; e < bonds.offset[k + 1] && !cuts; ++e)
-        cuts = segments_cross(bonds.x0[k], bonds.x0[bonds.j[e]], cfg_.cracks[c].a, cfg_.cracks[c].b);
-    if (!cuts)
-      throw SceneError(cfg_.crack_locs[c], cfg_.crack_keys[c],
-                       "the crack from (" + csv_number(cfg_.cracks[c].a.x) + ", " + csv_number(cfg_.cracks[c].a.y) +
-                           ") to (" + csv_number(cfg_.cracks[c].b.x) + ", " + csv_number(cfg_.cracks[c].b.y) +
-                           ") cuts no bond of the solid: it lies off the solid or along its particles; "
-                           "draw it across the solid, between rows of particles");
-  }
+  check_cracks_cut(bonds);
   phi_.assign(bonds.size(), 1.0);
   if (cfg_.surface == SurfaceModel::trapezoid) phi_ = apply_trapezoid_surface(bonds);
   for (std::size_t k = 0; k < rho.size(); ++k) rho[k] *= phi_[k];  // mass of the particle's cell share
@@ -198,49 +185,8 @@ void SolidPhysics::setup(RunContext& ctx) {
   // to its loads at every step. Zero unless someone writes it.
   p.add_field<Vec2>("external_force");
   store_ = &p;
-  for (const ParticlePoint& q : cfg_.particle_points) check_on_solid(q.at, nearest(q.at), q.loc, q.key);
-  // A beam check's L and h are the solid's length and depth (its particles' extent in x
-  // and y, within a spacing): a changed beam with the check left as it was compared the
-  // run with another beam's theory.
-  auto beam_is_the_solid = [&](double L, double h, const BeamKeys& keys) {
-    Vec2 lo = model_->bonds().x0.front(), hi = lo;
-    for (const Vec2& x : model_->bonds().x0) {
-      lo = {std::min(lo.x, x.x), std::min(lo.y, x.y)};
-      hi = {std::max(hi.x, x.x), std::max(hi.y, x.y)};
-    }
-    const bool l_off = std::abs(hi.x - lo.x - L) > l0_ * (1.0 + 1e-9);
-    if (l_off || std::abs(hi.y - lo.y - h) > l0_ * (1.0 + 1e-9))
-      throw SceneError(l_off ? keys.l_loc : keys.h_loc, l_off ? keys.l_key : keys.h_key,
-                       "the check's beam is " + csv_number(L) + " long and " + csv_number(h) +
-                           " deep, and the solid's particles span " + csv_number(hi.x - lo.x) + " in x and " +
-                           csv_number(hi.y - lo.y) + " in y; give the check the solid's L and h");
-  };
-  if (cfg_.timoshenko.enabled) beam_is_the_solid(cfg_.timoshenko.L, cfg_.timoshenko.h, cfg_.timoshenko.beam);
-  if (cfg_.frequency.enabled) beam_is_the_solid(cfg_.frequency.L, cfg_.frequency.h, cfg_.frequency.beam);
-  if (cfg_.creep_bar.enabled) {  // the bar's length along the check's component
-    const CreepBarCheck& c = cfg_.creep_bar;
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const Vec2& x : model_->bonds().x0) {
-      lo = std::min(lo, c.component == 0 ? x.x : x.y);
-      hi = std::max(hi, c.component == 0 ? x.x : x.y);
-    }
-    if (std::abs(hi - lo - c.length) > l0_ * (1.0 + 1e-9))
-      throw SceneError(c.length_loc, c.length_key,
-                       "the check's bar is " + csv_number(c.length) + " long, and the solid's particles span " +
-                           csv_number(hi - lo) + " along " + (c.component == 0 ? "x" : "y") +
-                           "; give the check the bar's length");
-  }
-  if (cfg_.creep_bar.enabled) {
-    probe_k_ = nearest(cfg_.creep_bar.at);
-    const CreepBarCheck& c = cfg_.creep_bar;
-    const MaterialSpec& ms = *mat_[probe_k_];
-    if (!std::isnan(c.yield_stress) && c.yield_stress != ms.yield_stress)
-      throw SceneError(c.yield_loc, c.yield_key,
-                       "the check's yield stress " + csv_number(c.yield_stress) + " is not that of the bar's material '" +
-                           ms.name + "' (" + csv_number(ms.yield_stress) +
-                           "); the reference u(t) = l[s/E + gamma (s - sY) t] is the material's law: remove the key "
-                           "(it defaults to the material's) or make the two equal");
-  }
+  check_the_checks();  // their points, beams and bars are the solid's (solid_physics_check_scene.cpp)
+  if (cfg_.creep_bar.enabled) probe_k_ = nearest(cfg_.creep_bar.at);
   if (cfg_.frequency.enabled) probe_k_ = nearest(cfg_.frequency.at);
   if (cfg_.creep_crack.enabled) {
     probe_k_ = nearest(cfg_.creep_crack.a);

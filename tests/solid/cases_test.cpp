@@ -50,6 +50,22 @@ std::array<double, 3> cantilever_tip_errors(const std::string& surface, const st
   return e;
 }
 
+// The FE reference is the loaded edge's displacement: its x must be an edge (session 22:
+// x = 20 compared an interior line with it, and x = 50 matched no point and read 1e300).
+TEST(Cases, TensilePlateReferenceIsAnEdge) {
+  for (const char* x : {"20", "50"}) {
+    try {
+      test::run_case(kCases + "tensile_plate/scene.yaml", {std::string("physics.0.solid.checks.fe_reference.x=") + x});
+      ADD_FAILURE() << "x = " << x << " was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("fe_reference.x: x = ") + x +
+                                           " is not an edge of the solid (its particles span x = 0 to 32)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(Cases, TensilePlateConvergesToFeReference) {
   // The case (surface: ghost) at 289 and 1089 particles (spacing 2 and 1), and the paper's
   // literal model at 289 for comparison (its known gap: 3.41 %).
