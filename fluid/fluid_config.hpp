@@ -57,6 +57,8 @@ struct HydrostaticCheckConfig {
   double bottom_x_min = -1e300, bottom_x_max = 1e300;   // m: x range of the bottom pressure
   double average_from = 0.0;  // s: pressure is averaged over [average_from, end]
   double tolerance = 0.02;    // on RMS(p - rho g (y_s - y)) / (rho g H)
+  SourceLoc loc;              // of the check's map: setup checks that its boxes hold wall particles
+  std::string key;
   // kinetic_energy: {peak_until, late_from, max_ratio}: the fluid's kinetic
   // energy must decay after settling: its mean over [late_from, end] below
   // max_ratio times its peak over [0, peak_until].

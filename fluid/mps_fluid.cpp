@@ -97,6 +97,29 @@ void MpsFluid::setup(RunContext& ctx) {
   number_density(nd, ps.field<double>("number_density"), cfg_.weight_cap * l0_);
   detect_free_surface(nd, role_, ps.field<double>("number_density"), cfg_.beta, n0_n_,
                       cfg_.surface_count_ratio * lattice_neighbours_n_, ps.field<std::uint8_t>("free_surface"));
+  // The hydrostatic check's profile and bottom band must hold wall particles of its
+  // region (the walls of a hydrostatic tank do not move): an empty box gave NaN at the
+  // end of the run without a reason.
+  if (cfg_.hydrostatic.enabled) {
+    const HydrostaticCheckConfig& hc = cfg_.hydrostatic;
+    const auto pos = ps.position();
+    const auto kind = ps.kind();
+    const auto region = ps.field<std::int32_t>("region");
+    int profile = 0, bottom = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (kind[i] != Kind::wall || region[i] != hc.wall_region_index) continue;
+      const Vec2 x = pos[i];
+      profile += x.x >= hc.x_min && x.x <= hc.x_max && x.y >= hc.y_min ? 1 : 0;
+      bottom += x.y >= hc.bottom_y_min && x.y <= hc.bottom_y_max && x.x >= hc.bottom_x_min && x.x <= hc.bottom_x_max;
+    }
+    if (profile == 0 || bottom == 0)
+      throw SceneError(hc.loc, hc.key + (profile == 0 ? ".x_min" : ".bottom_y_min"),
+                       std::string("no wall particle of region '") + hc.wall_region + "' lies in the " +
+                           (profile == 0 ? "profile box (x_min .. x_max, y >= y_min)"
+                                         : "bottom band (bottom_x_min .. bottom_x_max, bottom_y_min .. bottom_y_max)") +
+                           "; put it on the wall's inner layer (a wall layer's centre is l0/2 .. 3 l0/2 outside the "
+                           "water)");
+  }
   // The dam-break references are for a column L wide (from wall_x) and 2L high: the
   // water as built must be that column, within half a spacing (each particle carries
   // the l0 x l0 square around it).

@@ -73,6 +73,8 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     hc.bottom_x_max = h.get_double("bottom_x_max", big, {}, "m");
     hc.average_from = h.get_double("average_from", 0.0, Bounds::non_negative(), "s");
     hc.tolerance = h.get_double("tolerance", 0.02, Bounds::positive(), "1");
+    hc.loc = h.loc();
+    hc.key = c.key_path("hydrostatic");
     if (h.has("kinetic_energy")) {
       SceneReader k = h.child("kinetic_energy");
       hc.energy_enabled = true;

@@ -123,6 +123,26 @@ TEST(DamBreakCheck, TheWaterIsTheReferencesColumn) {
   EXPECT_EQ(error_of(ok), "");
 }
 
+// The profile box and the bottom band must hold wall particles of the region (a box
+// off the wall gave NaN at the end of the run, without a reason).
+TEST(HydrostaticCheck, ItsBoxesHoldWallParticles) {
+  auto error_of = [](const std::vector<std::string>& sets) {
+    try {
+      test::CaseRun run("cases/hydrostatic/scene.yaml", sets);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of({}), "");
+  EXPECT_NE(error_of({"physics.0.fluid.checks.hydrostatic.x_max=-0.02"})
+                .find("hydrostatic.x_min: no wall particle of region 'tank' lies in the profile box"),
+            std::string::npos);
+  EXPECT_NE(error_of({"physics.0.fluid.checks.hydrostatic.bottom_y_max=-0.016"})
+                .find("hydrostatic.bottom_y_min: no wall particle of region 'tank' lies in the bottom band"),
+            std::string::npos);
+}
+
 TEST(HydrostaticCheck, KineticEnergyIsHalfRhoL0SquaredUSquaredOverTheFluid) {
   // After one step from rest every fluid particle has some velocity; the
   // record's energy is sum rho l0^2 |u|^2 / 2 over the fluid particles (the
