@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <stdexcept>
 
-#include "common/gauge.hpp"
 #include "common/kernel.hpp"
 #include "common/operators.hpp"
 #include "fluid/blowup_hint.hpp"
@@ -97,73 +95,7 @@ void MpsFluid::setup(RunContext& ctx) {
   number_density(nd, ps.field<double>("number_density"), cfg_.weight_cap * l0_);
   detect_free_surface(nd, role_, ps.field<double>("number_density"), cfg_.beta, n0_n_,
                       cfg_.surface_count_ratio * lattice_neighbours_n_, ps.field<std::uint8_t>("free_surface"));
-  // The hydrostatic check's profile and bottom band must hold wall particles of its
-  // region (the walls of a hydrostatic tank do not move): an empty box gave NaN at the
-  // end of the run without a reason.
-  if (cfg_.hydrostatic.enabled) {
-    const HydrostaticCheckConfig& hc = cfg_.hydrostatic;
-    const auto pos = ps.position();
-    const auto kind = ps.kind();
-    const auto region = ps.field<std::int32_t>("region");
-    int profile = 0, bottom = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (kind[i] != Kind::wall || region[i] != hc.wall_region_index) continue;
-      const Vec2 x = pos[i];
-      profile += x.x >= hc.x_min && x.x <= hc.x_max && x.y >= hc.y_min ? 1 : 0;
-      bottom += x.y >= hc.bottom_y_min && x.y <= hc.bottom_y_max && x.x >= hc.bottom_x_min && x.x <= hc.bottom_x_max;
-    }
-    if (profile == 0 || bottom == 0)
-      throw SceneError(hc.loc, hc.key + (profile == 0 ? ".x_min" : ".bottom_y_min"),
-                       std::string("no wall particle of region '") + hc.wall_region + "' lies in the " +
-                           (profile == 0 ? "profile box (x_min .. x_max, y >= y_min)"
-                                         : "bottom band (bottom_x_min .. bottom_x_max, bottom_y_min .. bottom_y_max)") +
-                           "; put it on the wall's inner layer (a wall layer's centre is l0/2 .. 3 l0/2 outside the "
-                           "water)");
-  }
-  // The dam-break references are for a column L wide (from wall_x) and 2L high: the
-  // water as built must be that column, within half a spacing (each particle carries
-  // the l0 x l0 square around it).
-  if (cfg_.dam_break.enabled) {
-    const DamBreakCheckConfig& dc = cfg_.dam_break;
-    double xmax = -std::numeric_limits<double>::infinity(), ymin = std::numeric_limits<double>::infinity();
-    double ymax = -ymin;
-    const auto pos = ps.position();
-    for (std::size_t i = 0; i < ps.size(); ++i)
-      if (role_[i] == Role::fluid) {
-        xmax = std::max(xmax, pos[i].x);
-        ymin = std::min(ymin, pos[i].y);
-        ymax = std::max(ymax, pos[i].y);
-      }
-    const double width = xmax + 0.5 * l0_ - dc.wall_x, height = ymax - ymin + l0_;
-    if (!(std::abs(width - dc.column_width) <= 0.5 * l0_ && std::abs(height - 2.0 * dc.column_width) <= 0.5 * l0_)) {
-      char buf[300];
-      std::snprintf(buf, sizeof buf,
-                    "the water is %.4g m wide (from wall_x %.4g m) and %.4g m high, not the column L = %.4g m wide "
-                    "and 2L high that the references are for; give the column's width (or wall_x), or make the "
-                    "water region L x 2L",
-                    width, dc.wall_x, height, dc.column_width);
-      throw SceneError(dc.width_loc, dc.width_key, buf);
-    }
-  }
-  // The wave check's theory is for the still-water depth h it is given: it must be the
-  // tank's at the gauge (the water's surface, l0/2 above the top particles, minus the bed
-  // surface floor_y), within half a spacing. A changed tank with the check's h left as
-  // it was compared the run with another tank's wave.
-  if (cfg_.wave.enabled) {
-    const WaveCheckConfig& wc = cfg_.wave;
-    const double d0 = read_gauge(ps.kind(), ps.position(), wc.gauge_x, l0_).elevation - wc.floor_y;
-    if (!std::isfinite(d0))
-      throw SceneError(wc.gauge_loc, wc.gauge_key,
-                       "no fluid particle within a spacing of gauge_x at the start: put the gauge over the water");
-    if (!(std::abs(d0 - wc.depth) <= 0.5 * l0_)) {
-      char buf[240];
-      std::snprintf(buf, sizeof buf,
-                    "the still water at gauge_x is %.4g m deep (its surface above the bed surface floor_y %.4g m), "
-                    "not %.4g m; give the tank's depth (or floor_y)",
-                    d0, wc.floor_y, wc.depth);
-      throw SceneError(wc.depth_loc, wc.depth_key, buf);
-    }
-  }
+  check_the_checks(ps);  // the checks' boxes, column and tank are the scene's (mps_fluid_checks.cpp)
 }
 
 double MpsFluid::max_dt(const RunContext& ctx) const {

@@ -116,6 +116,9 @@ class MpsFluid final : public Physics {
   void rk2_step(RunContext& ctx, double dt, FluidStepRecord& rec);
   void accumulate_checks(RunContext& ctx);
   Check kinetic_energy_check() const;  // the hydrostatic check's kinetic_energy (mps_fluid_checks.cpp)
+  // SceneError when a check's boxes hold no wall particle, the dam break's water is not
+  // its column, or the wave check's depth is not the tank's (mps_fluid_checks.cpp).
+  void check_the_checks(const ParticleStore& ps) const;
   // The configured pressure gradient (cfg_.gradient) of p into out.
   void gradient(const NeighbourList& nd, std::span<const Vec2> pos, std::span<const double> p, std::span<Vec2> out);
 
