@@ -13,6 +13,16 @@
 namespace mpsfsi {
 namespace {
 
+// The SceneError text of loading and setting up the case with the overrides ("" if none).
+std::string setup_error(const std::string& scene, const std::vector<std::string>& sets) {
+  try {
+    test::CaseRun run(scene, sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 const Check& named(const std::vector<Check>& cs, const std::string& name) {
   for (const Check& c : cs)
     if (c.name == name) return c;
@@ -39,30 +49,21 @@ TEST(HydrostaticCheck, ARunEndingBeforeItsWindowsSaysSo) {
 }
 
 TEST(WaveCheck, AWindowAfterTheRunSaysSo) {
-  {
-    test::CaseRun run("cases/wave_tank/scene.yaml");  // window 2.6 - 4.0 s
-    run.steps(5);
-    std::vector<Check> cs;
-    run.fluid->checks(*run.ctx, cs);
-    const Check& w = named(cs, "fluid.wave.height");
-    EXPECT_TRUE(std::isnan(w.measured));
-    EXPECT_FALSE(w.pass);
-    EXPECT_NE(w.note.find("no step in the window: the run ends at 0.01 s, before window_from 2.6 s"), std::string::npos)
-        << w.note;
-  }
+  test::CaseRun run("cases/wave_tank/scene.yaml");  // window 2.6 - 4.0 s
+  run.steps(5);
+  std::vector<Check> cs;
+  run.fluid->checks(*run.ctx, cs);
+  const Check& w = named(cs, "fluid.wave.height");
+  EXPECT_TRUE(std::isnan(w.measured));
+  EXPECT_FALSE(w.pass);
+  EXPECT_NE(w.note.find("no step in the window: the run ends at 0.01 s, before window_from 2.6 s"), std::string::npos)
+      << w.note;
 }
 
 // The theory is for the depth the check is given: at setup it must be the tank's still
 // water at the gauge, and the gauge must stand over water.
 TEST(WaveCheck, DepthAndGaugeAreTheTanks) {
-  auto error_of = [](const std::vector<std::string>& sets) {
-    try {
-      test::CaseRun run("cases/wave_tank/scene.yaml", sets);
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto error_of = [](const std::vector<std::string>& sets) { return setup_error("cases/wave_tank/scene.yaml", sets); };
   EXPECT_EQ(error_of({}), "");
   EXPECT_NE(error_of({"physics.0.fluid.checks.wave.depth=0.2"})
                 .find("wave.depth: the still water at gauge_x is 0.15 m deep (its surface above the bed surface "
@@ -99,14 +100,7 @@ TEST(DamBreakCheck, ARunEndingBeforeTMaxIsNotEvaluated) {
 // (session 22: a changed column, or a refined lattice with wall_x left at the coarse
 // one's, was normalised by the check's L all the same).
 TEST(DamBreakCheck, TheWaterIsTheReferencesColumn) {
-  auto error_of = [](const std::vector<std::string>& sets) {
-    try {
-      test::CaseRun run("cases/dam_break/scene.yaml", sets);
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto error_of = [](const std::vector<std::string>& sets) { return setup_error("cases/dam_break/scene.yaml", sets); };
   EXPECT_EQ(error_of({}), "");
   EXPECT_NE(error_of({"physics.0.fluid.checks.dam_break.column_width=0.2"})
                 .find("dam_break.column_width: the water is 0.1 m wide (from wall_x -0.0025 m) and 0.2 m high, not "
@@ -126,14 +120,7 @@ TEST(DamBreakCheck, TheWaterIsTheReferencesColumn) {
 // The profile box and the bottom band must hold wall particles of the region (a box
 // off the wall gave NaN at the end of the run, without a reason).
 TEST(HydrostaticCheck, ItsBoxesHoldWallParticles) {
-  auto error_of = [](const std::vector<std::string>& sets) {
-    try {
-      test::CaseRun run("cases/hydrostatic/scene.yaml", sets);
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto error_of = [](const std::vector<std::string>& s) { return setup_error("cases/hydrostatic/scene.yaml", s); };
   EXPECT_EQ(error_of({}), "");
   EXPECT_NE(error_of({"physics.0.fluid.checks.hydrostatic.x_max=-0.02"})
                 .find("hydrostatic.x_min: no wall particle of region 'tank' lies in the profile box"),
@@ -144,7 +131,7 @@ TEST(HydrostaticCheck, ItsBoxesHoldWallParticles) {
 }
 
 TEST(HydrostaticCheck, KineticEnergyIsHalfRhoL0SquaredUSquaredOverTheFluid) {
-  // After one step from rest every fluid particle has some velocity; the
+  // After three steps from rest every fluid particle has some velocity; the
   // record's energy is sum rho l0^2 |u|^2 / 2 over the fluid particles (the
   // wall and dummy particles at rest add nothing), to rounding.
   test::CaseRun run("cases/hydrostatic/scene.yaml");
