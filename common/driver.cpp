@@ -17,6 +17,7 @@
 #include "common/io/used_scene.hpp"
 #include "common/io/vtu_writer.hpp"
 #include "common/kernel.hpp"
+#include "common/scene/scene_diff.hpp"
 #include "common/scene/scene_warnings.hpp"
 
 namespace mpsfsi {
@@ -335,6 +336,26 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   FrameWriter frames(scene, options.out_dir);
   std::int64_t first_step = 0;
   if (options.restart) {
+    // A restart continues the run as it was started: the scene may differ from the
+    // run's scene.used.yaml only in time.end (a --set of anything else ran on with
+    // other physics, and scene.used.yaml still named the old).
+    {
+      const fs::path file = options.out_dir / "scene.used.yaml";
+      YAML::Node was;
+      try {
+        was = YAML::LoadFile(file.string());
+      } catch (const std::exception& e) {
+        throw UsageError("cannot restart: " + file.string() + " cannot be read (" + e.what() +
+                         "); it is the scene the run was started with");
+      }
+      const std::string d = first_scene_difference(was, scene.used, "time.end");
+      if (!d.empty())
+        throw UsageError("cannot restart: the scene differs from the run's " + file.string() + " at " + d +
+                         "; a restart continues the run as it was started, and only time.end may change: start a "
+                         "new run (another --out) for the change");
+      // A new end: scene.used.yaml says what the run now runs to.
+      if (!first_scene_difference(was, scene.used, "").empty()) write_used_scene(file, scene);
+    }
     CheckpointData d;
     fs::path used;
     try {

@@ -145,8 +145,38 @@ TEST(Restart, RefusesMissingOrCorruptCheckpoints) {
     run(parse_scene(other, "wob.yaml"), cut, -1.0, true);
     ADD_FAILURE() << "a checkpoint of another scene was accepted";
   } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("particles"), std::string::npos) << e.what();
+    // Found by comparing the scene with the run's scene.used.yaml, before the
+    // checkpoint's particle count is (the test below).
+    EXPECT_NE(std::string(e.what()).find("at regions.0.max.1: 0.07 -> 0.09"), std::string::npos) << e.what();
   }
+  fs::remove_all(cut);
+}
+
+// A restart continues the run as it was started: only time.end may change (session
+// 22: a --set of the physics ran on with it while scene.used.yaml named the old).
+TEST(Restart, OnlyTimeEndMayChange) {
+  const SceneSpec scene = parse_scene(test_scene(kWobble, 0.1), "wob.yaml");
+  const fs::path cut = fresh_dir("changed");
+  ASSERT_EQ(run(scene, cut, 0.03).exit_code, kExitOk);
+  const SceneSpec other_dt = parse_scene(test_scene(kWobble, 0.1, 0.0005), "wob.yaml");
+  try {
+    run(other_dt, cut, -1.0, true);
+    ADD_FAILURE() << "a restart with another dt was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.used.yaml at time.dt: 0.001 -> 0.0005; a restart continues the run "
+                                         "as it was started, and only time.end may change"),
+              std::string::npos)
+        << e.what();
+  }
+  // A number written another way is the same scene
+  std::string same_text = test_scene(kWobble, 0.1);
+  same_text.replace(same_text.find("dt: 0.001"), 9, "dt: 1.0e-3");
+  EXPECT_EQ(run(parse_scene(same_text, "wob.yaml"), cut, -1.0, true).exit_code, kExitOk);
+  // A later end runs on, and scene.used.yaml says so.
+  const RunOutcome r = run(parse_scene(test_scene(kWobble, 0.2), "wob.yaml"), cut, -1.0, true);
+  ASSERT_EQ(r.exit_code, kExitOk) << r.summary.message;
+  EXPECT_EQ(r.summary.steps, 200);
+  EXPECT_NE(slurp_bytes(cut / "scene.used.yaml").find("end: 0.2"), std::string::npos);
   fs::remove_all(cut);
 }
 
