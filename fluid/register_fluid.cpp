@@ -32,6 +32,25 @@ int wall_region_or_fail(SceneReader& r, const std::string& key, const SceneSpec&
   return k;
 }
 
+// fluid_force is the water's force on wall (and solid) particles, zero on the fluid:
+// a body probe of it over a fluid region, or a particle probe of a fluid particle,
+// read zeros at every sample.
+void refuse_fluid_force_off_walls(const SceneSpec& scene) {
+  for (std::size_t i = 0; i < scene.probes.size(); ++i) {
+    const ProbeSpec& p = scene.probes[i];
+    if (p.field != "fluid_force" || p.type != ProbeType::body) continue;
+    const int k = scene.region_index(p.region);
+    if (k < 0 || scene.regions[static_cast<std::size_t>(k)].kind != Kind::fluid) continue;
+    std::string walls;
+    for (const RegionSpec& g : scene.regions)
+      if (g.kind != Kind::fluid) walls += (walls.empty() ? "" : ", ") + g.name;
+    throw SceneError(p.loc, "probes[" + std::to_string(i) + "].region",
+                     "region '" + p.region + "' is of kind fluid, and fluid_force is the force of the water on "
+                     "wall and solid particles (zero on the fluid); probe one of the other regions (" +
+                         (walls.empty() ? std::string("the scene has none") : walls) + ")");
+  }
+}
+
 // The `reference` key of a check: a CSV file (relative to the scene's folder), read once
 // here so that a malformed file is the scene's error before anything runs.
 std::string resolve_reference(SceneReader& r) {
@@ -217,6 +236,7 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   SceneReader c = r.child("checks");
   read_checks(c, scene, cfg);
   r.finish();
+  refuse_fluid_force_off_walls(scene);
   return cfg;
 }
 

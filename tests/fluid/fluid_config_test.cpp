@@ -134,6 +134,24 @@ TEST(FluidConfig, GravityChecksNeedGravity) {
   }
 }
 
+// A body probe of fluid_force over a fluid region read zeros at every sample.
+TEST(FluidConfig, FluidForceProbeOfAFluidRegion) {
+  std::string scene = kBase;
+  scene.replace(scene.find("physics:"), 8,
+                "probes: [{name: f, type: body, field: fluid_force, region: water}]\nphysics:");
+  try {
+    const SceneSpec s = parse_scene(scene + "{}\n", "test.yaml");
+    read_fluid_config(s.physics.at(0), s);
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("probes[0].region: region 'water' is of kind fluid, and fluid_force is the "
+                                         "force of the water on wall and solid particles"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("probe one of the other regions (tank)"), std::string::npos) << e.what();
+  }
+}
+
 // The hydrostatic check's kinetic_energy criterion.
 TEST(FluidConfig, HydrostaticKineticEnergy) {
   const std::string h = "{checks: {hydrostatic: {wall_region: tank, kinetic_energy: ";
