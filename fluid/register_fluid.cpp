@@ -33,8 +33,7 @@ int wall_region_or_fail(SceneReader& r, const std::string& key, const SceneSpec&
 }
 
 // fluid_force is the water's force on wall (and solid) particles, zero on the fluid:
-// a body probe of it over a fluid region, or a particle probe of a fluid particle,
-// read zeros at every sample.
+// a body probe of it over a fluid region read zeros at every sample.
 void refuse_fluid_force_off_walls(const SceneSpec& scene) {
   for (std::size_t i = 0; i < scene.probes.size(); ++i) {
     const ProbeSpec& p = scene.probes[i];

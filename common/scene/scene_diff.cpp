@@ -1,6 +1,8 @@
 #include "common/scene/scene_diff.hpp"
 
+#include <algorithm>
 #include <set>
+#include <string>
 
 #include "common/scene/yaml_util.hpp"
 
