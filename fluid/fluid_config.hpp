@@ -57,8 +57,7 @@ struct HydrostaticCheckConfig {
   double bottom_x_min = -1e300, bottom_x_max = 1e300;   // m: x range of the bottom pressure
   double average_from = 0.0;  // s: pressure is averaged over [average_from, end]
   double tolerance = 0.02;    // on RMS(p - rho g (y_s - y)) / (rho g H)
-  SourceLoc loc;              // of the check's map: setup checks that its boxes hold wall particles
-  std::string key;
+  ScenePlace profile_place, bottom_place;  // x_min, bottom_y_min: setup checks that the boxes hold wall particles
   // kinetic_energy: {peak_until, late_from, max_ratio}: the fluid's kinetic
   // energy must decay after settling: its mean over [late_from, end] below
   // max_ratio times its peak over [0, peak_until].
@@ -80,8 +79,7 @@ struct DamBreakCheckConfig {
   std::string reference_file;  // CSV "T,Z" (refdata); relative paths from the scene's folder
   std::vector<DamBreakExtraReference> also_against;
   double column_width = 0.0;   // L, m
-  SourceLoc width_loc;         // of `column_width`: setup checks it against the water column
-  std::string width_key;
+  ScenePlace width_place;      // of `column_width`: setup checks it against the water column
   double wall_x = 0.0;         // m: x of the wall the front is measured from
   double floor_y = 0.0;        // m: the front is sought within 2 l0 above it (the bottom fluid row)
   double t_max = 3.0;          // largest T = t sqrt(2 g / L) compared
@@ -93,8 +91,7 @@ struct WaveCheckConfig {
   double gauge_x = 0.0;     // m
   double depth = 0.0;       // h, still-water depth, m
   double floor_y = 0.0;     // m: y of the bed surface
-  SourceLoc depth_loc, gauge_loc;  // of `depth` and `gauge_x`: setup checks them against the still water
-  std::string depth_key, gauge_key;
+  ScenePlace depth_place, gauge_place;  // of `depth` and `gauge_x`: setup checks them against the still water
   double window_from = 0.0; // s: wave height measured in [window_from, window_to]
   double window_to = 0.0;
   double tolerance = 0.10;  // relative, on H

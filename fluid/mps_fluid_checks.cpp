@@ -61,12 +61,11 @@ void MpsFluid::check_the_checks(const ParticleStore& ps) const {
       bottom += x.y >= hc.bottom_y_min && x.y <= hc.bottom_y_max && x.x >= hc.bottom_x_min && x.x <= hc.bottom_x_max;
     }
     if (profile == 0 || bottom == 0)
-      throw SceneError(hc.loc, hc.key + (profile == 0 ? ".x_min" : ".bottom_y_min"),
-                       std::string("no wall particle of region '") + hc.wall_region + "' lies in the " +
-                           (profile == 0 ? "profile box (x_min .. x_max, y >= y_min)"
-                                         : "bottom band (bottom_x_min .. bottom_x_max, bottom_y_min .. bottom_y_max)") +
-                           "; put it on the wall's inner layer (a wall layer's centre is l0/2 .. 3 l0/2 outside the "
-                           "water)");
+      (profile == 0 ? hc.profile_place : hc.bottom_place)
+          .fail(std::string("no wall particle of region '") + hc.wall_region + "' lies in the " +
+                (profile == 0 ? "profile box (x_min .. x_max, y >= y_min)"
+                              : "bottom band (bottom_x_min .. bottom_x_max, bottom_y_min .. bottom_y_max)") +
+                "; put it on the wall's inner layer (a wall layer's centre is l0/2 .. 3 l0/2 outside the water)");
   }
   // The dam-break references are for a column L wide (from wall_x) and 2L high: the
   // water as built must be that column, within half a spacing (each particle carries
@@ -90,7 +89,7 @@ void MpsFluid::check_the_checks(const ParticleStore& ps) const {
                     "and 2L high that the references are for; give the column's width (or wall_x), or make the "
                     "water region L x 2L",
                     width, dc.wall_x, height, dc.column_width);
-      throw SceneError(dc.width_loc, dc.width_key, buf);
+      dc.width_place.fail(buf);
     }
   }
   // The wave check's theory is for the still-water depth h it is given: it must be the
@@ -101,15 +100,14 @@ void MpsFluid::check_the_checks(const ParticleStore& ps) const {
     const WaveCheckConfig& wc = cfg_.wave;
     const double d0 = read_gauge(ps.kind(), ps.position(), wc.gauge_x, l0_).elevation - wc.floor_y;
     if (!std::isfinite(d0))
-      throw SceneError(wc.gauge_loc, wc.gauge_key,
-                       "no fluid particle within a spacing of gauge_x at the start: put the gauge over the water");
+      wc.gauge_place.fail("no fluid particle within a spacing of gauge_x at the start: put the gauge over the water");
     if (!(std::abs(d0 - wc.depth) <= 0.5 * l0_)) {
       char buf[240];
       std::snprintf(buf, sizeof buf,
                     "the still water at gauge_x is %.4g m deep (its surface above the bed surface floor_y %.4g m), "
                     "not %.4g m; give the tank's depth (or floor_y)",
                     d0, wc.floor_y, wc.depth);
-      throw SceneError(wc.depth_loc, wc.depth_key, buf);
+      wc.depth_place.fail(buf);
     }
   }
 }

@@ -91,8 +91,8 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     hc.bottom_x_max = h.get_double("bottom_x_max", big, {}, "m");
     hc.average_from = h.get_double("average_from", 0.0, Bounds::non_negative(), "s");
     hc.tolerance = h.get_double("tolerance", 0.02, Bounds::positive(), "1");
-    hc.loc = h.loc();
-    hc.key = c.key_path("hydrostatic");
+    hc.profile_place = h.place("x_min");
+    hc.bottom_place = h.place("bottom_y_min");
     if (h.has("kinetic_energy")) {
       SceneReader k = h.child("kinetic_energy");
       hc.energy_enabled = true;
@@ -124,8 +124,7 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
       dc.also_against.push_back(std::move(e));
     }
     dc.column_width = d.get_double("column_width", std::nullopt, Bounds::positive(), "m");
-    dc.width_loc = d.loc("column_width");
-    dc.width_key = d.key_path("column_width");
+    dc.width_place = d.place("column_width");
     dc.wall_x = d.get_double("wall_x", 0.0, {}, "m");
     dc.floor_y = d.get_double("floor_y", 0.0, {}, "m");
     dc.t_max = d.get_double("t_max", 3.0, Bounds::positive(), "1");
@@ -141,10 +140,8 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
       w.fail("gauge_x", "is outside the domain's x range: no fluid can be there; put the gauge over the water");
     wc.depth = w.get_double("depth", std::nullopt, Bounds::positive(), "m");
     wc.floor_y = w.get_double("floor_y", 0.0, {}, "m");
-    wc.depth_loc = w.loc("depth");
-    wc.depth_key = w.key_path("depth");
-    wc.gauge_loc = w.loc("gauge_x");
-    wc.gauge_key = w.key_path("gauge_x");
+    wc.depth_place = w.place("depth");
+    wc.gauge_place = w.place("gauge_x");
     wc.window_from = w.get_double("window_from", std::nullopt, Bounds::non_negative(), "s");
     wc.window_to = w.get_double("window_to", std::nullopt, Bounds::positive(), "s");
     if (wc.window_to <= wc.window_from) w.fail("window_to", "must be larger than window_from");

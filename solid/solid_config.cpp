@@ -91,7 +91,7 @@ void read_boundary(SceneReader& r, const SceneSpec& scene, SolidConfig& cfg) {
 
 // Records a point that must name a solid particle (ParticlePoint).
 void must_be_on_solid(SceneReader& t, const std::string& key, Vec2 at, SolidConfig& cfg) {
-  cfg.particle_points.push_back({at, t.loc(key), t.key_path(key)});
+  cfg.particle_points.push_back({at, t.place(key)});
 }
 
 void read_checks(SceneReader& c, SolidConfig& cfg) {
@@ -102,7 +102,8 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.P = t.get_double("P", std::nullopt, {}, "force");
     k.L = t.get_double("L", std::nullopt, Bounds::positive(), "m");
     k.h = t.get_double("h", std::nullopt, Bounds::positive(), "m");
-    k.beam = {t.loc("L"), t.loc("h"), t.key_path("L"), t.key_path("h")};
+    k.L_place = t.place("L");
+    k.h_place = t.place("h");
     k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
     k.tolerance = t.get_double("tolerance", 0.01, Bounds::positive(), "1");
     k.stress_tolerance = t.get_double("stress_tolerance", 0.05, Bounds::positive(), "1");
@@ -145,8 +146,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
       t.fail("file", std::string(e.what()) + "; give a CSV with a header line and rows 'y,ux,uy'");
     }
     k.x = t.get_double("x", std::nullopt, {}, "m");
-    k.x_loc = t.loc("x");
-    k.x_key = t.key_path("x");
+    k.x_place = t.place("x");
     k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
     must_be_on_solid(t, "origin", k.origin, cfg);
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");
@@ -158,12 +158,10 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.enabled = true;
     k.length = t.get_double("length", std::nullopt, Bounds::positive(), "m");
     k.stress = t.get_double("stress", std::nullopt, {}, "stress");
-    k.length_loc = t.loc("length");
-    k.length_key = t.key_path("length");
+    k.length_place = t.place("length");
     if (t.has("yield_stress")) {
       k.yield_stress = t.get_double("yield_stress", std::nullopt, Bounds::non_negative(), "stress");
-      k.yield_loc = t.loc("yield_stress");
-      k.yield_key = t.key_path("yield_stress");
+      k.yield_place = t.place("yield_stress");
     }
     k.at = t.get_vec2("at", std::nullopt, {}, "m");
     must_be_on_solid(t, "at", k.at, cfg);
@@ -188,7 +186,8 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.enabled = true;
     k.L = t.get_double("L", std::nullopt, Bounds::positive(), "m");
     k.h = t.get_double("h", std::nullopt, Bounds::positive(), "m");
-    k.beam = {t.loc("L"), t.loc("h"), t.key_path("L"), t.key_path("h")};
+    k.L_place = t.place("L");
+    k.h_place = t.place("h");
     k.at = t.get_vec2("at", std::nullopt, {}, "m");
     must_be_on_solid(t, "at", k.at, cfg);
     k.tolerance = t.get_double("tolerance", 0.03, Bounds::positive(), "1");
@@ -204,8 +203,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.b = t.get_vec2("b", std::nullopt, {}, "m");
     must_be_on_solid(t, "a", k.a, cfg);
     must_be_on_solid(t, "b", k.b, cfg);
-    k.b_loc = t.loc("b");
-    k.b_key = t.key_path("b");
+    k.b_place = t.place("b");
     if (t.has("reference")) {
       const std::string what = "a CSV with a header line and rows 't_over_tf,Phi'";
       k.reference_file = t.get_file("reference", what);
@@ -273,8 +271,7 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
     if (norm2(s.b - s.a) == 0.0) c.fail("to", "a crack needs two different end points");
     c.finish();
     cfg.cracks.push_back(s);
-    cfg.crack_locs.push_back(c.loc("to"));
-    cfg.crack_keys.push_back(c.key_path("to"));
+    cfg.crack_places.push_back(c.place("to"));
   }
   if (r.has("fracture")) {
     SceneReader f = r.child("fracture");

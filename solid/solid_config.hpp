@@ -49,17 +49,10 @@ struct BoundarySpec {
   double until = -1.0;              // loads: removed after this time (s); < 0 = always
 };
 
-// Where a check's beam length L and depth h were given (setup checks them against the
-// solid's extent).
-struct BeamKeys {
-  SourceLoc l_loc, h_loc;
-  std::string l_key, h_key;
-};
-
 struct TimoshenkoCheck {
   bool enabled = false;
   double P = 0.0, L = 0.0, h = 0.0;
-  BeamKeys beam;
+  ScenePlace L_place, h_place;  // setup checks L and h against the solid's extent
   Vec2 origin{};
   double tolerance = 0.01, stress_tolerance = 0.05, stress_x = 0.0, edge_margin = 0.0;
 };
@@ -69,8 +62,7 @@ struct FeReferenceCheck {
   std::string file;
   std::vector<std::array<double, 3>> rows;  // (y, ux, uy) of the file, read with the scene
   double x = 0.0;       // edge where the reference applies, m
-  SourceLoc x_loc;      // of `x`: setup checks that it is an edge of the solid
-  std::string x_key;
+  ScenePlace x_place;   // of `x`: setup checks that it is an edge of the solid
   Vec2 origin{};        // reference point (centre), displacements relative to it
   double tolerance = 0.03;
 };
@@ -78,14 +70,12 @@ struct FeReferenceCheck {
 struct CreepBarCheck {
   bool enabled = false;
   double length = 0.0, stress = 0.0;
-  SourceLoc length_loc;  // of `length`: setup checks it against the bar
-  std::string length_key;
+  ScenePlace length_place;  // of `length`: setup checks it against the bar
   // The yield stress of the reference: the material's (NaN: not given). Given, it
   // must be the material's (it was read apart from it, and a typo there made the
-  // reference another bar's); yield_loc/yield_key locate it for that error.
+  // reference another bar's); yield_place locates it for that error.
   double yield_stress = std::numeric_limits<double>::quiet_NaN();
-  SourceLoc yield_loc;
-  std::string yield_key;
+  ScenePlace yield_place;
   Vec2 at{};
   int component = 1;
   double tolerance = 0.01;
@@ -95,7 +85,7 @@ struct FrequencyCheck {
   bool enabled = false;
   double expected = 0.0;  // Hz; 0 = Euler-Bernoulli clamped-free from L, h
   double L = 0.0, h = 0.0;
-  BeamKeys beam;
+  ScenePlace L_place, h_place;  // setup checks L and h against the solid's extent
   Vec2 at{};
   double tolerance = 0.03;
   double energy_tolerance = 0.01;  // allowed relative growth of the total energy
@@ -105,8 +95,7 @@ struct FrequencyCheck {
 struct CreepCrackCheck {
   bool enabled = false;
   Vec2 a{}, b{};  // the two points whose distance is ζ (Fig. 14: opening across the crack)
-  SourceLoc b_loc;   // of `b`, for the error when a and b name the same particle
-  std::string b_key;
+  ScenePlace b_place;  // of `b`, for the error when a and b name the same particle
   // Optional: a master curve Φ(t/t_f) (e.g. Yokobori's, as digitised) drawn beside the
   // computed Φ in the SVG and compared with it: RMS of Φ - Φ_ref at its points <= tolerance.
   std::string reference_file;  // absolute; empty: none
@@ -119,8 +108,7 @@ struct CreepCrackCheck {
 // refuses the scene at `loc` / `key` (a typo would otherwise pick a far particle).
 struct ParticlePoint {
   Vec2 at{};
-  SourceLoc loc;
-  std::string key;
+  ScenePlace place;
 };
 
 struct SolidConfig {
@@ -137,8 +125,7 @@ struct SolidConfig {
   bool initial_static = false;   // dynamic: start from the static solution under the loads
   std::vector<BoundarySpec> boundaries;
   std::vector<CrackSegment> cracks;
-  std::vector<SourceLoc> crack_locs;      // of each crack's `to`, for errors
-  std::vector<std::string> crack_keys;
+  std::vector<ScenePlace> crack_places;  // of each crack's `to`, for errors
   double fracture_strain = 0.0;  // 0 = no fracture
   TimoshenkoCheck timoshenko;
   FeReferenceCheck fe_reference;

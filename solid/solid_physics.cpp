@@ -37,7 +37,7 @@ std::size_t SolidPhysics::nearest(const Vec2& x) const {
   return best;
 }
 
-void SolidPhysics::check_on_solid(const Vec2& at, std::size_t k, const SourceLoc& loc, const std::string& key) const {
+void SolidPhysics::check_on_solid(const Vec2& at, std::size_t k, const ScenePlace& place) const {
   const Vec2 x = model_->bonds().x0[k];
   if (norm(x - at) <= l0_ * (1.0 + 1e-9)) return;
   char buf[256];
@@ -45,7 +45,7 @@ void SolidPhysics::check_on_solid(const Vec2& at, std::size_t k, const SourceLoc
                 "no solid particle within one spacing (%g) of (%g, %g); the nearest is at (%g, %g), %g away: "
                 "give a point on the solid",
                 l0_, at.x, at.y, x.x, x.y, norm(x - at));
-  throw SceneError(loc, key, buf);
+  place.fail(buf);
 }
 
 std::vector<std::size_t> SolidPhysics::select(const Selection& s, const ParticleStore& p) const {
@@ -53,7 +53,7 @@ std::vector<std::size_t> SolidPhysics::select(const Selection& s, const Particle
   const auto& b = model_->bonds();
   if (s.has_at) {
     const std::size_t k = nearest(s.at);
-    check_on_solid(s.at, k, s.loc, s.key_path + ".at");
+    check_on_solid(s.at, k, {s.loc, s.key_path + ".at"});
     return {k};
   }
   const double tol = 1e-9 * l0_;
@@ -192,9 +192,9 @@ void SolidPhysics::setup(RunContext& ctx) {
     probe_k_ = nearest(cfg_.creep_crack.a);
     probe_b_ = nearest(cfg_.creep_crack.b);
     if (probe_b_ == probe_k_)  // ζ would be 0 and Φ = 0/0
-      throw SceneError(cfg_.creep_crack.b_loc, cfg_.creep_crack.b_key,
-                       "a and b name the same solid particle; zeta is the distance between two particles "
-                       "across the crack (Fig. 14): give b on the other side");
+      cfg_.creep_crack.b_place.fail(
+          "a and b name the same solid particle; zeta is the distance between two particles across the crack "
+          "(Fig. 14): give b on the other side");
   }
   // Initial state and factorisation.
   try {

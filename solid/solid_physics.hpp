@@ -46,7 +46,7 @@ class SolidPhysics : public Physics {
   std::size_t nearest(const Vec2& x) const;
   // Throws SceneError at loc/key when particle k (the nearest to `at`) is more than one
   // spacing from it.
-  void check_on_solid(const Vec2& at, std::size_t k, const SourceLoc& loc, const std::string& key) const;
+  void check_on_solid(const Vec2& at, std::size_t k, const ScenePlace& place) const;
   // solid_physics_check_scene.cpp: SceneError for a crack that cuts no bond, and for a
   // check whose points, beam, edge, bar or yield stress are not the solid's.
   void check_cracks_cut(const Bonds& b) const;

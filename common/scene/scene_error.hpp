@@ -35,4 +35,12 @@ class SceneError : public std::runtime_error {
   }
 };
 
+// Where a scene key was given, kept for a mistake found later (at setup, once the
+// particles exist): SceneReader::place(key) records it, fail() reports at it.
+struct ScenePlace {
+  SourceLoc loc;
+  std::string key;  // the key path, e.g. "physics[0].fluid.checks.wave.depth"
+  [[noreturn]] void fail(const std::string& what) const { throw SceneError(loc, key, what); }
+};
+
 }  // namespace mpsfsi

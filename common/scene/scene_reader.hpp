@@ -95,6 +95,7 @@ class SceneReader {
   SourceLoc loc() const;                          // of this map
   SourceLoc loc(const std::string& key) const;    // of a key's value (or the map)
   std::string key_path(const std::string& key) const;
+  ScenePlace place(const std::string& key) const { return {loc(key), key_path(key)}; }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
  private:

@@ -47,6 +47,14 @@ void expect_same_fields(const ParticleStore& a, const ParticleStore& b) {
   }
 }
 
+// A state stream of an older format: the first `bytes` bytes of `state`, with the
+// format version (its first 4 bytes) set to `version`.
+std::string older_stream(const std::string& state, std::size_t bytes, std::uint32_t version) {
+  std::string s = state.substr(0, bytes);
+  std::memcpy(s.data(), &version, sizeof version);
+  return s;
+}
+
 void expect_same_checks(const test::CaseRun& a, const test::CaseRun& b) {
   std::vector<Check> ca, cb;
   a.fluid->checks(*a.ctx, ca);
@@ -125,10 +133,9 @@ TEST(FluidState, AVersion2StreamRestartsWithoutItsKineticEnergies) {
                                         "physics.0.fluid.checks.hydrostatic.kinetic_energy.late_from=0.012"};
   test::CaseRun a("cases/hydrostatic/scene.yaml", set);
   steps(a, 10);
-  std::string v2 = test::state_blob(*a.fluid);
-  v2.resize(v2.size() - sizeof(std::uint64_t) - 10 * sizeof(double));  // the energies' count and values
-  const std::uint32_t version = 2;
-  std::memcpy(v2.data(), &version, sizeof version);
+  const std::string state = test::state_blob(*a.fluid);
+  // without the energies' count and values
+  const std::string v2 = older_stream(state, state.size() - sizeof(std::uint64_t) - 10 * sizeof(double), 2);
   test::CaseRun b("cases/hydrostatic/scene.yaml", set);
   test::restore_into(a, v2, b);
   steps(a, 10);
@@ -201,12 +208,11 @@ TEST(FluidState, AVersion1StreamRestartsWithAFreshSolver) {
   if (!hypre_ppe_available()) GTEST_SKIP() << "built without hypre (libhypre-dev not found by CMake)";
   test::CaseRun a("cases/dam_break/scene.yaml", kKeptAmg);
   steps(a, 15);
-  std::string v1 = test::state_blob(*a.fluid);
-  const std::size_t name_at = v1.rfind("amg_hypre");
+  const std::string state = test::state_blob(*a.fluid);
+  const std::size_t name_at = state.rfind("amg_hypre");
   ASSERT_NE(name_at, std::string::npos);
-  v1.resize(name_at - sizeof(std::uint64_t));  // drop the name's length, the name and the solver state
-  const std::uint32_t version = 1;
-  std::memcpy(v1.data(), &version, sizeof version);
+  // without the name's length, the name, the solver's state and the energies after it
+  const std::string v1 = older_stream(state, name_at - sizeof(std::uint64_t), 1);
   test::CaseRun b("cases/dam_break/scene.yaml", kKeptAmg);
   test::restore_into(a, v1, b);
   steps(a, 5);
