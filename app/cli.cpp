@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -85,7 +86,16 @@ void print_report(const SceneSpec& scene, const SceneReport& r) {
   for (const auto& x : r.radii)
     std::printf("radius     %s.%s = %g m (%.3g l0): n0 = %.6g, lambda0 = %.6g m^2, %d neighbours\n",
                 x.module.c_str(), x.name.c_str(), x.re, x.re / scene.spacing, x.n0, x.lambda0, x.neighbours);
-  std::printf("probes     %zu, checks %zu\n", scene.probes.size(), scene.checks.size());
+  // The scene's own checks list, then each physics section's checks (what summary.json will judge).
+  std::string checks = std::to_string(scene.checks.size()) + " in the scene's checks list";
+  for (const auto& sec : scene.physics) {
+    const YAML::Node c = sec.config.IsMap() ? sec.config["checks"] : YAML::Node();
+    if (!c || !c.IsMap() || c.size() == 0) continue;
+    std::string names;
+    for (const auto& kv : c) names += (names.empty() ? "" : ", ") + kv.first.as<std::string>();
+    checks += "; " + sec.name + ": " + names;
+  }
+  std::printf("probes     %zu\nchecks     %s\n", scene.probes.size(), checks.c_str());
   for (const auto& w : r.warnings) std::printf("warning    %s\n", w.c_str());
 }
 
@@ -206,6 +216,13 @@ int run_cli(int argc, char** argv) {
     return kExitBadInput;
   } catch (const IoError& e) {
     std::fprintf(stderr, "mpsfsi: %s\n", e.what());
+    return kExitError;
+  } catch (const std::bad_alloc&) {
+    // A scene too large for the machine (the solid's factor grows faster than its particles:
+    // docs/solid-speed.md): not a bug of mpsfsi.
+    std::fprintf(stderr,
+                 "mpsfsi: out of memory: the scene needs more memory than this machine gives the run; fewer "
+                 "particles (a larger spacing, smaller regions) or a machine with more memory\n");
     return kExitError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mpsfsi: internal error: %s\nPlease report it with the scene file.\n", e.what());

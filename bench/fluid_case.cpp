@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     while (ctx.time < end - 1e-12) {
-      const double dt = std::min({scene.time.dt, fluid.max_dt(ctx), end - ctx.time});
+      const double dt = std::min(scene.time.dt, fluid.max_dt(ctx));  // never shortened, as in the driver
       fluid.step(ctx, dt);
       ctx.time += dt;
       ++ctx.step;

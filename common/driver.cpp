@@ -336,6 +336,7 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   FrameWriter frames(scene, options.out_dir);
   std::int64_t first_step = 0;
   if (options.restart) {
+    bool new_end = false;
     // A restart continues the run as it was started: the scene may differ from the
     // run's scene.used.yaml only in time.end (a --set of anything else ran on with
     // other physics, and scene.used.yaml still named the old).
@@ -353,17 +354,26 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
         throw UsageError("cannot restart: the scene differs from the run's " + file.string() + " at " + d +
                          "; a restart continues the run as it was started, and only time.end may change: start a "
                          "new run (another --out) for the change");
-      // A new end: scene.used.yaml says what the run now runs to.
-      if (!first_scene_difference(was, scene.used, "").empty()) write_used_scene(file, scene);
+      new_end = !first_scene_difference(was, scene.used, "").empty();
     }
     CheckpointData d;
     fs::path used;
     try {
       d = read_latest_checkpoint(options.out_dir, &used);
+      if (d.time > end * (1.0 + 1e-12)) {
+        // Restored, it ran on to the checkpoint and stopped there, with the later frames deleted.
+        std::ostringstream m;
+        m << "time.end " << end << " s is before the time of checkpoint '" << used.string() << "', " << d.time
+          << " s; a restart only continues a run: give a later time.end, or start a new run (another --out) "
+          << "that ends at " << end << " s";
+        throw CheckpointError(m.str());
+      }
       restore(d, scene, ctx, loop, frames, probes, modules, "checkpoint '" + used.string() + "'");
     } catch (const CheckpointError& e) {
       throw UsageError(std::string("cannot restart: ") + e.what());
     }
+    // A new end: scene.used.yaml says what the run now runs to.
+    if (new_end) write_used_scene(options.out_dir / "scene.used.yaml", scene);
     if (options.checkpoint_every >= 0.0 && options.checkpoint_every != loop.checkpoint_every) {
       // A new interval: the next multiple of it after the restart time.
       loop.checkpoint_every = options.checkpoint_every;
@@ -397,7 +407,12 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   const auto loop0 = Clock::now();
   try {
     while (ctx.time < end * (1.0 - 1e-12)) {
-      double dt = std::min(scene.time.dt, end - ctx.time);
+      // Steps are never shortened to land on time.end: the run ends at the first step at or
+      // after it (docs/scene-format.md). An MPS step's pressure answers the density error with
+      // rho/dt^2, so a short last step multiplied the final pressure by up to 200 (and a Newmark
+      // solid refactorised for it); a step's size also no longer depends on the end, so a run
+      // extended by a restart takes the steps of the longer run.
+      double dt = scene.time.dt;
       for (const auto& m : modules) dt = std::min(dt, m->max_dt(ctx));
       if (!(dt > 0.0) || !std::isfinite(dt)) {
         std::ostringstream m;
@@ -406,11 +421,11 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
         throw BlowUp(m.str());
       }
       for (auto& m : modules) step_module(*m, ctx, dt);
-      // Compensated sum of the steps; land exactly on the end time.
+      // Compensated sum of the steps; a whole number of steps to the end lands exactly on it.
       const double y = dt - loop.time_carry;
       const double t = ctx.time + y;
       loop.time_carry = (t - ctx.time) - y;
-      ctx.time = (end - t < 1e-12 * end) ? end : t;
+      ctx.time = (std::abs(end - t) < 1e-12 * end) ? end : t;
       ++ctx.step;
       check_health(ctx, dt, options.max_courant);
       {

@@ -53,7 +53,7 @@ struct HydrostaticCheckConfig {
   int wall_region_index = -1;
   double x_min = -1e300, x_max = 1e300;  // m: wall particles with x in [x_min, x_max] form the profile
   double y_min = -1e300;  // m: profile particles with y >= y_min (leave out the corner)
-  double bottom_y_min = -1e300, bottom_y_max = -1e300;  // m: band of the bottom wall layer
+  double bottom_y_min = 0.0, bottom_y_max = 0.0;  // m: band of the bottom wall layer (required)
   double bottom_x_min = -1e300, bottom_x_max = 1e300;   // m: x range of the bottom pressure
   double average_from = 0.0;  // s: pressure is averaged over [average_from, end]
   double tolerance = 0.02;    // on RMS(p - rho g (y_s - y)) / (rho g H)
@@ -82,6 +82,7 @@ struct DamBreakCheckConfig {
   ScenePlace width_place;      // of `column_width`: setup checks it against the water column
   double wall_x = 0.0;         // m: x of the wall the front is measured from
   double floor_y = 0.0;        // m: the front is sought within 2 l0 above it (the bottom fluid row)
+  ScenePlace floor_place;      // of `floor_y`: setup checks it against the water's floor
   double t_max = 3.0;          // largest T = t sqrt(2 g / L) compared
   double tolerance = 0.05;     // on RMS(Z - Z_ref) / RMS(Z_ref)
 };

@@ -63,7 +63,7 @@ MpsFluid::MpsFluid(FluidConfig cfg, const SceneSpec& scene) : cfg_(std::move(cfg
 }
 
 std::vector<std::pair<std::string, double>> MpsFluid::radii() const {
-  return {{"fluid.re_n", cfg_.re_n * l0_}, {"fluid.re_lap", cfg_.re_lap * l0_}};
+  return {{"re_n", cfg_.re_n * l0_}, {"re_lap", cfg_.re_lap * l0_}};  // printed as fluid.re_n
 }
 
 std::string MpsFluid::blowup_hint() const { return known_unstable_settings(cfg_); }

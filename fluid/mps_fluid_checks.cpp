@@ -53,19 +53,29 @@ void MpsFluid::check_the_checks(const ParticleStore& ps) const {
     const auto pos = ps.position();
     const auto kind = ps.kind();
     const auto region = ps.field<std::int32_t>("region");
+    // The profile is read below the water's surface (hydrostatic_result): a y_min above
+    // it left no particle, and a NaN without a reason.
+    double surface = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (role_[i] == Role::fluid) surface = std::max(surface, pos[i].y + 0.5 * l0_);
     int profile = 0, bottom = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (kind[i] != Kind::wall || region[i] != hc.wall_region_index) continue;
       const Vec2 x = pos[i];
-      profile += x.x >= hc.x_min && x.x <= hc.x_max && x.y >= hc.y_min ? 1 : 0;
+      profile += x.x >= hc.x_min && x.x <= hc.x_max && x.y >= hc.y_min && x.y < surface ? 1 : 0;
       bottom += x.y >= hc.bottom_y_min && x.y <= hc.bottom_y_max && x.x >= hc.bottom_x_min && x.x <= hc.bottom_x_max;
     }
-    if (profile == 0 || bottom == 0)
+    if (profile == 0 || bottom == 0) {
+      char box[160];
+      if (profile == 0)
+        std::snprintf(box, sizeof box, "profile box (x_min .. x_max, y_min <= y < the water's surface %.4g m)",
+                      surface);
+      else
+        std::snprintf(box, sizeof box, "bottom band (bottom_x_min .. bottom_x_max, bottom_y_min .. bottom_y_max)");
       (profile == 0 ? hc.profile_place : hc.bottom_place)
-          .fail(std::string("no wall particle of region '") + hc.wall_region + "' lies in the " +
-                (profile == 0 ? "profile box (x_min .. x_max, y >= y_min)"
-                              : "bottom band (bottom_x_min .. bottom_x_max, bottom_y_min .. bottom_y_max)") +
+          .fail(std::string("no wall particle of region '") + hc.wall_region + "' lies in the " + box +
                 "; put it on the wall's inner layer (a wall layer's centre is l0/2 .. 3 l0/2 outside the water)");
+    }
   }
   // The dam-break references are for a column L wide (from wall_x) and 2L high: the
   // water as built must be that column, within half a spacing (each particle carries
@@ -81,6 +91,16 @@ void MpsFluid::check_the_checks(const ParticleStore& ps) const {
         ymin = std::min(ymin, pos[i].y);
         ymax = std::max(ymax, pos[i].y);
       }
+    // The front is sought within 2 l0 above floor_y, the bottom fluid row: it must be the
+    // water's (a floor_y above the water counted splashes as the front, one below it found none).
+    if (!(std::abs(ymin - dc.floor_y) <= 0.5 * l0_)) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "the water's bottom row is at y = %.4g m, not at floor_y %.4g m (the front is sought within 2 l0 "
+                    "above it); give the bottom row's y",
+                    ymin, dc.floor_y);
+      dc.floor_place.fail(buf);
+    }
     const double width = xmax + 0.5 * l0_ - dc.wall_x, height = ymax - ymin + l0_;
     if (!(std::abs(width - dc.column_width) <= 0.5 * l0_ && std::abs(height - 2.0 * dc.column_width) <= 0.5 * l0_)) {
       char buf[300];
@@ -291,17 +311,27 @@ void MpsFluid::checks(const RunContext& ctx, std::vector<Check>& out) const {
         lo = std::min(lo, y);
       }
     const auto& mw = cfg_.moving_walls.front();
-    const double href = piston_wave_height(2.0 * mw.amplitude, piston_omega(mw), wc.depth, norm(g_));
+    // The stroke is 2|A|: a negative amplitude is the same piston half a period later.
+    const double href = piston_wave_height(2.0 * std::abs(mw.amplitude), piston_omega(mw), wc.depth, norm(g_));
     std::string note = "crest-to-trough height at the gauge in the window vs linear piston wave-maker theory";
+    const double t_end = gauge_.empty() ? 0.0 : gauge_.back().first;
+    // A window cut short by the end of the run would be judged on part of it (a quick look
+    // with a smaller time.end passed): not evaluated, as the dam break's check.
+    const bool short_run = t_end < wc.window_to * (1.0 - 1e-9);
     if (in_window == 0)
-      note += "; no step in the window: the run ends at " + csv_number(gauge_.empty() ? 0.0 : gauge_.back().first) +
-              " s, before window_from " + csv_number(wc.window_from) + " s";
+      note += "; no step in the window: the run ends at " + csv_number(t_end) + " s, before window_from " +
+              csv_number(wc.window_from) + " s";
+    else if (short_run)
+      note += "; not evaluated: the run ends at " + csv_number(t_end) + " s, before window_to " +
+              csv_number(wc.window_to) + " s (the part of the window it reached reads " + csv_number(hi - lo) +
+              " m); run to time.end >= window_to";
     else if (read == 0)
       note += "; no fluid particle within a spacing of gauge_x at any step of the window: put the gauge over the water";
     else if (read < in_window)
       note += "; " + std::to_string(in_window - read) + " of " + std::to_string(in_window) +
               " steps had no fluid particle at the gauge and were left out";
-    out.push_back(Check::make("fluid.wave.height", read > 0 ? hi - lo : std::numeric_limits<double>::quiet_NaN(),
+    out.push_back(Check::make("fluid.wave.height",
+                              read > 0 && !short_run ? hi - lo : std::numeric_limits<double>::quiet_NaN(),
                               href, wc.tolerance, true, note));
   }
 }

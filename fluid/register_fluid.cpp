@@ -22,31 +22,43 @@ int region_or_fail(SceneReader& r, const std::string& key, const SceneSpec& scen
 
 // A region that must hold wall particles (kind wall, or a `wall` shape, or dummy).
 // what: what needs it, e.g. "a moving wall moves the particles of".
+// dummy_ok: a dummy region may be meant (it moves as walls do); not where the pressure is
+// read, since dummy particles are not in the PPE and hold none.
 int wall_region_or_fail(SceneReader& r, const std::string& key, const SceneSpec& scene, std::string& name,
-                        const std::string& what) {
+                        const std::string& what, bool dummy_ok = true) {
   const int k = region_or_fail(r, key, scene, name);
   const Kind kind = scene.regions[static_cast<std::size_t>(k)].kind;
-  if (kind != Kind::wall && kind != Kind::dummy)
+  if (kind != Kind::wall && (kind != Kind::dummy || !dummy_ok))
     r.fail(key, "region '" + name + "' is of kind " + std::string(kind_name(kind)) + "; " + what +
-                    " a wall region (shape: wall, or kind wall or dummy)");
+                    (dummy_ok ? " a wall region (shape: wall, or kind wall or dummy)"
+                              : " a wall region (shape: wall, or kind wall: dummy particles hold no pressure)"));
   return k;
 }
 
-// fluid_force is the water's force on wall (and solid) particles, zero on the fluid:
-// a body probe of it over a fluid region read zeros at every sample.
+// fluid_force is the water's force on wall (and solid) particles, zero on the fluid, and
+// dummy particles are not in the PPE: a body probe of fluid_force over a fluid region, or
+// of fluid_force or pressure over a dummy region, read zeros at every sample.
 void refuse_fluid_force_off_walls(const SceneSpec& scene) {
   for (std::size_t i = 0; i < scene.probes.size(); ++i) {
     const ProbeSpec& p = scene.probes[i];
-    if (p.field != "fluid_force" || p.type != ProbeType::body) continue;
+    if (p.type != ProbeType::body || (p.field != "fluid_force" && p.field != "pressure")) continue;
     const int k = scene.region_index(p.region);
-    if (k < 0 || scene.regions[static_cast<std::size_t>(k)].kind != Kind::fluid) continue;
-    std::string walls;
+    if (k < 0) continue;
+    const Kind kind = scene.regions[static_cast<std::size_t>(k)].kind;
+    const bool zero = kind == Kind::dummy || (kind == Kind::fluid && p.field == "fluid_force");
+    if (!zero) continue;
+    std::string others;
     for (const RegionSpec& g : scene.regions)
-      if (g.kind != Kind::fluid) walls += (walls.empty() ? "" : ", ") + g.name;
+      if (g.kind == Kind::wall || g.kind == Kind::solid || (g.kind == Kind::fluid && p.field == "pressure"))
+        others += (others.empty() ? "" : ", ") + g.name;
+    const std::string why = kind == Kind::dummy
+                                ? "dummy particles only count in the number density: they are not in the PPE, and "
+                                  "their " + p.field + " is zero"
+                                : "fluid_force is the force of the water on wall and solid particles (zero on the fluid)";
     throw SceneError(p.loc, "probes[" + std::to_string(i) + "].region",
-                     "region '" + p.region + "' is of kind fluid, and fluid_force is the force of the water on "
-                     "wall and solid particles (zero on the fluid); probe one of the other regions (" +
-                         (walls.empty() ? std::string("the scene has none") : walls) + ")");
+                     "region '" + p.region + "' is of kind " + std::string(kind_name(kind)) + ", and " + why +
+                         "; probe one of the other regions (" +
+                         (others.empty() ? std::string("the scene has none") : others) + ")");
   }
 }
 
@@ -81,12 +93,14 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     auto& hc = cfg.hydrostatic;
     hc.enabled = true;
     hc.wall_region_index = wall_region_or_fail(h, "wall_region", scene, hc.wall_region,
-                                               "the hydrostatic check reads the pressure profile of");
+                                               "the hydrostatic check reads the pressure profile of", false);
     hc.x_min = h.get_double("x_min", -big, {}, "m");
     hc.x_max = h.get_double("x_max", big, {}, "m");
     hc.y_min = h.get_double("y_min", -big, {}, "m");
-    hc.bottom_y_min = h.get_double("bottom_y_min", -big, {}, "m");
-    hc.bottom_y_max = h.get_double("bottom_y_max", -big, {}, "m");
+    // The bottom band has no default: one of -1e300 .. -1e300 held no particle.
+    hc.bottom_y_min = h.get_double("bottom_y_min", std::nullopt, {}, "m");
+    hc.bottom_y_max = h.get_double("bottom_y_max", std::nullopt, {}, "m");
+    if (hc.bottom_y_max < hc.bottom_y_min) h.fail("bottom_y_max", "must not be below bottom_y_min");
     hc.bottom_x_min = h.get_double("bottom_x_min", -big, {}, "m");
     hc.bottom_x_max = h.get_double("bottom_x_max", big, {}, "m");
     hc.average_from = h.get_double("average_from", 0.0, Bounds::non_negative(), "s");
@@ -127,6 +141,7 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     dc.width_place = d.place("column_width");
     dc.wall_x = d.get_double("wall_x", 0.0, {}, "m");
     dc.floor_y = d.get_double("floor_y", 0.0, {}, "m");
+    dc.floor_place = d.place("floor_y");
     dc.t_max = d.get_double("t_max", 3.0, Bounds::positive(), "1");
     dc.tolerance = d.get_double("tolerance", 0.05, Bounds::positive(), "1");
     d.finish();
@@ -149,6 +164,10 @@ void read_checks(SceneReader& c, const SceneSpec& scene, FluidConfig& cfg) {
     w.finish();
     if (cfg.moving_walls.empty())
       c.fail("wave", "the wave check needs a moving wall (moving_walls: [{region: ..., motion: piston, ...}])");
+    // Its theory's height is 0 for a piston at rest, and a relative error against 0 passed anything.
+    if (cfg.moving_walls.front().amplitude == 0.0)
+      c.fail("wave", "the wave check compares with the wave of the first moving wall, and its amplitude is 0 (no "
+                     "wave): give the piston an amplitude, or remove the check");
   }
   c.finish();
 }
@@ -224,6 +243,7 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
                                                                                           : PistonPhase::two_pi;
     m.direction = w.get_vec2("direction", Vec2{1.0, 0.0}, {}, "1");
     if (norm(m.direction) == 0.0) w.fail("direction", "must not be the zero vector; e.g. [1, 0]");
+    m.direction /= std::max(std::abs(m.direction.x), std::abs(m.direction.y));  // |x|^2 overflowed above 1e154
     m.direction /= norm(m.direction);
     m.ramp = w.get_double("ramp", 0.0, Bounds::non_negative(), "s");
     w.finish();

@@ -37,18 +37,6 @@ struct FieldView {
   }
 };
 
-// A probe name as a file name: anything but [A-Za-z0-9_.-] becomes '_'.
-std::string file_stem(const std::string& name) {
-  std::string s = name.empty() ? std::string("probe") : name;
-  for (char& c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '-' || c == '.';
-    if (!ok) c = '_';
-  }
-  if (s == "." || s == "..") s = "_";
-  return s;
-}
-
 std::string where(const ProbeSpec& p) {
   std::string s = "probe '" + p.name + "'";
   if (!p.loc.file.empty()) {
@@ -128,7 +116,7 @@ ProbeSet::ProbeSet(const SceneSpec& scene, fs::path out_dir) : out_dir_(std::mov
     p.spec = s;
     p.index = i;
     p.radius = s.radius > 0.0 ? s.radius : 2.1 * scene.spacing;
-    p.file = out_dir_ / "probes" / (file_stem(s.name) + ".csv");
+    p.file = out_dir_ / "probes" / (s.name + ".csv");  // a file name: validate_scene
     if (s.type == ProbeType::line) {
       if (s.samples < 1)
         throw_scene_error(s.loc, key + ".samples",

@@ -1,5 +1,6 @@
 // validate_scene: the typed reading of a parsed scene tree (docs/scene-format.md).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -27,6 +28,24 @@ void reject_inapplicable(const SceneReader& r, const Strings& all, const Strings
     if (!contains(applicable, k) && r.has(k))
       r.fail(k, "'" + k + "' does not apply to " + what + "; remove it (keys here: " +
                     join_names(applicable) + ")");
+}
+
+// A name that becomes a file name (the scene's NAME.pvd and vtk/NAME_*.vtu, a
+// probe's probes/NAME.csv): letters, digits, '_', '-', '.', and not "." or "..".
+// Mapping other characters to '_' wrote "a/b" and "a_b" to one file, and
+// "../x" outside --out.
+std::string file_name(const SceneReader& r, const std::string& key, const std::string& name,
+                      const std::string& what, const std::string& files) {
+  const auto plain = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
+  const bool ok = !name.empty() && name != "." && name != ".." &&
+                  std::all_of(name.begin(), name.end(), [&](char c) { return plain(c) || c == '.'; });
+  if (!ok) {
+    std::string e;
+    for (char c : name) e += plain(c) ? c : '_';
+    r.fail(key, what + " name '" + name + "' names its files (" + files +
+                    "): use only letters, digits, '_', '-' and '.', e.g. '" + (e.empty() ? what + "1" : e) + "'");
+  }
+  return name;
 }
 
 // Rejects a name used twice in one list (materials, regions, probes, checks).
@@ -180,6 +199,13 @@ RegionSpec read_region(SceneReader& r, std::size_t k, const SceneSpec& scene) {
     g.dummy_layers = r.get_int("dummy_layers", 2, 0, 1000);
   }
   g.velocity = r.get_vec2("velocity", Vec2{0.0, 0.0}, Bounds::any(), "m/s");
+  // Only the fluid reads it: a wall kept it as a sliding wall's velocity in the viscous
+  // term without moving, and a solid ignored it.
+  if (g.kind != Kind::fluid && (g.velocity.x != 0.0 || g.velocity.y != 0.0))
+    r.fail("velocity", std::string("only a fluid region's particles start with a velocity, and this region is of "
+                                   "kind ") + std::string(kind_name(g.kind)) +
+                           ": walls move by physics.fluid.moving_walls, and a solid starts at rest (or from its "
+                           "static deflection, physics.solid.initial); remove it");
   r.finish();
   return g;
 }
@@ -187,7 +213,8 @@ RegionSpec read_region(SceneReader& r, std::size_t k, const SceneSpec& scene) {
 ProbeSpec read_probe(SceneReader& r, std::size_t k, const SceneSpec& scene) {
   ProbeSpec p;
   p.loc = r.loc();
-  p.name = r.get_string("name", "probe" + std::to_string(k));
+  p.name = file_name(r, "name", r.get_string("name", "probe" + std::to_string(k)), "probe",
+                     "probes/NAME.csv");
   const std::string type = r.get_string("type", std::nullopt, {"point", "line", "particle", "body", "gauge"});
   static const Strings all = {"at", "radius", "from", "to", "samples", "particle", "region", "x", "field"};
   Strings keys;
@@ -344,7 +371,8 @@ SceneSpec validate_scene(YAML::Node root, const std::string& file) {
   SceneSpec s;
   s.file = file;
   SceneReader top(root, file, "");
-  s.name = top.get_string("name", std::string("scene"));
+  s.name = file_name(top, "name", top.get_string("name", std::string("scene")), "scene",
+                     "NAME.pvd, vtk/NAME_*.vtu");
   s.description = top.get_string("description", std::string());
   s.spacing = top.get_double("spacing", std::nullopt, Bounds::positive(), "m");
   s.lattice_origin = top.get_vec2("lattice_origin", Vec2{0.0, 0.0}, Bounds::any(), "m");

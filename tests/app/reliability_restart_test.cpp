@@ -180,6 +180,45 @@ TEST(Restart, OnlyTimeEndMayChange) {
   fs::remove_all(cut);
 }
 
+// A restart with a time.end before its checkpoint's time is refused, and the run's files
+// are left as they were (it ran on to the checkpoint's time, reported success, and
+// deleted the frames after it).
+TEST(Restart, AnEndBeforeTheCheckpointIsRefused) {
+  const fs::path cut = fresh_dir("earlier_end");
+  ASSERT_EQ(run(parse_scene(test_scene(kWobble, 0.1), "wob.yaml"), cut, 0.03).exit_code, kExitOk);
+  const auto before = result_files(cut);
+  const std::string used = slurp_bytes(cut / "scene.used.yaml");
+  try {
+    run(parse_scene(test_scene(kWobble, 0.05), "wob.yaml"), cut, -1.0, true);  // the last checkpoint: t = 0.09
+    ADD_FAILURE() << "a restart to an end before its checkpoint was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot restart: time.end 0.05 s is before the time of checkpoint"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(", 0.09 s; a restart only continues a run"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp_bytes(cut / "scene.used.yaml"), used);  // still end: 0.1
+  EXPECT_TRUE(result_files(cut) == before);
+  fs::remove_all(cut);
+}
+
+// Steps are never shortened to land on time.end (an MPS step's pressure scales with
+// 1/dt^2: a short last step gave a final pressure 10-200 times too large): a time.end
+// that is not a whole number of steps ends at the first step after it.
+TEST(TimeEnd, StepsAreNotShortenedToLandOnIt) {
+  const fs::path out = fresh_dir("end_between_steps");
+  const RunOutcome r = run(parse_scene(test_scene(kWobble, 0.0105), "wob.yaml"), out);
+  ASSERT_EQ(r.exit_code, kExitOk) << r.summary.message;
+  EXPECT_EQ(r.summary.steps, 11);
+  EXPECT_NEAR(r.summary.physical_time, 0.011, 1e-15);  // 11 steps of 0.001 s (compensated sum), not 0.0105
+  // and a whole number of steps lands exactly on the end
+  const RunOutcome w = run(parse_scene(test_scene(kWobble, 0.01), "wob.yaml"), fresh_dir("end_on_a_step"));
+  EXPECT_EQ(w.summary.steps, 10);
+  EXPECT_EQ(w.summary.physical_time, 0.01);
+  fs::remove_all(out);
+  fs::remove_all(fresh_dir("end_on_a_step"));
+}
+
 TEST(Determinism, SameBytesOnOneAndTwoThreadsAndAcrossRuns) {
   const SceneSpec scene = parse_scene(test_scene(kWobble), "wob.yaml");
   const int threads = omp_get_max_threads();

@@ -57,7 +57,7 @@ TEST(SceneParse, ExampleValues) {
   EXPECT_EQ(s.regions[1].dummy_layers, 2);
   EXPECT_EQ(s.regions[1].sides.size(), 3u);
   EXPECT_EQ(s.regions[2].radius, 0.05);
-  EXPECT_EQ(s.regions[2].velocity.y, -0.1);
+  EXPECT_EQ(s.regions[2].velocity.y, 0.0);  // the default: a solid region takes no velocity
   EXPECT_EQ(s.regions[3].points.size(), 3u);
   EXPECT_EQ(s.regions[3].material_index, 2);
   EXPECT_EQ(s.regions[0].loc.line, 35);  // the line of "- name: column"

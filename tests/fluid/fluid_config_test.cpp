@@ -1,6 +1,7 @@
 // The fluid section of a scene: defaults, validation and SceneError messages.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "common/scene/scene_error.hpp"
@@ -28,9 +29,15 @@ FluidConfig read(const std::string& section) {
   return read_fluid_config(s.physics.at(0), s);
 }
 
-std::string error_of(const std::string& section) {
+// with_pad: the scene has a dummy region 'pad' as well.
+std::string error_of(const std::string& section, bool with_pad = false) {
   try {
-    read(section);
+    std::string scene = kBase;
+    if (with_pad)
+      scene.replace(scene.find("physics:"), 8,
+                    "  - {name: pad, kind: dummy, shape: rectangle, min: [0.3, 0], max: [0.35, 0.05]}\nphysics:");
+    const SceneSpec s = parse_scene(scene + section + "\n", "test.yaml");
+    read_fluid_config(s.physics.at(0), s);
   } catch (const SceneError& e) {
     return e.what();
   }
@@ -95,9 +102,21 @@ TEST(FluidConfig, ErrorsNameTheKeyAndTheFix) {
                 .find("moving_walls[0].region: region 'water' is of kind fluid; a moving wall moves the particles "
                       "of a wall region (shape: wall, or kind wall or dummy)"),
             std::string::npos);
+  EXPECT_NE(error_of("{checks: {hydrostatic: {wall_region: pad, bottom_y_min: 0, bottom_y_max: 1}}}", true)
+                .find("hydrostatic.wall_region: region 'pad' is of kind dummy; the hydrostatic check reads the "
+                      "pressure profile of a wall region (shape: wall, or kind wall: dummy particles hold no pressure)"),
+            std::string::npos);
   EXPECT_NE(error_of("{checks: {hydrostatic: {wall_region: water}}}")
                 .find("hydrostatic.wall_region: region 'water' is of kind fluid; the hydrostatic check reads the "
                       "pressure profile of a wall region"),
+            std::string::npos);
+  // The bottom band is required (its old default, -1e300 .. -1e300, held no particle), and
+  // its y range must not be reversed.
+  EXPECT_NE(error_of("{checks: {hydrostatic: {wall_region: tank}}}")
+                .find("hydrostatic.bottom_y_min: required key 'bottom_y_min' is missing"),
+            std::string::npos);
+  EXPECT_NE(error_of("{checks: {hydrostatic: {wall_region: tank, bottom_y_min: -0.005, bottom_y_max: -0.015}}}")
+                .find("hydrostatic.bottom_y_max: must not be below bottom_y_min"),
             std::string::npos);
   EXPECT_NE(error_of("{moving_walls: [{region: tank, amplitude: 0.01, period: 1}, "
                      "{region: tank, amplitude: 0.02, period: 2}]}")
@@ -152,15 +171,55 @@ TEST(FluidConfig, FluidForceProbeOfAFluidRegion) {
   }
 }
 
+// Dummy particles are not in the PPE: a body probe of pressure or fluid_force over a
+// dummy region read zeros at every sample.
+TEST(FluidConfig, PressureProbeOfADummyRegion) {
+  for (const char* field : {"pressure", "fluid_force"}) {
+    std::string scene = kBase;
+    scene.replace(scene.find("physics:"), 8,
+                  "  - {name: pad, kind: dummy, shape: rectangle, min: [0.3, 0], max: [0.35, 0.05]}\n"
+                  "probes: [{name: f, type: body, field: " + std::string(field) + ", region: pad}]\nphysics:");
+    std::string e;
+    try {
+      const SceneSpec s = parse_scene(scene + "{}\n", "test.yaml");
+      read_fluid_config(s.physics.at(0), s);
+    } catch (const SceneError& err) {
+      e = err.what();
+    }
+    EXPECT_NE(e.find("probes[0].region: region 'pad' is of kind dummy, and dummy particles only count in the number "
+                     "density: they are not in the PPE, and their " + std::string(field) + " is zero"),
+              std::string::npos)
+        << e;
+    // the regions that do hold it: the water only for the pressure
+    EXPECT_NE(e.find(std::string(field) == "pressure" ? "(water, tank)" : "(tank)"), std::string::npos) << e;
+  }
+}
+
+// A wave check against a piston at rest compared the run with a height of 0 (and passed);
+// a negative amplitude is the same stroke, and a huge direction is normalised.
+TEST(FluidConfig, WaveCheckNeedsAMovingPiston) {
+  const std::string wave = "checks: {wave: {gauge_x: 0.05, depth: 0.1, window_from: 0, window_to: 0.01}}}";
+  EXPECT_NE(error_of("{moving_walls: [{region: tank, amplitude: 0, period: 1}], " + wave)
+                .find("checks.wave: the wave check compares with the wave of the first moving wall, and its "
+                      "amplitude is 0 (no wave)"),
+            std::string::npos);
+  EXPECT_EQ(error_of("{moving_walls: [{region: tank, amplitude: -0.01, period: 1}], " + wave), "");
+  const FluidConfig c = read("{moving_walls: [{region: tank, amplitude: 0.01, period: 1, direction: [1e308, 1e308]}]}");
+  EXPECT_NEAR(c.moving_walls.at(0).direction.x, std::sqrt(0.5), 1e-15);  // it was [0, 0]: |d|^2 overflowed
+  EXPECT_NEAR(c.moving_walls.at(0).direction.y, std::sqrt(0.5), 1e-15);
+}
+
 // The hydrostatic check's kinetic_energy criterion.
 TEST(FluidConfig, HydrostaticKineticEnergy) {
-  const std::string h = "{checks: {hydrostatic: {wall_region: tank, kinetic_energy: ";
+  const std::string h =
+      "{checks: {hydrostatic: {wall_region: tank, bottom_y_min: -0.015, bottom_y_max: -0.005, kinetic_energy: ";
   const FluidConfig c = read(h + "{peak_until: 0.002, late_from: 0.008}}}}");
   EXPECT_TRUE(c.hydrostatic.energy_enabled);
   EXPECT_EQ(c.hydrostatic.energy_peak_until, 0.002);
   EXPECT_EQ(c.hydrostatic.energy_late_from, 0.008);
   EXPECT_EQ(c.hydrostatic.energy_max_ratio, 0.1);  // documented default
-  EXPECT_FALSE(read("{checks: {hydrostatic: {wall_region: tank}}}").hydrostatic.energy_enabled);
+  EXPECT_FALSE(read("{checks: {hydrostatic: {wall_region: tank, bottom_y_min: -0.015, bottom_y_max: -0.005}}}")
+                   .hydrostatic.energy_enabled);
   EXPECT_NE(error_of(h + "{peak_until: 0.005, late_from: 0.004}}}}")
                 .find("kinetic_energy.late_from: must be later than peak_until"),
             std::string::npos);

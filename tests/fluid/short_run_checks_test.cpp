@@ -60,6 +60,31 @@ TEST(WaveCheck, AWindowAfterTheRunSaysSo) {
       << w.note;
 }
 
+// A window the run ends in is not judged on the part it reached (a quick look with a
+// smaller time.end could pass), and a negative amplitude is the same stroke 2|A|.
+TEST(WaveCheck, AWindowCutShortByTheEndIsNotEvaluated) {
+  const std::vector<std::string> from0 = {"physics.0.fluid.checks.wave.window_from=0"};
+  test::CaseRun run("cases/wave_tank/scene.yaml", from0);  // window 0 - 4.0 s
+  run.steps(5);
+  std::vector<Check> cs;
+  run.fluid->checks(*run.ctx, cs);
+  const Check& w = named(cs, "fluid.wave.height");
+  EXPECT_TRUE(std::isnan(w.measured));
+  EXPECT_FALSE(w.pass);
+  EXPECT_NE(w.note.find("not evaluated: the run ends at 0.01 s, before window_to 4 s (the part of the window it "
+                        "reached reads "),
+            std::string::npos)
+      << w.note;
+  std::vector<std::string> negative = from0;
+  negative.push_back("physics.0.fluid.moving_walls.0.amplitude=-0.01");
+  test::CaseRun back("cases/wave_tank/scene.yaml", negative);
+  back.steps(1);
+  std::vector<Check> cb;
+  back.fluid->checks(*back.ctx, cb);
+  EXPECT_GT(w.reference, 0.0);
+  EXPECT_EQ(named(cb, "fluid.wave.height").reference, w.reference);  // it was -H: a check that could never pass
+}
+
 // The theory is for the depth the check is given: at setup it must be the tank's still
 // water at the gauge, and the gauge must stand over water.
 TEST(WaveCheck, DepthAndGaugeAreTheTanks) {
@@ -115,6 +140,13 @@ TEST(DamBreakCheck, TheWaterIsTheReferencesColumn) {
   std::vector<std::string> ok = l40;
   ok.push_back("physics.0.fluid.checks.dam_break.wall_x=-0.00125");
   EXPECT_EQ(error_of(ok), "");
+  // The front is sought within 2 l0 above floor_y, the bottom row: a floor_y above it counted
+  // splashes as the front, one below it found none (NaN).
+  for (const char* y : {"5", "-5", "0.004"})
+    EXPECT_NE(error_of({std::string("physics.0.fluid.checks.dam_break.floor_y=") + y})
+                  .find("dam_break.floor_y: the water's bottom row is at y = 0 m, not at floor_y"),
+              std::string::npos)
+        << y;
 }
 
 // The profile box and the bottom band must hold wall particles of the region (a box
@@ -125,8 +157,16 @@ TEST(HydrostaticCheck, ItsBoxesHoldWallParticles) {
   EXPECT_NE(error_of({"physics.0.fluid.checks.hydrostatic.x_max=-0.02"})
                 .find("hydrostatic.x_min: no wall particle of region 'tank' lies in the profile box"),
             std::string::npos);
-  EXPECT_NE(error_of({"physics.0.fluid.checks.hydrostatic.bottom_y_max=-0.016"})
+  // between the inner wall layer (y = -0.01 m) and the bottom fluid row (0.005 m)
+  EXPECT_NE(error_of({"physics.0.fluid.checks.hydrostatic.bottom_y_min=-0.009",
+                      "physics.0.fluid.checks.hydrostatic.bottom_y_max=-0.006"})
                 .find("hydrostatic.bottom_y_min: no wall particle of region 'tank' lies in the bottom band"),
+            std::string::npos);
+  // The profile is read below the water's surface (0.2 m in the case): a y_min above it
+  // left no particle, and the check read NaN with no reason.
+  EXPECT_NE(error_of({"physics.0.fluid.checks.hydrostatic.y_min=0.25"})
+                .find("hydrostatic.x_min: no wall particle of region 'tank' lies in the profile box (x_min .. x_max, "
+                      "y_min <= y < the water's surface 0.205 m)"),
             std::string::npos);
 }
 

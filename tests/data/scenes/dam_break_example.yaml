@@ -49,7 +49,6 @@ regions:
     shape: disk
     center: [0.45, 0.1]
     radius: 0.05
-    velocity: [0, -0.1]
   - name: wedge
     kind: solid
     material: clay
