@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/kernel.hpp"
@@ -45,6 +46,7 @@ int fluid_material(const SceneSpec& scene) {
 MpsFluid::MpsFluid(FluidConfig cfg, const SceneSpec& scene) : cfg_(std::move(cfg)) {
   l0_ = scene.spacing;
   g_ = scene.body_force;
+  dt_max_ = scene.time.dt;
   const int m = fluid_material(scene);
   if (m < 0)
     throw SceneError(SourceLoc{scene.file, 0, 0}, "materials",
@@ -66,7 +68,29 @@ std::vector<std::pair<std::string, double>> MpsFluid::radii() const {
   return {{"re_n", cfg_.re_n * l0_}, {"re_lap", cfg_.re_lap * l0_}};  // printed as fluid.re_n
 }
 
-std::string MpsFluid::blowup_hint() const { return known_unstable_settings(cfg_); }
+std::string MpsFluid::blowup_hint() const {
+  std::string h = known_unstable_settings(cfg_);
+  auto add = [&h](const std::string& s) { h += (h.empty() ? "" : "; ") + s; };
+  std::ostringstream m;
+  if (dt_violations_ > 0 && !first_violation_.empty())
+    add(first_violation_ + " (" + std::to_string(dt_violations_) +
+        " steps broke a limit): use dt: {mode: adaptive} or a smaller time.dt");
+  // Explicit hyperviscosity needs dt nu4 L_max^2 < 2 with L_max ~ 2.4/l0^2 (docs/fluid.md).
+  const double lmax = 2.4 / (l0_ * l0_), nu4_max = 2.0 / (dt_max_ * lmax * lmax);
+  if (cfg_.hyperviscosity > nu4_max) {
+    m << "fluid.hyperviscosity " << cfg_.hyperviscosity << " m^4/s is above its explicit stability limit, about "
+      << nu4_max << " m^4/s at time.dt " << dt_max_ << " s and l0 " << l0_
+      << " m (dt nu4 L_max^2 < 2, docs/fluid.md): lower it (4e-7 at l0 = 1 cm, scaled by (l0 / 1 cm)^4)";
+    add(m.str());
+    m.str("");
+  }
+  if (lattice_neighbours_n_ < 8) {
+    m << "fluid.re_n " << cfg_.re_n << " spacings reaches " << lattice_neighbours_n_
+      << " lattice neighbours, too few for the number density and the gradient: use re_n >= 1.5 (default 2.1)";
+    add(m.str());
+  }
+  return h;
+}
 
 void MpsFluid::setup(RunContext& ctx) {
   ParticleStore& ps = ctx.particles;
@@ -168,10 +192,13 @@ void MpsFluid::step(RunContext& ctx, double dt) {
   const double visc = nu_ > 0.0 ? cfg_.viscous_factor * l0_ * l0_ / nu_ : std::numeric_limits<double>::infinity();
   max_courant_ = std::max(max_courant_, courant0);
   if (courant0 > cfg_.courant * (1.0 + 1e-9) || dt > visc * (1.0 + 1e-9)) {
-    if (dt_violations_ == 0)
-      std::cerr << "fluid: warning: step " << ctx.step << " (t = " << ctx.time << " s) breaks the time-step limit: "
-                << "Courant number " << courant0 << " (limit " << cfg_.courant << "), dt " << dt
-                << " s (viscous limit " << visc << " s); use dt: {mode: adaptive} or a smaller time.dt\n";
+    if (dt_violations_ == 0 && first_violation_.empty()) {
+      std::ostringstream m;
+      m << "step " << ctx.step << " (t = " << ctx.time << " s) broke the time-step limit: Courant number " << courant0
+        << " (limit " << cfg_.courant << "), dt " << dt << " s (viscous limit " << visc << " s)";
+      first_violation_ = m.str();
+      std::cerr << "fluid: warning: " << first_violation_ << "; use dt: {mode: adaptive} or a smaller time.dt\n";
+    }
     ++dt_violations_;
   }
   // Each particle carries an l0 x l0 square of water (per unit thickness).

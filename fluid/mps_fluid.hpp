@@ -146,6 +146,8 @@ class MpsFluid final : public Physics {
   double surface_sum_ = 0.0;
   int hydro_samples_ = 0;
   std::size_t dt_violations_ = 0;
+  std::string first_violation_;  // the first step that broke a limit, for blowup_hint (not in checkpoints)
+  double dt_max_ = 0.0;          // time.dt, the largest step
   double max_courant_ = 0.0;
   double time_end_ = 0.0;
   std::size_t particles_ = 0;           // at setup()

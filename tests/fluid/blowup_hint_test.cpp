@@ -11,6 +11,7 @@
 #include "common/driver.hpp"
 #include "fluid/blowup_hint.hpp"
 #include "fluid/register_fluid.hpp"
+#include "tests/fluid/case_runner.hpp"
 
 namespace fs = std::filesystem;
 
@@ -52,6 +53,37 @@ TEST(KnownUnstableSettings, ClassicRelaxationAboveTheLatticeLimit) {
   const std::string h = known_unstable_settings(c);
   EXPECT_TRUE(has(h, "fluid.relaxation 1 is above 0.79")) << h;
   EXPECT_TRUE(has(h, "use 0.2")) << h;
+}
+
+// What a case's own numbers say after a blow-up: a step that broke the time-step limit,
+// a hyperviscosity above its explicit limit, a re_n with too few neighbours (each of
+// these blew up with only "reduce time.dt" or "a particle left the domain").
+TEST(FluidBlowupHint, NamesTheStepLimitHyperviscosityAndReN) {
+  {
+    test::CaseRun run("cases/hydrostatic/plain.yaml");
+    EXPECT_EQ(run.fluid->blowup_hint(), "");  // the case as shipped
+  }
+  {
+    // viscous limit 0.125 l0^2 / nu = 1.25e-5 s against dt = 2 ms
+    test::CaseRun run("cases/hydrostatic/plain.yaml", {"materials.water.viscosity=1"});
+    run.steps(1);
+    const std::string h = run.fluid->blowup_hint();
+    EXPECT_TRUE(has(h, "step 0 (t = 0 s) broke the time-step limit")) << h;
+    EXPECT_TRUE(has(h, "(viscous limit 1.25e-05 s) (1 steps broke a limit): use dt: {mode: adaptive}")) << h;
+  }
+  {
+    // 2 / (dt (2.4 / l0^2)^2) = 2 / (0.002 * 2.4^2 * 1e8) = 1.74e-6 m^4/s at l0 = 1 cm
+    test::CaseRun run("cases/hydrostatic/plain.yaml", {"physics.fluid.hyperviscosity=1e-5"});
+    const std::string h = run.fluid->blowup_hint();
+    EXPECT_TRUE(has(h, "fluid.hyperviscosity 1e-05 m^4/s is above its explicit stability limit, about 1.73611e-06")) << h;
+    test::CaseRun ok("cases/hydrostatic/plain.yaml", {"physics.fluid.hyperviscosity=1.7e-6"});
+    EXPECT_EQ(ok.fluid->blowup_hint(), "");
+  }
+  {
+    test::CaseRun run("cases/hydrostatic/plain.yaml", {"physics.fluid.re_n=1.01"});
+    const std::string h = run.fluid->blowup_hint();
+    EXPECT_TRUE(has(h, "fluid.re_n 1.01 spacings reaches 4 lattice neighbours")) << h;
+  }
 }
 
 // cases/dam_break (L/20) with source: mixed. With the plain correction it

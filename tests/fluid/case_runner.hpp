@@ -51,12 +51,13 @@ struct CaseRun {
     }
   }
 
-  // Steps to `end` (s) with the scene's dt (or the fluid's adaptive limit);
+  // Steps to `end` (s) with the scene's dt (or the fluid's adaptive limit), as the
+  // driver does: the last step is not shortened, so the run may end after `end`;
   // calls every(step) after each step.
   template <class F>
   void run_to(double end, F&& every) {
     while (ctx->time < end - 1e-12) {
-      const double dt = std::min({scene.time.dt, fluid->max_dt(*ctx), end - ctx->time});
+      const double dt = std::min(scene.time.dt, fluid->max_dt(*ctx));
       fluid->step(*ctx, dt);
       ctx->time += dt;
       ++ctx->step;

@@ -98,7 +98,9 @@ TEST(DefaultSceneCase, RunsThroughTheImpactsToOneSecond) {
   }));
   std::printf("t = %.3f s: energy %.4f -> %.4f J/m (largest %.4f), fastest particle %.3f m/s\n", run.ctx->time,
               e0, energy(), e_max, u_max);
-  EXPECT_NEAR(run.ctx->time, 1.0, 1e-9);  // the scene's time.end
+  // The scene's time.end, to within the last step (steps are not shortened to land on it).
+  EXPECT_GE(run.ctx->time, 1.0 - 1e-12);
+  EXPECT_LT(run.ctx->time, 1.0 + run.scene.time.dt);
   // The flow is only driven by gravity, so its energy can only fall (viscosity,
   // the collision model, the PPE's projection). 1%: room for a step's pressure
   // noise; measured: the largest is E0 itself (the energy falls from the
