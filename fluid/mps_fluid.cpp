@@ -84,6 +84,17 @@ std::string MpsFluid::blowup_hint() const {
     add(m.str());
     m.str("");
   }
+  for (const auto& mw : cfg_.moving_walls) {
+    // The wall's largest speed |A| (omega + 1/ramp) against the fluid's Courant limit.
+    const double v = std::abs(mw.amplitude) * (piston_omega(mw) + (mw.ramp > 0.0 ? 1.0 / mw.ramp : 0.0));
+    if (v * dt_max_ / l0_ > cfg_.courant) {
+      m << "moving wall '" << mw.region << "' moves up to " << v * dt_max_ / l0_
+        << " spacings a step (|amplitude| (omega + 1/ramp) dt / l0), above the Courant limit " << cfg_.courant
+        << ": the water it pushes cannot follow; lower its amplitude or time.dt, or lengthen its period";
+      add(m.str());
+      m.str("");
+    }
+  }
   if (lattice_neighbours_n_ < 8) {
     m << "fluid.re_n " << cfg_.re_n << " spacings reaches " << lattice_neighbours_n_
       << " lattice neighbours, too few for the number density and the gradient: use re_n >= 1.5 (default 2.1)";

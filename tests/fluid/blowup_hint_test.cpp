@@ -80,6 +80,14 @@ TEST(FluidBlowupHint, NamesTheStepLimitHyperviscosityAndReN) {
     EXPECT_EQ(ok.fluid->blowup_hint(), "");
   }
   {
+    // the piston at 5 m: 5 (2 pi / 1 s + 1 / 1 s) 0.002 s / 0.01 m = 7.28 spacings a step
+    test::CaseRun run("cases/wave_tank/scene.yaml", {"physics.fluid.moving_walls.0.amplitude=5"});
+    const std::string h = run.fluid->blowup_hint();
+    EXPECT_TRUE(has(h, "moving wall 'piston' moves up to 7.28319 spacings a step")) << h;
+    test::CaseRun ok("cases/wave_tank/scene.yaml");
+    EXPECT_EQ(ok.fluid->blowup_hint(), "");  // 0.0146 spacings a step
+  }
+  {
     test::CaseRun run("cases/hydrostatic/plain.yaml", {"physics.fluid.re_n=1.01"});
     const std::string h = run.fluid->blowup_hint();
     EXPECT_TRUE(has(h, "fluid.re_n 1.01 spacings reaches 4 lattice neighbours")) << h;
