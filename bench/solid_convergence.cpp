@@ -101,9 +101,26 @@ int main(int argc, char** argv) {
   mpsfsi::shorten_blas_thread_spin();
   std::filesystem::path out = "runs/solid_convergence";
   bool quick = false;
+  const char* usage = "usage: bench_solid_convergence [OUT] [--quick]\n"
+                      "  OUT      output folder (default runs/solid_convergence)\n"
+                      "  --quick  a short ladder (2 spacings per case)\n";
+  bool have_out = false;
   for (int k = 1; k < argc; ++k) {
-    if (std::strcmp(argv[k], "--quick") == 0) quick = true;
-    else out = argv[k];
+    if (std::strcmp(argv[k], "--quick") == 0) {
+      quick = true;
+    } else if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
+      std::fputs(usage, stdout);
+      return 0;
+    } else if (argv[k][0] == '-') {  // a mistyped option became a folder named after it
+      std::fprintf(stderr, "bench_solid_convergence: unknown option '%s'\n%s", argv[k], usage);
+      return 2;
+    } else if (have_out) {
+      std::fprintf(stderr, "bench_solid_convergence: more than one OUT ('%s', '%s')\n%s", out.c_str(), argv[k], usage);
+      return 2;
+    } else {
+      out = argv[k];
+      have_out = true;
+    }
   }
   std::filesystem::create_directories(out);
   // The repository root from this file's path (bench/ has no source-dir definition).

@@ -20,6 +20,9 @@ namespace mpsfsi {
 
 namespace {
 
+// The frequency check needs this many probe samples (one per step) per theoretical period.
+constexpr double kMinSamplesPerPeriod = 20.0;
+
 // Zero crossings (upward) of v(t) − mean, linear interpolation; frequency in Hz (0 with
 // fewer than two crossings); `crossings` their number.
 double measured_frequency(const std::vector<std::pair<double, double>>& s, int& crossings) {
@@ -104,10 +107,14 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
       umax = std::max(umax, std::abs(ux));
       ++matched;
     }
+    // umax > 0: a reference with ux = 0 throughout is refused with the scene.
+    const std::string file = std::filesystem::path(c.file).filename().string();
     out.push_back(Check::make("solid.tensile_plate_fe_max_error", matched > 0 ? err / umax : 1e300, 0.0,
                               c.tolerance, false,
                               "max over the edge of |u - u_FE| / max|ux_FE| (" + std::to_string(matched) +
-                                  " reference points; tensile_plate_fe_reference.csv)"));
+                                  " reference points of " + std::to_string(c.rows.size()) + "; " + file +
+                                  (matched > 0 ? ")" : "; no row has a particle within l0/2 of (x, y): not "
+                                                       "evaluated)")));
   }
   if (cfg_.creep_bar.enabled && !series_.empty()) {
     const auto& c = cfg_.creep_bar;
@@ -138,26 +145,37 @@ void SolidPhysics::checks(const RunContext&, std::vector<Check>& out) const {
     std::string note = "first bending frequency against Euler-Bernoulli clamped-free (1.8751^2/2pi) "
                        "sqrt(EI/(rho A L^4)); " + std::to_string(crossings) + " upward zero crossings of v(t) at `at`";
     char buf[240];
-    if (crossings < 2) {
+    // One sample per step: under kMinSamplesPerPeriod per period the zero crossings alias
+    // (dt = 0.1 s: 1.83 Hz measured against 7.98 Hz).
+    const double per_period = series_.size() >= 2 && t_end > 0.0
+                                  ? static_cast<double>(series_.size() - 1) / (t_end * f_eb) : 0.0;
+    const bool aliased = series_.size() >= 2 && per_period < kMinSamplesPerPeriod;
+    if (aliased) {
+      std::snprintf(buf, sizeof buf,
+                    ": the probe is sampled once per step, %.3g samples per period (fewer than %g), so the frequency "
+                    "aliases and is not evaluated; lower time.dt to %.3g s or less",
+                    per_period, kMinSamplesPerPeriod, 1.0 / (f_eb * kMinSamplesPerPeriod));
+      note += buf;
+    } else if (crossings < 2) {
       std::snprintf(buf, sizeof buf, ": fewer than two, so no period; run at least two periods (t >= %.3g s)",
                     2.0 / f_eb);
       note += buf;
     }
-    out.push_back(Check::make("solid.cantilever_first_frequency", crossings >= 2 ? f : nan, f_eb, c.tolerance, true,
-                              note));
+    out.push_back(Check::make("solid.cantilever_first_frequency", crossings >= 2 && !aliased ? f : nan, f_eb,
+                              c.tolerance, true, note));
     // Issue 3: no energy growth over energy_periods (20) periods of the measured
     // oscillation; a shorter run is not evaluated.
     double growth = 0.0;
     if (!energy_.empty() && energy_.front().second > 0.0)
       for (const auto& [t, e] : energy_) growth = std::max(growth, e / energy_.front().second - 1.0);
-    const double periods = crossings >= 2 ? t_end * f : 0.0;
+    const double periods = aliased ? t_end * f_eb : crossings >= 2 ? t_end * f : 0.0;
     std::snprintf(buf, sizeof buf, "max over time of E(t)/E(0) - 1, E = kinetic + elastic, over %.2f periods", periods);
     std::string enote = buf;
     if (periods < c.energy_periods * (1.0 - 1e-9)) {
       std::snprintf(buf, sizeof buf,
                     ": fewer than energy_periods (%g), so the check is not evaluated (growth so far %.3g); run to "
                     "t >= %.3g s",
-                    c.energy_periods, growth, c.energy_periods / (f > 0.0 ? f : f_eb));
+                    c.energy_periods, growth, c.energy_periods / (f > 0.0 && !aliased ? f : f_eb));
       enote += buf;
       growth = nan;
     }

@@ -49,6 +49,31 @@ Selection read_selection(SceneReader& r, const SceneSpec& scene) {
   return s;
 }
 
+// A traction's `resultant` rescales the discrete sum of its forces, which is the value
+// times a positive length: it must be a positive multiple of the value (a component given
+// where the value's is 0 was ignored, one of 0 where the value's is not was ignored, and
+// one of the other sign flipped the load).
+void check_resultant(SceneReader& r, const Vec2& v, const Vec2& res) {
+  const auto num = [](double x) { return csv_number(x); };
+  const std::string both = "the value (" + num(v.x) + ", " + num(v.y) + ") and the resultant (" + num(res.x) +
+                           ", " + num(res.y) + ")";
+  const char* names[2] = {"x", "y"};
+  const double vc[2] = {v.x, v.y}, rc[2] = {res.x, res.y};
+  for (int c = 0; c < 2; ++c) {
+    if ((vc[c] == 0.0) != (rc[c] == 0.0))
+      r.fail("resultant", both + " differ in which components are 0 (" + names[c] +
+                              "); the resultant rescales the value's forces, so give a resultant component exactly "
+                              "where the value's is nonzero");
+    if (vc[c] * rc[c] < 0.0)
+      r.fail("resultant", both + " point opposite ways in " + names[c] +
+                              "; the resultant rescales the value's forces: give them the same sign");
+  }
+  const double cross = v.x * res.y - v.y * res.x;
+  if (std::abs(cross) > 1e-9 * norm(v) * norm(res))
+    r.fail("resultant", both + " are not parallel; the resultant rescales the value's forces by one factor: give "
+                            "a resultant in the value's direction");
+}
+
 void read_boundary(SceneReader& r, const SceneSpec& scene, SolidConfig& cfg) {
   BoundarySpec b;
   const std::string type = r.get_string(
@@ -58,7 +83,13 @@ void read_boundary(SceneReader& r, const SceneSpec& scene, SolidConfig& cfg) {
   } else {
     b.select = read_selection(r, scene);
   }
-  b.until = r.get_double("until", -1.0, {}, "s");
+  if (r.has("until")) {
+    if (type == "fixed" || type == "prescribed")
+      r.fail("until", "until releases a load (point_load, traction, body_force); a " + type +
+                          " support holds for the whole run: remove until");
+    b.until = r.get_double("until", std::nullopt, Bounds::non_negative(), "s");
+    b.until_place = r.place("until");
+  }
   if (type == "fixed") {
     b.type = BoundaryType::fixed;
     const std::string c = r.get_string("components", std::string("xy"), {"xy", "x", "y"});
@@ -76,7 +107,10 @@ void read_boundary(SceneReader& r, const SceneSpec& scene, SolidConfig& cfg) {
     b.type = BoundaryType::traction;
     b.value = r.get_vec2("value", std::nullopt, {}, "stress");
     b.parabolic = r.get_string("profile", std::string("uniform"), {"uniform", "parabolic"}) == "parabolic";
-    if (r.has("resultant")) b.resultant = r.get_vec2("resultant", std::nullopt, {}, "force");
+    if (r.has("resultant")) {
+      b.resultant = r.get_vec2("resultant", std::nullopt, {}, "force");
+      check_resultant(r, b.value, *b.resultant);
+    }
     b.consistent = r.get_string("distribution", std::string("edge"), {"edge", "consistent"}) == "consistent";
   } else if (type == "point_load") {
     b.type = BoundaryType::point_load;
@@ -108,6 +142,7 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.tolerance = t.get_double("tolerance", 0.01, Bounds::positive(), "1");
     k.stress_tolerance = t.get_double("stress_tolerance", 0.05, Bounds::positive(), "1");
     k.stress_x = t.get_double("stress_x", 0.5 * k.L, {}, "m");
+    k.stress_x_place = t.place("stress_x");
     k.edge_margin = t.get_double("edge_margin", 2.0, Bounds::non_negative(), "spacings");
     must_be_on_solid(t, "L", k.origin + Vec2{k.L, 0.0}, cfg);  // the tip, origin + (L, 0)
     // The reference is the beam that the scene supports and loads: the prescribed
@@ -145,6 +180,12 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     } catch (const std::exception& e) {
       t.fail("file", std::string(e.what()) + "; give a CSV with a header line and rows 'y,ux,uy'");
     }
+    k.file_place = t.place("file");
+    bool any_ux = false;
+    for (const auto& row : k.rows) any_ux = any_ux || row[1] != 0.0;
+    if (!any_ux)
+      t.fail("file", "'" + k.file + "' has ux = 0 in every row; the check's error is relative to max |ux| of the "
+                     "reference (the displacement of the loaded edge): give the reference's ux");
     k.x = t.get_double("x", std::nullopt, {}, "m");
     k.x_place = t.place("x");
     k.origin = t.get_vec2("origin", Vec2{}, {}, "m");
@@ -159,6 +200,10 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.length = t.get_double("length", std::nullopt, Bounds::positive(), "m");
     k.stress = t.get_double("stress", std::nullopt, {}, "stress");
     k.length_place = t.place("length");
+    k.place = c.place("creep_bar");
+    if (!(k.stress > 0.0))
+      t.fail("stress", "the reference u(t) = l[s/E + gamma (s - sY) t] is that of a bar in tension; give the bar's "
+                       "tensile stress (> 0)");
     if (t.has("yield_stress")) {
       k.yield_stress = t.get_double("yield_stress", std::nullopt, Bounds::non_negative(), "stress");
       k.yield_place = t.place("yield_stress");
@@ -194,6 +239,9 @@ void read_checks(SceneReader& c, SolidConfig& cfg) {
     k.energy_tolerance = t.get_double("energy_tolerance", 0.01, Bounds::positive(), "1");
     k.energy_periods = t.get_double("energy_periods", 20.0, Bounds::positive(), "periods");
     t.finish();
+    if (cfg.scheme == SolidScheme::static_)
+      c.fail("frequency", "a static solve has no dynamics, so no frequency to measure: use scheme: explicit or "
+                          "newmark (with initial: static and a load released by until: 0), or remove the check");
   }
   if (c.has("creep_crack")) {
     SceneReader t = c.child("creep_crack");
@@ -242,8 +290,21 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
                : scheme == "explicit" ? SolidScheme::explicit_ : SolidScheme::newmark;
   cfg.solver = r.get_string("solver", std::string("cholmod"), {"cholmod", "umfpack"}) == "umfpack"
                    ? LinearSolver::umfpack : LinearSolver::cholmod;
-  cfg.damping = r.get_double("damping", 0.0, Bounds::non_negative(), "1/s");
-  cfg.cfl = r.get_double("cfl", 0.9, {0.0, 1.0, true, false}, "1");
+  cfg.scheme_place = r.place("scheme");
+  // Keys of the dynamic schemes: given to a scheme that does not use them, they were
+  // ignored without a word. They are read (and their defaults written to scene.used.yaml)
+  // only for the schemes that use them, so that the used scene reads back.
+  const auto only_for = [&](const char* key, bool used, const std::string& schemes) {
+    if (r.has(key) && !used)
+      r.fail(key, std::string(key) + " applies only to " + schemes + ", and this solid has scheme: " + scheme +
+                      "; remove " + key + " or change the scheme");
+  };
+  only_for("damping", cfg.scheme != SolidScheme::static_, "scheme: explicit or newmark");
+  only_for("initial", cfg.scheme != SolidScheme::static_, "scheme: explicit or newmark (the start of the motion)");
+  only_for("cfl", cfg.scheme == SolidScheme::explicit_, "scheme: explicit (its sub-step)");
+  only_for("newmark", cfg.scheme == SolidScheme::newmark, "scheme: newmark");
+  if (cfg.scheme != SolidScheme::static_) cfg.damping = r.get_double("damping", 0.0, Bounds::non_negative(), "1/s");
+  if (cfg.scheme == SolidScheme::explicit_) cfg.cfl = r.get_double("cfl", 0.9, {0.0, 1.0, true, false}, "1");
   if (r.has("newmark")) {
     SceneReader n = r.child("newmark");
     cfg.gamma = n.get_double("gamma", 0.5, Bounds::closed(0.5, 1.0), "1");
@@ -257,8 +318,12 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.surface = surface == "trapezoid" ? SurfaceModel::trapezoid
                 : surface == "ghost"   ? SurfaceModel::ghost
                                        : SurfaceModel::literal;
+  if (cfg.zero_dr_at_fixed && cfg.surface == SurfaceModel::ghost)
+    r.fail("zero_dr_at_fixed", "zero_dr_at_fixed has no effect with surface: ghost (the ghosts give every particle "
+                               "its D and R); remove it, or use surface: literal or trapezoid");
   cfg.move_particles = r.get_bool("move_particles", false);
-  cfg.initial_static = r.get_string("initial", std::string("rest"), {"rest", "static"}) == "static";
+  if (cfg.scheme != SolidScheme::static_)
+    cfg.initial_static = r.get_string("initial", std::string("rest"), {"rest", "static"}) == "static";
   for (std::size_t k = 0, n = r.sequence_size("boundaries"); k < n; ++k) {
     SceneReader b = r.item("boundaries", k);
     read_boundary(b, scene, cfg);
@@ -277,7 +342,16 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
     SceneReader f = r.child("fracture");
     cfg.fracture_strain = f.get_double("max_strain", std::nullopt, Bounds::positive(), "1");
     f.finish();
+    if (cfg.scheme != SolidScheme::static_)
+      r.fail("scheme", "fracture is evaluated only by scheme: static (after each equilibrium solve); with scheme: " +
+                           scheme + " it would be ignored: use scheme: static or remove fracture");
   }
+  // until: 0 releases a load at t = 0, so it acts only in the initial static state.
+  for (const BoundarySpec& b : cfg.boundaries)
+    if (b.until == 0.0 && !(cfg.scheme != SolidScheme::static_ && cfg.initial_static))
+      b.until_place.fail("until: 0 releases the load at t = 0, before any step, so it would never act; it is for "
+                         "a dynamic solid that starts from the static state under the load (initial: static): give "
+                         "a later time or remove until");
   SceneReader c = r.child("checks");
   read_checks(c, cfg);
   r.finish();

@@ -46,7 +46,8 @@ struct BoundarySpec {
   bool parabolic = false;           // traction profile 1 − ((s − s_mid)/half)²
   std::optional<Vec2> resultant;    // traction: scale to this total force
   bool consistent = false;          // traction: distribution consistent (solid/consistent_traction.hpp)
-  double until = -1.0;              // loads: removed after this time (s); < 0 = always
+  double until = -1.0;              // loads: removed from this time on (s, >= 0); < 0 = not given (always)
+  ScenePlace until_place;           // of `until`
 };
 
 struct TimoshenkoCheck {
@@ -55,6 +56,7 @@ struct TimoshenkoCheck {
   ScenePlace L_place, h_place;  // setup checks L and h against the solid's extent
   Vec2 origin{};
   double tolerance = 0.01, stress_tolerance = 0.05, stress_x = 0.0, edge_margin = 0.0;
+  ScenePlace stress_x_place;  // setup checks that stress_x lies inside the beam
 };
 
 struct FeReferenceCheck {
@@ -63,6 +65,7 @@ struct FeReferenceCheck {
   std::vector<std::array<double, 3>> rows;  // (y, ux, uy) of the file, read with the scene
   double x = 0.0;       // edge where the reference applies, m
   ScenePlace x_place;   // of `x`: setup checks that it is an edge of the solid
+  ScenePlace file_place;  // of `file`: setup checks that its y values lie on the edge
   Vec2 origin{};        // reference point (centre), displacements relative to it
   double tolerance = 0.03;
 };
@@ -71,6 +74,7 @@ struct CreepBarCheck {
   bool enabled = false;
   double length = 0.0, stress = 0.0;
   ScenePlace length_place;  // of `length`: setup checks it against the bar
+  ScenePlace place;         // of the check: setup refuses a material the reference does not cover
   // The yield stress of the reference: the material's (NaN: not given). Given, it
   // must be the material's (it was read apart from it, and a typo there made the
   // reference another bar's); yield_place locates it for that error.
@@ -115,6 +119,7 @@ struct SolidConfig {
   double re_spacings = 3.0;
   Plane plane = Plane::stress;
   SolidScheme scheme = SolidScheme::static_;
+  ScenePlace scheme_place;       // of `scheme`: setup refuses a visco-plastic material with a dynamic scheme
   LinearSolver solver = LinearSolver::cholmod;
   double damping = 0.0;
   double cfl = 0.9;
@@ -134,6 +139,10 @@ struct SolidConfig {
   CreepCrackCheck creep_crack;
   std::vector<ParticlePoint> particle_points;  // the checks' points, validated at setup
 };
+
+// The most sub-steps one driver step may take (explicit scheme, visco-plastic
+// sub-cycling); more is refused at setup, at time.dt (docs/solid.md).
+inline constexpr double kMaxSolidSubsteps = 1e5;
 
 // Reads and validates the section; throws SceneError.
 SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& scene);

@@ -99,8 +99,13 @@ void SolidModel::solve_static() {
 }
 
 double SolidModel::critical_dt() const {
-  // Gershgorin: every eigenvalue ω² of M⁻¹A is at most max_k Σ_j |A_kj| / ρ_k;
-  // the explicit (velocity Verlet) scheme is stable for dt < 2/ω_max.
+  // Gershgorin: every eigenvalue ω² of M⁻¹A is at most max_k Σ_j |A_kj| / ρ_k.
+  // explicit_step with the damping c v at the half-step velocity is, per mode,
+  //   v+ = (1 − c dt) v − dt ω² u,  u+ = u + dt v+,
+  // whose amplification matrix has trace 2 − ω²dt² − c dt and determinant 1 − c dt:
+  // stable (Jury) for ω²dt² + 2 c dt <= 4, i.e. dt <= (√(c² + 4ω²) − c)/ω²
+  // = (2/ω)(√(1 + ζ²) − ζ), ζ = c/(2ω); 2/ω without damping. Decreasing in ω, so
+  // the Gershgorin bound of ω gives a safe step for every mode.
   const int nd = static_cast<int>(A_.rows());
   std::vector<double> rowsum(nd, 0.0);
   for (int c = 0; c < nd; ++c)
@@ -108,7 +113,9 @@ double SolidModel::critical_dt() const {
   double w2 = 0.0;
   for (int d = 0; d < nd; ++d)
     if (!fixed_[d]) w2 = std::max(w2, rowsum[d] / rho_[d / 2]);
-  return w2 > 0.0 ? 2.0 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
+  const double c = damping_;
+  if (!(w2 > 0.0)) return c > 0.0 ? 2.0 / c : std::numeric_limits<double>::infinity();
+  return 4.0 / (std::sqrt(c * c + 4.0 * w2) + c);  // = (√(c² + 4ω²) − c)/ω², without cancellation
 }
 
 void SolidModel::prepare_explicit() {

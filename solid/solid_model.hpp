@@ -90,7 +90,7 @@ class SolidModel {
   void solve_static();
 
   // Dynamic (ρ ü = ∇·σ + f − c ρ u̇, damping c in 1/s):
-  double critical_dt() const;              // explicit stability limit from a Gershgorin bound
+  double critical_dt() const;              // explicit stability limit (Gershgorin bound, with the damping)
   void prepare_explicit();                  // assembles A (no factorisation)
   void explicit_step(double dt);            // velocity Verlet, one step of dt <= critical_dt()
   void prepare_newmark(double dt, double beta = 0.25, double gamma = 0.5,

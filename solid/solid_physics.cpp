@@ -98,11 +98,17 @@ void SolidPhysics::setup(RunContext& ctx) {
     nu.push_back(ms.poisson);
     ViscoPlastic v;
     if (ms.type == MaterialType::viscoplastic) {
-      if (!(ms.fluidity > 0.0) || !std::isfinite(ms.yield_stress))
+      // fluidity = 0 (the scene format's bound, [0, inf)): a material that never flows, elastic.
+      if (!(ms.fluidity >= 0.0) || !std::isfinite(ms.yield_stress))
         throw SceneError(ms.loc, "materials." + ms.name,
-                         "a viscoplastic material needs fluidity > 0 (gamma of Eq. 25) and a finite yield_stress");
+                         "a viscoplastic material needs fluidity >= 0 (gamma of Eq. 25; 0: it never flows) and a "
+                         "finite yield_stress");
       v = ViscoPlastic{ms.yield_stress, ms.fluidity, ms.hardening};
-      viscoplastic_ = true;
+      if (ms.fluidity > 0.0) viscoplastic_ = true;
+      if (ms.fluidity > 0.0 && cfg_.scheme != SolidScheme::static_)
+        cfg_.scheme_place.fail("the visco-plastic material '" + ms.name + "' flows only under scheme: static (the "
+                               "visco-plastic update, Eqs. 25-29, follows each equilibrium solve); with a dynamic "
+                               "scheme it would stay elastic: use scheme: static, or type: elastic");
     }
     vp.push_back(v);
   }
@@ -121,7 +127,27 @@ void SolidPhysics::setup(RunContext& ctx) {
   model_->set_damping(cfg_.damping);
   // Boundaries.
   bool any_fixed = false;
-  for (const auto& b : cfg_.boundaries) {
+  // Which boundary fixed each dof: two supports that give one particle different values
+  // were resolved by the last one, silently (the same value twice, a shared corner, is fine).
+  std::vector<int> owner(2 * model_->size(), -1);
+  const auto fix = [&](std::size_t q, std::size_t k, int c, double value) {
+    const std::size_t d = 2 * k + static_cast<std::size_t>(c);
+    const double was = model_->prescribed()[d];
+    if (owner[d] >= 0 && std::abs(was - value) > 1e-12 * std::max(std::abs(was), std::abs(value))) {
+      const BoundarySpec& b = cfg_.boundaries[q];
+      const Vec2 x = model_->bonds().x0[k];
+      throw SceneError(b.select.loc, b.select.key_path,
+                       "this support and boundaries[" + std::to_string(owner[d]) + "] both fix u" +
+                           (c == 0 ? "x" : "y") + " of particle " + std::to_string(model_->bonds().particle[k]) +
+                           " at (" + csv_number(x.x) + ", " + csv_number(x.y) + "), to " + csv_number(value) +
+                           " and " + csv_number(was) + "; select each particle in one support only (or give both "
+                           "the same value)");
+    }
+    owner[d] = static_cast<int>(q);
+    model_->fix(k, c, value);
+  };
+  for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q) {
+    const BoundarySpec& b = cfg_.boundaries[q];
     std::vector<std::size_t> s;
     if (b.type == BoundaryType::body_force && b.select.describe == "all solid particles") {
       s.resize(model_->size());
@@ -129,9 +155,16 @@ void SolidPhysics::setup(RunContext& ctx) {
     } else {
       s = select(b.select, p);
     }
-    if (s.empty())
+    if (s.empty()) {
+      const RegionSpec* g = b.select.region >= 0 ? &scene.regions[static_cast<std::size_t>(b.select.region)] : nullptr;
+      if (g && g->kind != Kind::solid)
+        throw SceneError(b.select.loc, b.select.key_path,
+                         "the " + b.select.describe + " is a " + std::string(kind_name(g->kind)) +
+                             " region, not a solid one; a solid boundary selects solid particles: name a solid "
+                             "region, or a box or point on the solid");
       throw SceneError(b.select.loc, b.select.key_path,
                        "the " + b.select.describe + " selects no solid particle; check the coordinates");
+    }
     if (b.type == BoundaryType::traction) {
       // A traction acts on the surface: a selected particle with all its lattice
       // neighbours (n_i = n0) lies inside the solid (a box drawn over an area, not
@@ -151,8 +184,8 @@ void SolidPhysics::setup(RunContext& ctx) {
     }
     if (b.type == BoundaryType::fixed) {
       for (auto k : s) {
-        if (b.fix_x) model_->fix(k, 0, b.value.x);
-        if (b.fix_y) model_->fix(k, 1, b.value.y);
+        if (b.fix_x) fix(q, k, 0, b.value.x);
+        if (b.fix_y) fix(q, k, 1, b.value.y);
       }
       any_fixed = true;
     } else if (b.type == BoundaryType::prescribed) {
@@ -161,8 +194,8 @@ void SolidPhysics::setup(RunContext& ctx) {
         const TimoshenkoBeam beam{b.P, b.L, b.h, ms.young, ms.poisson, cfg_.plane};
         const Vec2 rel = model_->bonds().x0[k] - b.origin;
         const Vec2 g = beam.displacement(rel.x, rel.y);  // Eq. (31) at the support
-        model_->fix(k, 0, g.x);
-        model_->fix(k, 1, g.y);
+        fix(q, k, 0, g.x);
+        fix(q, k, 1, g.y);
       }
       any_fixed = true;
     }
@@ -171,6 +204,7 @@ void SolidPhysics::setup(RunContext& ctx) {
   if (!any_fixed && cfg_.scheme == SolidScheme::static_)
     fail("a static solid needs at least one fixed or prescribed boundary (boundaries: - {type: fixed, ...})");
   if (cfg_.surface == SurfaceModel::ghost) setup_ghost_surface();
+  check_loads_on_supports();  // solid_physics_check_scene.cpp (after the ghosts' own, more specific, errors)
   // Fields.
   p.add_field<Vec2>("displacement");
   p.add_field<double>("divergence");
@@ -211,6 +245,7 @@ void SolidPhysics::setup(RunContext& ctx) {
       apply_loads(0.0);
       if (cfg_.scheme == SolidScheme::explicit_) model_->prepare_explicit();
     }
+    check_substeps(scene);  // solid_physics_check_scene.cpp
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const SceneError*>(&e)) throw;
     fail(std::string(e.what()) +
@@ -279,10 +314,8 @@ void SolidPhysics::static_solve_with_fracture(double t, double dt) {
   if (viscoplastic_) {
     // Eqs. (25)-(29), sub-cycled: the update uses the stress of the elastic calculation
     // (explicit in σ), stable for dt E γ < 2; sub-steps keep dt E γ <= 1.
-    double eg = 0.0;
-    for (std::size_t k = 0; k < model_->size(); ++k) eg = std::max(eg, mat_[k]->young * mat_[k]->fluidity);
-    const int n = eg > 0.0 ? std::max(1, static_cast<int>(std::ceil(dt * eg - 1e-12))) : 1;
-    for (int k = 0; k < n; ++k) model_->viscoplastic_step(dt / n);
+    const auto n = static_cast<long long>(viscoplastic_substeps(dt));
+    for (long long k = 0; k < n; ++k) model_->viscoplastic_step(dt / static_cast<double>(n));
   } else {
     model_->solve_static();
   }
@@ -314,8 +347,7 @@ void SolidPhysics::step(RunContext& ctx, double dt) {
       break;
     case SolidScheme::explicit_: {
       // Sub-cycling inside the driver's step, each sub-step below the stability limit.
-      const double dc = cfg_.cfl * model_->critical_dt();
-      const int n = std::max(1, static_cast<int>(std::ceil(dt / dc - 1e-12)));
+      const int n = static_cast<int>(explicit_substeps(dt));  // <= kMaxSolidSubsteps (setup)
       for (int k = 0; k < n; ++k) model_->explicit_step(dt / n);
       substeps_last_ = n;
       break;
@@ -336,6 +368,7 @@ void SolidPhysics::step(RunContext& ctx, double dt) {
   }
   // After fracture the solid holds its last equilibrium (the failing solve is none).
   if (fracture_time_) return;
+  check_finite(ctx);  // a non-finite displacement stops the run (BlowUp)
   model_->update_stress();
   write_fields(ctx);
   record(t1);

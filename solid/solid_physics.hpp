@@ -51,6 +51,15 @@ class SolidPhysics : public Physics {
   // check whose points, beam, edge, bar or yield stress are not the solid's.
   void check_cracks_cut(const Bonds& b) const;
   void check_the_checks() const;
+  // SceneError for a load (point_load, traction) on a particle fixed in the loaded component.
+  void check_loads_on_supports() const;
+  // Sub-steps of one driver step of dt: explicit (cfl of the stable step) and visco-plastic
+  // (dt E gamma <= 1); check_substeps refuses more than kMaxSolidSubsteps at time.dt.
+  double explicit_substeps(double dt) const;
+  double viscoplastic_substeps(double dt) const;
+  void check_substeps(const SceneSpec& scene) const;
+  // BlowUp naming the first solid particle with a non-finite displacement and the likely cause.
+  void check_finite(const RunContext& ctx) const;
   void apply_loads(double t);
   void write_fields(RunContext& ctx);
   void record(double t);

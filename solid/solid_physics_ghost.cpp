@@ -1,12 +1,14 @@
 // SolidPhysics with `surface: ghost` (solid/ghost_surface.hpp): which sides of the
 // rectangle are Dirichlet (fixed or prescribed) or loaded, the ghost matrix, and the
 // load that each traction puts on the particles.
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/io/csv_number.hpp"
 #include "solid/ghost_surface.hpp"
 #include "solid/loads.hpp"
 #include "solid/solid_physics.hpp"
@@ -80,6 +82,23 @@ void SolidPhysics::setup_ghost_surface() {
              "with at most isolated point supports, or fixed in both components along its whole length "
              "(fix the whole side, or use surface: trapezoid or literal)");
     }
+  }
+  // A point load on a surface particle: the ghosts beyond its side carry the side's
+  // traction (zero on a free side), which the concentrated force contradicts; the answer
+  // was wrong and did not converge (tip load of the cantilever: 0.0162 against 0.0252
+  // with surface: trapezoid). A point load inside the solid is fine.
+  for (std::size_t q = 0; q < cfg_.boundaries.size(); ++q) {
+    const BoundarySpec& b = cfg_.boundaries[q];
+    if (b.type != BoundaryType::point_load) continue;
+    for (int side = 0; side < 4; ++side)
+      for (std::size_t k : gs->side_particles(static_cast<GhostSide>(side)))
+        if (std::find(sel_[q].begin(), sel_[q].end(), k) != sel_[q].end())
+          throw SceneError(b.select.loc, b.select.key_path,
+                           std::string("surface: ghost: a point load on the surface particle at (") +
+                               csv_number(x0[k].x) + ", " + csv_number(x0[k].y) + ") of the " +
+                               ghost_side_name(static_cast<GhostSide>(side)) +
+                               " side; the ghosts there carry the side's traction, not a concentrated force: "
+                               "give the load as a traction on the side, or use surface: trapezoid or literal");
   }
   // The matrix (the kinds alone decide it; the free sides put no load).
   GhostSurface::System base = gs->assemble(kinds);

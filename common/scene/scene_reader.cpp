@@ -166,9 +166,13 @@ bool SceneReader::get_bool(const std::string& key, std::optional<bool> def) {
     return *def;
   }
   if (v.IsScalar()) {
+    // YAML 1.1's words, each as lower, Capitalised or UPPER case (yaml-cpp's own set;
+    // "on" was taken and "On" refused).
     const std::string& s = v.Scalar();
-    if (s == "true" || s == "True" || s == "TRUE" || s == "yes" || s == "on") return true;
-    if (s == "false" || s == "False" || s == "FALSE" || s == "no" || s == "off") return false;
+    for (const char* w : {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"})
+      if (s == w) return true;
+    for (const char* w : {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"})
+      if (s == w) return false;
   }
   fail(key, "expected true or false, got " + node_kind(v));
 }

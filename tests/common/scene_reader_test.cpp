@@ -57,6 +57,22 @@ TEST(SceneReader, ReadsTypedValues) {
   EXPECT_NO_THROW(r.finish());
 }
 
+// YAML 1.1's boolean words in each of their three cases ("on" was taken, "On" refused).
+TEST(SceneReader, BooleanWordsInEachCase) {
+  for (const char* t : {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"}) {
+    SceneReader r = reader(std::string("b: ") + t + "\n");
+    EXPECT_TRUE(r.get_bool("b", std::nullopt)) << t;
+  }
+  for (const char* f : {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"}) {
+    SceneReader r = reader(std::string("b: ") + f + "\n");
+    EXPECT_FALSE(r.get_bool("b", std::nullopt)) << f;
+  }
+  for (const char* bad : {"oN", "1", "y", "tRUE"}) {
+    SceneReader r = reader(std::string("b: ") + bad + "\n");
+    EXPECT_THROW(r.get_bool("b", std::nullopt), SceneError) << bad;
+  }
+}
+
 TEST(SceneReader, DefaultsAreWrittenIntoTheNode) {
   YAML::Node n = YAML::Load("x: 1\n");
   SceneReader r(n, "t.yaml", "");

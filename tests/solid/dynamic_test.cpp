@@ -62,5 +62,21 @@ TEST(DynamicCase, AShortRunIsNotEvaluated) {
   EXPECT_TRUE(four_ok->check("solid.energy_growth")->pass) << four_ok->check("solid.energy_growth")->note;
 }
 
+// One probe sample per step: with dt = 0.02 s (6.26 samples per 0.125 s period) the zero
+// crossings alias (explicit at dt = 0.1 s read 1.83 Hz against 7.98 Hz and told to run
+// longer); under 20 samples per period the frequency is not evaluated, and the note says
+// to lower time.dt.
+TEST(DynamicCase, CoarseSamplingIsNotEvaluated) {
+  auto coarse = test::run_case(kCases + "dynamic_newmark.yaml", {"time.dt=0.02", "time.end=0.5"});
+  const Check* f = coarse->check("solid.cantilever_first_frequency");
+  ASSERT_TRUE(f);
+  EXPECT_TRUE(std::isnan(f->measured));
+  EXPECT_FALSE(f->pass);
+  EXPECT_NE(f->note.find("6.26 samples per period (fewer than 20), so the frequency aliases and is not evaluated; "
+                         "lower time.dt to 0.00626 s or less"),
+            std::string::npos)
+      << f->note;
+}
+
 }  // namespace
 }  // namespace mpsfsi

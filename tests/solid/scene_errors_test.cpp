@@ -271,7 +271,7 @@ TEST(SolidSceneErrors, PointsThatNameAParticleMustLieOnTheSolid) {
   const std::string tip = error_of(fixed + "]\n      checks:\n        timoshenko: {P: 1, L: 40, h: 1}\n");
   EXPECT_NE(tip.find("checks.timoshenko.L: no solid particle within one spacing"), std::string::npos) << tip;
   const std::string probe =
-      error_of(fixed + "]\n      checks:\n        frequency: {L: 4, h: 1, at: [4, 2]}\n");
+      error_of("      scheme: newmark\n" + fixed + "]\n      checks:\n        frequency: {L: 4, h: 1, at: [4, 2]}\n");
   EXPECT_NE(probe.find("checks.frequency.at: no solid particle within one spacing (0.25) of (4, 2)"),
             std::string::npos)
       << probe;
