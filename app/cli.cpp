@@ -110,7 +110,13 @@ int do_check(const Args& a) {
 
 int do_run(Args a) {
   if (!a.restart.empty()) {
-    if (!a.out.empty() && fs::path(a.out).lexically_normal() != fs::path(a.restart).lexically_normal())
+    // The same directory however written ("d1/", "./d1", a link to it).
+    const auto same = [](const std::string& x, const std::string& y) {
+      std::error_code ec;
+      const bool eq = fs::equivalent(x, y, ec);
+      return ec ? fs::path(x).lexically_normal() == fs::path(y).lexically_normal() : eq;
+    };
+    if (!a.out.empty() && !same(a.out, a.restart))
       throw UsageError("--restart continues the run in its own directory '" + a.restart +
                        "'; drop --out or give the same directory");
     if (a.overwrite) throw UsageError("--restart continues a run and --overwrite starts one; use only one");
@@ -152,6 +158,7 @@ int do_run(Args a) {
   }
   std::printf("%s: %s, %lld steps to t = %g s in %.3g s wall (%d threads)\n", scene.name.c_str(),
               s.status.c_str(), static_cast<long long>(s.steps), s.physical_time, s.wall_time, s.threads);
+  for (const auto& e : s.events) std::printf("  event %s\n", e.c_str());
   int width = 28;  // the names line up in one column
   for (const auto& c : s.checks) width = std::max(width, static_cast<int>(c.name.size()));
   for (const auto& c : s.checks)

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "common/cell_grid.hpp"
@@ -14,6 +15,7 @@
 #include "common/io/atomic_file.hpp"
 #include "common/io/probes.hpp"
 #include "common/io/pvd_series.hpp"
+#include "common/run_dir.hpp"
 #include "common/io/used_scene.hpp"
 #include "common/io/vtu_writer.hpp"
 #include "common/kernel.hpp"
@@ -36,31 +38,6 @@ std::vector<std::unique_ptr<Physics>> make_modules(const SceneSpec& scene,
   std::vector<std::unique_ptr<Physics>> m;
   for (const auto& s : scene.physics) m.push_back(registry.create(s, scene));
   return m;
-}
-
-// Output directory policy: a directory that holds anything is only reused with
-// --overwrite, and then only our own outputs are removed first.
-void prepare_out_dir(const fs::path& out, bool overwrite) {
-  std::error_code ec;
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec))
-      throw UsageError("--out '" + out.string() + "' exists and is not a directory; choose another --out");
-    if (!fs::is_empty(out, ec)) {
-      if (!overwrite)
-        throw UsageError("output directory '" + out.string() +
-                         "' is not empty; pass --overwrite to replace its results or choose another --out");
-      for (const auto& e : fs::directory_iterator(out, ec)) {
-        const auto name = e.path().filename().string();
-        const auto ext = e.path().extension().string();
-        if (name == "vtk" || name == "probes" || name == "checkpoint" || name == "summary.json" ||
-            name == "scene.used.yaml" ||
-            ext == ".pvd" || name.starts_with("."))
-          fs::remove_all(e.path(), ec);
-      }
-    }
-  }
-  ensure_directory(out);
-  ensure_directory(out / "vtk");
 }
 
 // Names a particle for messages: id, kind, region.
@@ -335,7 +312,9 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
 
   FrameWriter frames(scene, options.out_dir);
   std::int64_t first_step = 0;
+  std::optional<RunLock> lock;  // held to the end of the run
   if (options.restart) {
+    take_lock(options.out_dir, lock);
     bool new_end = false;
     // A restart continues the run as it was started: the scene may differ from the
     // run's scene.used.yaml only in time.end (a --set of anything else ran on with
@@ -360,10 +339,12 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
     fs::path used;
     try {
       d = read_latest_checkpoint(options.out_dir, &used);
-      if (d.time > end * (1.0 + 1e-12)) {
-        // Restored, it ran on to the checkpoint and stopped there, with the later frames deleted.
+      if (d.time >= end * (1.0 - 1e-12)) {
+        // Restored, it ran on to the checkpoint and stopped there, with the later frames deleted
+        // (or, at the checkpoint's own time, ran nothing, and its checks read no sample).
         std::ostringstream m;
-        m << "time.end " << end << " s is before the time of checkpoint '" << used.string() << "', " << d.time
+        m << "time.end " << end << " s is " << (d.time > end * (1.0 + 1e-12) ? "before" : "at")
+          << " the time of checkpoint '" << used.string() << "', " << d.time
           << " s; a restart only continues a run: give a later time.end, or start a new run (another --out) "
           << "that ends at " << end << " s";
         throw CheckpointError(m.str());
@@ -372,37 +353,36 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
     } catch (const CheckpointError& e) {
       throw UsageError(std::string("cannot restart: ") + e.what());
     }
-    // A new end: scene.used.yaml says what the run now runs to.
+    // A new end: scene.used.yaml says what the run now runs to, and with output.every 0
+    // (first and last frame only) the last frame is at it, not at the old end.
     if (new_end) write_used_scene(options.out_dir / "scene.used.yaml", scene);
+    if (every == 0.0) loop.next_frame = end;
     if (options.checkpoint_every >= 0.0 && options.checkpoint_every != loop.checkpoint_every) {
       // A new interval: the next multiple of it after the restart time.
       loop.checkpoint_every = options.checkpoint_every;
       loop.next_checkpoint = 0.0;
       if (loop.checkpoint_every > 0.0)
-        while (loop.next_checkpoint <= ctx.time * (1.0 + 1e-9)) loop.next_checkpoint += loop.checkpoint_every;
+        loop.next_checkpoint = next_after(loop.next_checkpoint, loop.checkpoint_every, ctx.time);
     }
-    // Temporaries of atomic writes that a killed run left behind.
-    for (const fs::path& d : {options.out_dir, options.out_dir / "vtk", options.out_dir / "probes",
-                              checkpoint_dir(options.out_dir)}) {
-      std::error_code ec;
-      for (const auto& e : fs::directory_iterator(d, ec)) {
-        const std::string f = e.path().filename().string();
-        if (f.starts_with(".") && f.find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
-      }
-    }
+    remove_stale_temporaries(options.out_dir, checkpoint_dir(options.out_dir));
     first_step = ctx.step;
     sum.extra.emplace_back("restarted_from", json_string(used.string()));
     sum.extra.emplace_back("restarted_at_step", std::to_string(ctx.step));
     std::error_code ec;
     fs::remove(options.out_dir / "summary.json", ec);  // the killed run's, if any: not finished
   } else {
-    prepare_out_dir(options.out_dir, options.overwrite);
+    prepare_out_dir(options.out_dir, options.overwrite, registry.names(), lock);
     write_used_scene(options.out_dir / "scene.used.yaml", scene);
     auto t = timers.scope("output");
     frames.write(0.0, store);
     probes.sample(0.0, store);
   }
 
+  if (loop.checkpoint_every > 0.0 && loop.next_checkpoint >= end * (1.0 - 1e-12))
+    sum.warnings.push_back("--checkpoint-every " + json_number(loop.checkpoint_every) +
+                           " s: no checkpoint falls before time.end " + json_number(end) +
+                           " s (checkpoints are written only before the end), so the run cannot be restarted or "
+                           "extended; give a shorter interval");
   if (options.warnings && !sum.warnings.empty()) options.warnings(sum.warnings);
   const auto loop0 = Clock::now();
   try {
@@ -434,12 +414,12 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
         if (ctx.time >= loop.next_frame * (1.0 - 1e-9)) {
           frames.write(ctx.time, store);
           probes.flush();
-          while (loop.next_frame <= ctx.time * (1.0 + 1e-9)) loop.next_frame += every > 0.0 ? every : end;
+          loop.next_frame = next_after(loop.next_frame, every > 0.0 ? every : end, ctx.time);
         }
       }
       if (loop.checkpoint_every > 0.0 && ctx.time >= loop.next_checkpoint * (1.0 - 1e-9) && ctx.time < end) {
         auto t = timers.scope("checkpoint");
-        while (loop.next_checkpoint <= ctx.time * (1.0 + 1e-9)) loop.next_checkpoint += loop.checkpoint_every;
+        loop.next_checkpoint = next_after(loop.next_checkpoint, loop.checkpoint_every, ctx.time);
         probes.flush();  // the checkpoint holds the probe files' current text
         write_checkpoint(options.out_dir, capture(scene, ctx, loop, frames, probes, modules));
       }
@@ -469,12 +449,16 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
                           capture(scene, ctx, loop, frames, probes, modules));
     sum.extra.emplace_back("blowup_checkpoint", json_string(blowup_checkpoint_file(options.out_dir).string()));
   }
+  // The modules' own outputs, after a blow-up too: fluid_ppe.csv's residuals and Courant
+  // numbers are what explain one.
+  for (auto& m : modules) m->finish(ctx);
   if (out.exit_code == kExitOk) {
-    for (auto& m : modules) m->finish(ctx);
     for (const auto& m : modules) m->checks(ctx, sum.checks);
     auto c = probes.checks();
     sum.checks.insert(sum.checks.end(), c.begin(), c.end());
   }
+  for (const auto& m : modules)
+    for (auto& e : m->events()) sum.events.push_back(std::move(e));
   sum.steps = ctx.step;
   sum.physical_time = ctx.time;
   sum.phases = timers.entries();

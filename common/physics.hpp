@@ -66,7 +66,11 @@ class Physics {
   virtual std::string blowup_hint() const { return {}; }
   // Checks against references, appended to summary.json at the end of the run.
   virtual void checks(const RunContext&, std::vector<Check>&) const {}
-  // End of the run: write any extra outputs under ctx.out_dir.
+  // What happened in the run that changes how its results read (a solid that fractured
+  // and holds its last state from then on), one sentence each: summary.json's `events`,
+  // printed at the end of `mpsfsi run`.
+  virtual std::vector<std::string> events() const { return {}; }
+  // End of the run, also of one that blew up: write any extra outputs under ctx.out_dir.
   virtual void finish(RunContext&) {}
   // The driver reordered the particles (ParticleStore::permute) so that new
   // index i is old index new_to_old[i]. A module that keeps particle indices

@@ -24,6 +24,15 @@ void SolidPhysics::fail(const std::string& what) const {
   throw SceneError(section_.loc, section_.key_path, what);
 }
 
+// A static run's fracture stopped the solid's updates without a word: the fields and
+// probes after t_f hold the last equilibrium, which read as an intact solid.
+std::vector<std::string> SolidPhysics::events() const {
+  if (!fracture_time_) return {};
+  return {"solid: fracture at t_f = " + csv_number(*fracture_time_) +
+          " s: the bonds over fracture.max_strain broke until the solid could no longer carry its load; from "
+          "then on it holds its last equilibrium (the fields and probes after t_f are that state)"};
+}
+
 std::vector<std::pair<std::string, double>> SolidPhysics::radii() const {
   return {{"solid bonds (re)", cfg_.re_spacings * l0_}};
 }

@@ -23,6 +23,7 @@ class SolidPhysics : public Physics {
   void setup(RunContext& ctx) override;
   void step(RunContext& ctx, double dt) override;
   std::vector<std::pair<std::string, double>> radii() const override;
+  std::vector<std::string> events() const override;  // a fracture
   void checks(const RunContext& ctx, std::vector<Check>& out) const override;
   void finish(RunContext& ctx) override;
   void permuted(std::span<const std::uint32_t> new_to_old) override;

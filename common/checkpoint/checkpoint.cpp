@@ -239,7 +239,8 @@ CheckpointData read_latest_checkpoint(const fs::path& out_dir, fs::path* used) {
   }
   if (have) return best;
   throw CheckpointError("no usable checkpoint in '" + out_dir.string() + "':" + why +
-                        "\n  (was the run started with --checkpoint-every?)");
+                        "\n  (was the run started with a --checkpoint-every shorter than its time.end? checkpoints "
+                        "are written only before the end)");
 }
 
 }  // namespace mpsfsi

@@ -1,5 +1,6 @@
 #include "common/io/probes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -179,8 +180,17 @@ void ProbeSet::sample(double t, const ParticleStore& store, bool force) {
     sample_one(p, t, store);
     if (every > 0.0) {
       if (p.rows == 1) p.t_first = t;
-      // Next scheduled time after t (multiples of every from the first sample).
-      while (p.t_first + static_cast<double>(p.k) * every <= t + 1e-6 * every) ++p.k;
+      // Next scheduled time after t (multiples of every from the first sample). One
+      // interval at a time as long as that is short; an `every` far below the step
+      // (1e-20 s) spun for ever, so the count then jumps, and an `every` below t's
+      // rounding samples every step.
+      const double slack = t + 1e-6 * every;
+      for (int n = 0; n < 64 && p.t_first + static_cast<double>(p.k) * every <= slack; ++n) ++p.k;
+      if (p.t_first + static_cast<double>(p.k) * every <= slack) {
+        const double k = std::floor((slack - p.t_first) / every) + 1.0;
+        p.k = k < 1e15 ? std::max(p.k, static_cast<std::int64_t>(k)) : p.k;
+        while (k < 1e15 && p.t_first + static_cast<double>(p.k) * every <= slack) ++p.k;
+      }
       p.next = p.t_first + static_cast<double>(p.k) * every;
     }
   }

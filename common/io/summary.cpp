@@ -49,6 +49,9 @@ std::string summary_json(const RunSummary& s) {
   j += "  \"warnings\": [";
   for (std::size_t i = 0; i < s.warnings.size(); ++i) j += std::string(i ? ", " : "") + json_string(s.warnings[i]);
   j += "],\n";
+  j += "  \"events\": [";
+  for (std::size_t i = 0; i < s.events.size(); ++i) j += std::string(i ? ", " : "") + json_string(s.events[i]);
+  j += "],\n";
   j += "  \"particles\": {";
   std::size_t total = 0;
   for (int k = 0; k < 4; ++k) {

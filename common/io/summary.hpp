@@ -19,6 +19,7 @@ struct RunSummary {
   std::string status;    // "finished", "failed", "interrupted", ...
   std::string message;   // why it failed, or empty
   std::vector<std::string> warnings;  // scene_warnings(): what runs, but maybe not as meant
+  std::vector<std::string> events;    // Physics::events(): what happened that changes how the results read
   std::array<std::size_t, 4> counts{};  // particles by Kind: fluid, wall, dummy, solid
   std::int64_t steps = 0;
   double physical_time = 0.0;  // s reached
@@ -32,7 +33,7 @@ struct RunSummary {
 };
 
 // The summary as JSON text:
-//   {"scene", "version", "status", "message", "warnings": [TEXT, ...],
+//   {"scene", "version", "status", "message", "warnings": [TEXT, ...], "events": [TEXT, ...],
 //    "particles": {"fluid", "wall", "dummy", "solid", "total"},
 //    "steps", "physical_time", "wall_time", "threads",
 //    "phases": {NAME: seconds, ...},

@@ -37,13 +37,15 @@ void reject_inapplicable(const SceneReader& r, const Strings& all, const Strings
 std::string file_name(const SceneReader& r, const std::string& key, const std::string& name,
                       const std::string& what, const std::string& files) {
   const auto plain = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
-  const bool ok = !name.empty() && name != "." && name != ".." &&
+  // Not starting with '.': a hidden file, and ".tmp-" names are the atomic writes' temporaries.
+  const bool ok = !name.empty() && name.front() != '.' &&
                   std::all_of(name.begin(), name.end(), [&](char c) { return plain(c) || c == '.'; });
   if (!ok) {
     std::string e;
     for (char c : name) e += plain(c) ? c : '_';
     r.fail(key, what + " name '" + name + "' names its files (" + files +
-                    "): use only letters, digits, '_', '-' and '.', e.g. '" + (e.empty() ? what + "1" : e) + "'");
+                    "): use only letters, digits, '_', '-' and '.', not first, e.g. '" +
+                    (e.empty() ? what + "1" : e) + "'");
   }
   return name;
 }

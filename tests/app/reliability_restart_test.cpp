@@ -197,6 +197,15 @@ TEST(Restart, AnEndBeforeTheCheckpointIsRefused) {
         << e.what();
     EXPECT_NE(std::string(e.what()).find(", 0.09 s; a restart only continues a run"), std::string::npos) << e.what();
   }
+  // At the checkpoint's own time there is nothing to run (its scene checks read no sample)
+  try {
+    run(parse_scene(test_scene(kWobble, 0.09), "wob.yaml"), cut, -1.0, true);
+    ADD_FAILURE() << "a restart to its checkpoint's time was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot restart: time.end 0.09 s is at the time of checkpoint"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_EQ(slurp_bytes(cut / "scene.used.yaml"), used);  // still end: 0.1
   EXPECT_TRUE(result_files(cut) == before);
   fs::remove_all(cut);

@@ -258,6 +258,22 @@ TEST_F(Probes, EveryThinsTheSamplesAndForceAddsTheLast) {
   EXPECT_EQ(ps.rows("q"), 54u);
 }
 
+// An `every` far below the step (1e-20 s) counted the schedule up one interval at a time,
+// 1e17 of them a step: it now samples at every step, and an `every` of 1e-7 s (several
+// thousand intervals a step) keeps its exact schedule.
+TEST_F(Probes, AnEveryFarBelowTheStepSamplesEachStep) {
+  ParticleStore s;
+  lattice(s);
+  ProbeSpec p = point("p", "xcoord", {1.05, 1.05});
+  p.every = 1e-20;
+  ProbeSpec q = point("q", "xcoord", {1.05, 1.05});
+  q.every = 1e-7;
+  ProbeSet ps(scene_with({p, q}), scratch("tiny_every"));
+  for (int k = 0; k <= 20; ++k) ps.sample(0.001 * k, s);
+  EXPECT_EQ(ps.rows("p"), 21u);
+  EXPECT_EQ(ps.rows("q"), 21u);
+}
+
 TEST_F(Probes, RestoredStateContinuesWithTheSameBytes) {
   ParticleStore s;
   lattice(s);

@@ -29,6 +29,7 @@ RunSummary example() {
   s.phases = {{"neighbours", 0.25}, {"ppe", 1.5}};
   s.checks.push_back(Check::make("front", 1.02, 1.0, 0.05, true, "front position"));
   s.warnings = {"physics: 'a' \"b\"", "second"};
+  s.events = {"solid: fracture at t_f = 1 s"};
   s.extra = {{"solver", "\"cg\""}, {"iterations", "[3,4]"}, {"missing", ""}};
   return s;
 }
@@ -38,6 +39,7 @@ TEST(Summary, WritesFieldsEscapesStringsAndNullsNonFinite) {
   EXPECT_TRUE(has(j, "\"scene\": \"dam \\\"break\\\"\\n\"")) << j;  // quote and newline escaped
   EXPECT_TRUE(has(j, "\"particles\": {\"fluid\": 100, \"wall\": 20, \"dummy\": 40, \"solid\": 7, \"total\": 167}")) << j;
   EXPECT_TRUE(has(j, "\"warnings\": [\"physics: 'a' \\\"b\\\"\", \"second\"],")) << j;
+  EXPECT_TRUE(has(j, "\"events\": [\"solid: fracture at t_f = 1 s\"],")) << j;
   EXPECT_TRUE(has(j, "\"steps\": 1234,")) << j;
   EXPECT_TRUE(has(j, "\"physical_time\": 0.5,")) << j;
   EXPECT_TRUE(has(j, "\"wall_time\": null,")) << j;  // NaN -> null, never "nan"

@@ -113,6 +113,8 @@ TEST(DivergenceSourceCase, PlainCorrectionBlowsUpAndTheMessageSaysWhy) {
     o.out_dir = dir;
     const RunOutcome r =
         run_scene(load_scene(std::string(MPSFSI_SOURCE_DIR) + "/cases/dam_break/scene.yaml", set), reg, o);
+    // The fluid's per-step log, after a blow-up too (it is what explains one).
+    EXPECT_TRUE(fs::exists(dir / "fluid_ppe.csv"));
     fs::remove_all(dir);
     return r;
   };

@@ -26,9 +26,11 @@ TEST_F(HydrostaticPlainCase, WallPressureWithinTwoPercentAndNoCrossing) {
   EXPECT_LT(r_->result.bottom_error, 0.02);  // issue 4: bottom pressure within 2% (measured 0.8%)
   EXPECT_FALSE(r_->crossed);                 // issue 4: no particle crosses a wall
   // All checks but the kinetic energy's, which is the known gap below.
-  for (const auto& c : r_->checks)
-    if (c.name != "fluid.hydrostatic.kinetic_energy_decay")
+  for (const auto& c : r_->checks) {
+    if (c.name != "fluid.hydrostatic.kinetic_energy_decay") {
       EXPECT_TRUE(c.pass) << c.name << " measured " << c.measured << ": " << c.note;
+    }
+  }
 }
 
 TEST_F(HydrostaticPlainCase, KineticEnergyDecays) {

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/io/csv_number.hpp"
 #include "common/reference_curve.hpp"
 
 #include "solid_case_runner.hpp"
@@ -229,6 +230,12 @@ TEST(Cases, CreepCrackFailsAtFiniteTime) {
               s.back().second, r->solid().model().bonds().bond_count() - r->solid().model().bonds().alive_count(),
               r->solid().model().bonds().bond_count());
   ASSERT_TRUE(tf.has_value()) << "no fracture within the run";
+  // and the run says so (summary.json's events): the fields after t_f hold the last state
+  const auto events = r->solid().events();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].find("solid: fracture at t_f = " + csv_number(*tf) + " s: the bonds over fracture.max_strain"),
+            0u)
+      << events[0];
   // Deformation grows under constant load: the opening increases monotonically until t_f.
   for (std::size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k].second, s[k - 1].second - 1e-12 * std::abs(s[k].second));
   EXPECT_GT(s.back().second, 1.5 * s.front().second);  // creep more than half the elastic opening

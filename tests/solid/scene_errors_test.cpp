@@ -13,6 +13,7 @@
 #include "common/scene/scene_spec.hpp"
 #include "solid/register_solid.hpp"
 #include "solid/solid_physics.hpp"
+#include "tests/solid/solid_case_runner.hpp"
 
 namespace mpsfsi {
 namespace {
@@ -32,17 +33,8 @@ physics:
 // Parses kBase + section, builds and sets up the solid; returns the SceneError text ("" if none).
 std::string error_of(const std::string& section) {
   try {
-    SceneSpec s = parse_scene(std::string(kBase) + section, "t.yaml");
-    ParticleStore p;
-    build_particles(s, p);
-    PhysicsRegistry reg;
-    register_solid(reg);
-    NeighbourSearch ns;
-    PhaseTimers timers;
-    RunContext ctx{s, p, ns, timers, {}, 0.0, 0};
-    auto phys = reg.create(s.physics.at(0), s);
-    phys->setup(ctx);
-    phys->step(ctx, 1.0);
+    test::SolidSetup r(parse_scene(std::string(kBase) + section, "t.yaml"));
+    r.step(1.0);
   } catch (const SceneError& e) {
     return e.what();
   }

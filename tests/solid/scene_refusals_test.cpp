@@ -18,6 +18,7 @@
 #include "common/scene/scene_spec.hpp"
 #include "solid/register_solid.hpp"
 #include "solid/solid_physics.hpp"
+#include "tests/solid/solid_case_runner.hpp"
 
 namespace mpsfsi {
 namespace {
@@ -44,24 +45,11 @@ struct Outcome {
 Outcome run(const std::string& text, int steps = 1, double dt = 0.0) {
   Outcome o;
   try {
-    SceneSpec s = parse_scene(text, "t.yaml");
-    ParticleStore p;
-    build_particles(s, p);
-    PhysicsRegistry reg;
-    register_solid(reg);
-    NeighbourSearch ns;
-    PhaseTimers timers;
-    RunContext ctx{s, p, ns, timers, {}, 0.0, 0};
-    auto phys = reg.create(s.physics.at(0), s);
-    phys->setup(ctx);
-    if (dt == 0.0) dt = s.time.dt;
-    for (int k = 0; k < steps; ++k) {
-      phys->step(ctx, dt);
-      ctx.time += dt;
-      ++ctx.step;
-    }
-    phys->checks(ctx, o.checks);
-    for (const Vec2& u : dynamic_cast<SolidPhysics&>(*phys).model().displacement()) {
+    test::SolidSetup r(parse_scene(text, "t.yaml"));
+    if (dt == 0.0) dt = r.scene.time.dt;
+    for (int k = 0; k < steps; ++k) r.step(dt);
+    r.physics->checks(r.ctx, o.checks);
+    for (const Vec2& u : r.solid().model().displacement()) {
       o.finite = o.finite && std::isfinite(u.x) && std::isfinite(u.y);
       o.umax = std::max(o.umax, norm(u));
     }
@@ -80,17 +68,8 @@ TEST(SolidRefusals, ExplicitStepIncludesTheDamping) {
   const std::string load = "        - {type: point_load, at: [4, 0], force: [0, 100]}\n";
   const std::string head = beam() + "      scheme: explicit\n";
   // The undamped stable step 2/omega (Gershgorin), from the model.
-  SceneSpec s = parse_scene(head + "      boundaries:\n" + kClamp + load, "t.yaml");
-  ParticleStore p;
-  build_particles(s, p);
-  PhysicsRegistry reg;
-  register_solid(reg);
-  NeighbourSearch ns;
-  PhaseTimers timers;
-  RunContext ctx{s, p, ns, timers, {}, 0.0, 0};
-  auto phys = reg.create(s.physics.at(0), s);
-  phys->setup(ctx);
-  SolidModel& m = dynamic_cast<SolidPhysics&>(*phys).model();
+  test::SolidSetup r(parse_scene(head + "      boundaries:\n" + kClamp + load, "t.yaml"));
+  SolidModel& m = r.solid().model();
   const double dt0 = m.critical_dt(), w = 2.0 / dt0;
   // The limit of the scheme (solid_model.cpp): dt <= (2/w)(sqrt(1 + z^2) - z), z = c/(2w).
   for (const double c : {0.1 * w, w, 3.0 * w, 1e3 * w}) {

@@ -32,6 +32,32 @@ struct CaseRun {
   }
 };
 
+// A solid scene set up through SolidPhysics (build_particles, setup: a bad scene throws
+// SceneError here), ready to step as the driver does. Not movable: ctx refers to the members.
+struct SolidSetup {
+  SceneSpec scene;
+  ParticleStore particles;
+  NeighbourSearch ns;
+  PhaseTimers timers;
+  RunContext ctx{scene, particles, ns, timers, {}, 0.0, 0};
+  std::unique_ptr<Physics> physics;
+  explicit SolidSetup(SceneSpec s) : scene(std::move(s)) {
+    build_particles(scene, particles);
+    PhysicsRegistry reg;
+    register_solid(reg);
+    physics = reg.create(scene.physics.at(0), scene);
+    physics->setup(ctx);
+  }
+  SolidSetup(const SolidSetup&) = delete;
+  SolidSetup& operator=(const SolidSetup&) = delete;
+  void step(double dt) {
+    physics->step(ctx, dt);
+    ctx.time += dt;
+    ++ctx.step;
+  }
+  SolidPhysics& solid() { return dynamic_cast<SolidPhysics&>(*physics); }
+};
+
 inline std::unique_ptr<CaseRun> run_case(const std::string& scene_path, const std::vector<std::string>& overrides = {}) {
   auto r = std::make_unique<CaseRun>();
   r->scene = load_scene(scene_path, overrides);

@@ -1,4 +1,4 @@
-# expect: probe name 'a/b' names its files (probes/NAME.csv): use only letters, digits, '_', '-' and '.', e.g. 'a_b'
+# expect: probe name 'a/b' names its files (probes/NAME.csv): use only letters, digits, '_', '-' and '.', not first, e.g. 'a_b'
 # line: 12
 spacing: 0.1
 domain: {min: [-1, -1], max: [2, 2]}

@@ -1,4 +1,4 @@
-# expect: probe name '' names its files (probes/NAME.csv): use only letters, digits, '_', '-' and '.', e.g. 'probe1'
+# expect: probe name '' names its files (probes/NAME.csv): use only letters, digits, '_', '-' and '.', not first, e.g. 'probe1'
 # line: 12
 spacing: 0.1
 domain: {min: [-1, -1], max: [2, 2]}

@@ -1,4 +1,4 @@
-# expect: scene name '../../escape' names its files (NAME.pvd, vtk/NAME_*.vtu): use only letters, digits, '_', '-' and '.', e.g. '______escape'
+# expect: scene name '../../escape' names its files (NAME.pvd, vtk/NAME_*.vtu): use only letters, digits, '_', '-' and '.', not first, e.g. '______escape'
 # line: 3
 name: ../../escape
 spacing: 0.1
