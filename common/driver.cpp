@@ -208,6 +208,8 @@ SceneReport inspect_scene(const SceneSpec& scene, const PhysicsRegistry& registr
   for (int k = 0; k < kKindCount; ++k) r.counts[static_cast<std::size_t>(k)] = store.count(static_cast<Kind>(k));
   r.total = store.size();
   r.warnings = scene_warnings(scene);
+  for (const auto& m : modules)
+    for (auto& w : m->warnings()) r.warnings.push_back(std::move(w));
   return r;
 }
 
@@ -298,6 +300,8 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
   RunContext ctx{scene, store, ns, timers, options.out_dir, 0.0, 0};
   auto modules = make_modules(scene, registry);
   for (auto& m : modules) m->setup(ctx);
+  for (const auto& m : modules)
+    for (auto& w : m->warnings()) sum.warnings.push_back(std::move(w));
   validate_output_fields(scene, store);
   validate_probe_fields(scene, store);
   for (int k = 0; k < kKindCount; ++k) sum.counts[static_cast<std::size_t>(k)] = store.count(static_cast<Kind>(k));

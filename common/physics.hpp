@@ -66,6 +66,10 @@ class Physics {
   virtual std::string blowup_hint() const { return {}; }
   // Checks against references, appended to summary.json at the end of the run.
   virtual void checks(const RunContext&, std::vector<Check>&) const {}
+  // What the module's section asks for that runs, but maybe not as meant (a key of a
+  // mode it does not run), after setup: with scene_warnings(), printed before the first
+  // step, by `mpsfsi check`, and listed in summary.json's warnings.
+  virtual std::vector<std::string> warnings() const { return {}; }
   // What happened in the run that changes how its results read (a solid that fractured
   // and holds its last state from then on), one sentence each: summary.json's `events`,
   // printed at the end of `mpsfsi run`.

@@ -104,6 +104,7 @@ struct FluidConfig {
   double beta = 0.97;   // free surface: n* < beta n0
   double surface_count_ratio = 0.5;   // ... or fewer than this fraction of the lattice's neighbours
   PpeSource source = PpeSource::classic;
+  std::vector<std::string> warnings;  // keys given for a mode the section does not run (SceneReader::applies)
   double relaxation = 0.2;    // classic: factor on the source (0.2 as in the public MPS code of Koshizuka's group)
   double mixed_gamma = 0.01;  // mixed: gamma of the number-density term
   bool ecs = false;           // hs: add the error-compensating source (Khayyer & Gotoh 2011)

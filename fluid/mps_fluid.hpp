@@ -52,6 +52,7 @@ class MpsFluid final : public Physics {
   double max_dt(const RunContext& ctx) const override;
   void step(RunContext& ctx, double dt) override;
   std::vector<std::pair<std::string, double>> radii() const override;
+  std::vector<std::string> warnings() const override { return cfg_.warnings; }
   // Settings known to blow up (fluid/blowup_hint.hpp), or empty.
   std::string blowup_hint() const override;
   void checks(const RunContext& ctx, std::vector<Check>& out) const override;

@@ -181,12 +181,20 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.re_lap = r.get_double("re_lap", 4.0, Bounds{1.0, 10.0, true, false}, "spacings");
   cfg.beta = r.get_double("beta", 0.97, Bounds{0.0, 1.0, true, true}, "1");
   cfg.surface_count_ratio = r.get_double("surface_count_ratio", 0.5, Bounds::closed(0.0, 1.0), "1");
+  // Keys of one mode (a source, the shift, the extrapolated surface, hypre): given with
+  // another, they were ignored without a word; now warned about (SceneReader::applies).
+  const auto applies = [&](const char* key, bool used, const std::string& mode) {
+    return r.applies(key, used, mode, cfg.warnings);
+  };
   const std::string src = r.get_string("source", std::string("classic"), {"classic", "mixed", "hs"});
   cfg.source = src == "mixed" ? PpeSource::mixed : src == "hs" ? PpeSource::hs : PpeSource::classic;
-  cfg.relaxation = r.get_double("relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
-  cfg.mixed_gamma = r.get_double("mixed_gamma", 0.01, Bounds::closed(0.0, 1.0), "1");
-  cfg.ecs = r.get_bool("ecs", false);
-  cfg.hs_gamma = r.get_double("hs_gamma", 0.0, Bounds::closed(0.0, 1.0), "1");
+  if (applies("relaxation", cfg.source == PpeSource::classic, "source: classic"))
+    cfg.relaxation = r.get_double("relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
+  if (applies("mixed_gamma", cfg.source == PpeSource::mixed, "source: mixed"))
+    cfg.mixed_gamma = r.get_double("mixed_gamma", 0.01, Bounds::closed(0.0, 1.0), "1");
+  if (applies("ecs", cfg.source == PpeSource::hs, "source: hs")) cfg.ecs = r.get_bool("ecs", false);
+  if (applies("hs_gamma", cfg.source == PpeSource::hs, "source: hs"))
+    cfg.hs_gamma = r.get_double("hs_gamma", 0.0, Bounds::closed(0.0, 1.0), "1");
   {
     const std::string g = r.get_string("gradient", std::string("minimum"), {"minimum", "gc", "gc_minimum"});
     cfg.gradient = g == "gc" ? PressureGradient::gc
@@ -194,17 +202,22 @@ FluidConfig read_fluid_config(const PhysicsSection& section, const SceneSpec& sc
                                        : PressureGradient::minimum;
   }
   cfg.shift = r.get_bool("shift", false);
-  cfg.shift_relaxation = r.get_double("shift_relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
+  if (applies("shift_relaxation", cfg.shift, "shift: true"))
+    cfg.shift_relaxation = r.get_double("shift_relaxation", 0.2, Bounds{0.0, 2.0, true, false}, "1");
   cfg.hyperviscosity = r.get_double("hyperviscosity", 0.0, Bounds::closed(0.0, 1.0), "m^4/s");
   cfg.surface_extrapolated =
       r.get_string("surface_pressure", std::string("zero"), {"zero", "extrapolated"}) == "extrapolated";
-  cfg.surface_depth = r.get_double("surface_depth", 0.5, Bounds::closed(0.0, 2.0), "spacings");
+  if (applies("surface_depth", cfg.surface_extrapolated, "surface_pressure: extrapolated"))
+    cfg.surface_depth = r.get_double("surface_depth", 0.5, Bounds::closed(0.0, 2.0), "spacings");
   cfg.compressibility = r.get_double("compressibility", 0.45e-9, Bounds::closed(0.0, 1e-3), "1/Pa");
   cfg.solver = r.get_string("solver", std::string("cg_ic"), ppe_solver_names());
   cfg.tolerance = r.get_double("tolerance", 1e-8, Bounds{0.0, 1.0, true, true}, "1");
   cfg.max_iterations = r.get_int("max_iterations", 2000, 1, 1000000);
-  cfg.amg_setup_every = r.get_int("amg_setup_every", 1000, 1, 1000);
-  cfg.amg_cycle = amg_cycle_from_name(r.get_string("amg_cycle", std::string("additive_fine"), amg_cycle_names()));
+  const bool amg = cfg.solver == "amg_hypre";
+  if (applies("amg_setup_every", amg, "solver: amg_hypre"))
+    cfg.amg_setup_every = r.get_int("amg_setup_every", 1000, 1, 1000);
+  if (applies("amg_cycle", amg, "solver: amg_hypre"))
+    cfg.amg_cycle = amg_cycle_from_name(r.get_string("amg_cycle", std::string("additive_fine"), amg_cycle_names()));
   cfg.warm_start = r.get_bool("warm_start", true);
   cfg.clip_negative = r.get_bool("clip_negative", true);
   cfg.weight_cap = r.get_double("weight_cap", 0.5, Bounds::closed(0.0, 1.0), "spacings");

@@ -292,20 +292,19 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
                    ? LinearSolver::umfpack : LinearSolver::cholmod;
   cfg.scheme_place = r.place("scheme");
   // Keys of the dynamic schemes: given to a scheme that does not use them, they were
-  // ignored without a word. They are read (and their defaults written to scene.used.yaml)
-  // only for the schemes that use them, so that the used scene reads back.
-  const auto only_for = [&](const char* key, bool used, const std::string& schemes) {
-    if (r.has(key) && !used)
-      r.fail(key, std::string(key) + " applies only to " + schemes + ", and this solid has scheme: " + scheme +
-                      "; remove " + key + " or change the scheme");
-  };
-  only_for("damping", cfg.scheme != SolidScheme::static_, "scheme: explicit or newmark");
-  only_for("initial", cfg.scheme != SolidScheme::static_, "scheme: explicit or newmark (the start of the motion)");
-  only_for("cfl", cfg.scheme == SolidScheme::explicit_, "scheme: explicit (its sub-step)");
-  only_for("newmark", cfg.scheme == SolidScheme::newmark, "scheme: newmark");
-  if (cfg.scheme != SolidScheme::static_) cfg.damping = r.get_double("damping", 0.0, Bounds::non_negative(), "1/s");
-  if (cfg.scheme == SolidScheme::explicit_) cfg.cfl = r.get_double("cfl", 0.9, {0.0, 1.0, true, false}, "1");
-  if (r.has("newmark")) {
+  // ignored without a word; now validated and warned about (SceneReader::applies), and
+  // their defaults are written to scene.used.yaml only for the schemes that use them.
+  const bool dynamic = cfg.scheme != SolidScheme::static_, expl = cfg.scheme == SolidScheme::explicit_,
+             newmark = cfg.scheme == SolidScheme::newmark;
+  if (r.applies("damping", dynamic, "scheme: explicit or newmark", cfg.warnings)) {
+    const double c = r.get_double("damping", 0.0, Bounds::non_negative(), "1/s");
+    if (dynamic) cfg.damping = c;
+  }
+  if (r.applies("cfl", expl, "scheme: explicit", cfg.warnings)) {
+    const double c = r.get_double("cfl", 0.9, {0.0, 1.0, true, false}, "1");
+    if (expl) cfg.cfl = c;
+  }
+  if (r.applies("newmark", newmark && r.has("newmark"), "scheme: newmark", cfg.warnings)) {
     SceneReader n = r.child("newmark");
     cfg.gamma = n.get_double("gamma", 0.5, Bounds::closed(0.5, 1.0), "1");
     cfg.beta = n.get_double("beta", 0.25, {0.0, 0.5, true, false}, "1");
@@ -318,12 +317,15 @@ SolidConfig read_solid_config(const PhysicsSection& section, const SceneSpec& sc
   cfg.surface = surface == "trapezoid" ? SurfaceModel::trapezoid
                 : surface == "ghost"   ? SurfaceModel::ghost
                                        : SurfaceModel::literal;
-  if (cfg.zero_dr_at_fixed && cfg.surface == SurfaceModel::ghost)
-    r.fail("zero_dr_at_fixed", "zero_dr_at_fixed has no effect with surface: ghost (the ghosts give every particle "
-                               "its D and R); remove it, or use surface: literal or trapezoid");
+  if (cfg.zero_dr_at_fixed && cfg.surface == SurfaceModel::ghost) {
+    (void)r.applies("zero_dr_at_fixed", false, "surface: literal or trapezoid", cfg.warnings);  // ghosts give D, R
+    cfg.zero_dr_at_fixed = false;
+  }
   cfg.move_particles = r.get_bool("move_particles", false);
-  if (cfg.scheme != SolidScheme::static_)
-    cfg.initial_static = r.get_string("initial", std::string("rest"), {"rest", "static"}) == "static";
+  if (r.applies("initial", dynamic, "scheme: explicit or newmark", cfg.warnings)) {
+    const bool s = r.get_string("initial", std::string("rest"), {"rest", "static"}) == "static";
+    if (dynamic) cfg.initial_static = s;
+  }
   for (std::size_t k = 0, n = r.sequence_size("boundaries"); k < n; ++k) {
     SceneReader b = r.item("boundaries", k);
     read_boundary(b, scene, cfg);

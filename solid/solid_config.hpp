@@ -119,6 +119,7 @@ struct SolidConfig {
   double re_spacings = 3.0;
   Plane plane = Plane::stress;
   SolidScheme scheme = SolidScheme::static_;
+  std::vector<std::string> warnings;  // keys given for a scheme or surface the solid does not run
   ScenePlace scheme_place;       // of `scheme`: setup refuses a visco-plastic material with a dynamic scheme
   LinearSolver solver = LinearSolver::cholmod;
   double damping = 0.0;

@@ -24,6 +24,7 @@ class SolidPhysics : public Physics {
   void step(RunContext& ctx, double dt) override;
   std::vector<std::pair<std::string, double>> radii() const override;
   std::vector<std::string> events() const override;  // a fracture
+  std::vector<std::string> warnings() const override { return cfg_.warnings; }
   void checks(const RunContext& ctx, std::vector<Check>& out) const override;
   void finish(RunContext& ctx) override;
   void permuted(std::span<const std::uint32_t> new_to_old) override;

@@ -340,6 +340,16 @@ SceneReader SceneReader::item(const std::string& key, std::size_t k) {
 
 void SceneReader::consume(const std::string& key) { mark(key); }
 
+bool SceneReader::applies(const std::string& key, bool used, const std::string& mode,
+                          std::vector<std::string>& warnings) const {
+  if (used) return true;
+  if (!has(key)) return false;
+  const SourceLoc l = loc(key);
+  warnings.push_back(key_path(key) + " (" + l.file + (l.line > 0 ? ":" + std::to_string(l.line) : std::string()) +
+                     ") is not used: it applies only with " + mode + "; remove it, or set " + mode);
+  return true;
+}
+
 void SceneReader::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string("?");

@@ -87,6 +87,14 @@ class SceneReader {
   // Item k of a sequence of maps.
   SceneReader item(const std::string& key, std::size_t k);
 
+  // A key that applies only in one mode of its section (a source's gamma, a scheme's
+  // damping): whether to read it. Used: true. Absent and unused: false (no default is
+  // written to scene.used.yaml). Given and unused: true (it is still validated), and a
+  // warning naming the key, its line and the mode it needs goes to `warnings`: it was
+  // ignored without a word, and an error would stop a --set of the mode alone in a
+  // scene that gives the key.
+  bool applies(const std::string& key, bool used, const std::string& mode, std::vector<std::string>& warnings) const;
+
   // Marks a key as read without reading it (for keys handled elsewhere).
   void consume(const std::string& key);
   // Throws for the first key that was never read, listing the known keys.

@@ -168,6 +168,20 @@ TEST_F(Cli, UncoupledFluidAndSolidAreWarnedAboutAndCouplingIsNotBuiltYet) {
       << k.output;
 }
 
+// A module's own warnings (a key of a mode it does not run, Physics::warnings) go the same
+// way: printed by check and run, and in summary.json.
+TEST_F(Cli, AKeyOfAModeNotRunIsWarnedAbout) {
+  const auto scene = write("mixed.yaml", std::string(kScene) + "physics:\n  - fluid: {source: mixed, relaxation: 0.3}\n");
+  const std::string warning = "physics[0].fluid.relaxation (" + scene.string() +
+                              ":15) is not used: it applies only with source: classic";
+  const Result c = run_binary("check " + scene.string());
+  EXPECT_EQ(c.rc, 0) << c.output;
+  EXPECT_NE(c.output.find("warning    " + warning), std::string::npos) << c.output;
+  const Result r = run_binary("run " + scene.string() + " --out " + (dir_ / "mixed").string() + " --set time.end=0.002");
+  EXPECT_NE(r.output.find("mpsfsi: warning: " + warning), std::string::npos) << r.output;
+  EXPECT_NE(slurp(dir_ / "mixed" / "summary.json").find(warning), std::string::npos);
+}
+
 // scene.used.yaml is a scene that runs again, from wherever the output folder is: a
 // check's reference file, named relative to the case's scene, is written there as an
 // absolute path (SceneReader::get_file). Before, the tensile plate's scene.used.yaml

@@ -285,6 +285,32 @@ TEST(FluidConfig, AmgCycle) {
   EXPECT_NE(e.find("additive_fine"), std::string::npos) << e;               // and the allowed values
 }
 
+// Keys of a mode the section does not run (another source, no shift, the paper's surface
+// pressure, a solver other than hypre) were ignored without a word: validated, unused and
+// warned about, naming the key, its line and the mode; no default is written for them.
+TEST(FluidConfig, KeysOfAModeNotRunAreWarnedAbout) {
+  EXPECT_TRUE(read("{}").warnings.empty());
+  EXPECT_TRUE(read("{source: mixed, mixed_gamma: 0.05}").warnings.empty());
+  for (const char* k : {"relaxation: 0.3", "mixed_gamma: 0.05", "ecs: true", "hs_gamma: 0.01",
+                        "shift_relaxation: 0.1", "surface_depth: 0.4", "amg_setup_every: 8", "amg_cycle: v"}) {
+    const std::string key = std::string(k).substr(0, std::string(k).find(':'));
+    const FluidConfig c = read(std::string("{source: ") + (key == "relaxation" ? "hs" : "classic") + ", " + k + "}");
+    ASSERT_EQ(c.warnings.size(), 1u) << k;
+    EXPECT_NE(c.warnings[0].find("physics[0].fluid." + key + " (test.yaml:12) is not used: it applies only with "),
+              std::string::npos)
+        << c.warnings[0];
+  }
+  EXPECT_NE(read("{amg_cycle: v}").warnings.at(0).find("applies only with solver: amg_hypre; remove it, or set "
+                                                          "solver: amg_hypre"),
+            std::string::npos);
+  EXPECT_NE(error_of("{amg_cycle: w}").find("additive_fine"), std::string::npos);  // still validated
+  // Nothing written for keys that do not apply: scene.used.yaml of a classic scene has no mixed_gamma.
+  const SceneSpec s = parse_scene(std::string(kBase) + "{}\n", "test.yaml");
+  read_fluid_config(s.physics.at(0), s);
+  EXPECT_FALSE(s.physics.at(0).config["mixed_gamma"].IsDefined());
+  EXPECT_TRUE(s.physics.at(0).config["relaxation"].IsDefined());
+}
+
 TEST(FluidConfig, SurfacePressure) {
   EXPECT_FALSE(read("{}").surface_extrapolated);  // default: the paper's p = 0 at the surface particles
   EXPECT_DOUBLE_EQ(read("{}").surface_depth, 0.5);

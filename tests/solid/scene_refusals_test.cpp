@@ -36,6 +36,7 @@ const std::string kClamp = "        - {type: fixed, box: {min: [0, -0.5], max: [
 
 struct Outcome {
   std::string scene_error, blowup;  // empty: none
+  std::vector<std::string> warnings;  // Physics::warnings() after setup
   std::vector<Check> checks;
   double umax = 0.0;                // max |u| after the last step
   bool finite = true;
@@ -46,6 +47,7 @@ Outcome run(const std::string& text, int steps = 1, double dt = 0.0) {
   Outcome o;
   try {
     test::SolidSetup r(parse_scene(text, "t.yaml"));
+    o.warnings = r.physics->warnings();
     if (dt == 0.0) dt = r.scene.time.dt;
     for (int k = 0; k < steps; ++k) r.step(dt);
     r.physics->checks(r.ctx, o.checks);
@@ -113,15 +115,25 @@ TEST(SolidRefusals, SettingsTheSchemeDoesNotUse) {
   EXPECT_EQ(run(never).scene_error, "");
   EXPECT_TRUE(has(run(beam() + "      scheme: newmark\n      fracture: {max_strain: 0.01}\n" + fixed).scene_error,
                   "solid.scheme: fracture is evaluated only by scheme: static"));
+  // Keys of a scheme or surface the solid does not run: validated, unused and warned about
+  // (an error would stop a --set of the scheme alone in a scene that gives them).
+  const auto warned = [&](const std::string& text, const std::string& what) {
+    const Outcome o = run(text);
+    EXPECT_EQ(o.scene_error, "");
+    ASSERT_EQ(o.warnings.size(), 1u) << what;
+    EXPECT_TRUE(has(o.warnings[0], what)) << o.warnings[0];
+  };
   for (const char* key : {"damping: 1", "cfl: 0.5", "initial: static", "newmark: {beta: 0.25}"}) {
-    const std::string e = run(beam() + "      " + key + "\n" + fixed).scene_error;
     const std::string name = std::string(key).substr(0, std::string(key).find(':'));
-    EXPECT_TRUE(has(e, "solid." + name + ": " + name + " applies only to scheme: ")) << e;
+    warned(beam() + "      " + key + "\n" + fixed,
+           "physics[0].solid." + name + " (t.yaml:12) is not used: it applies only with scheme: ");
   }
-  EXPECT_TRUE(has(run(beam() + "      scheme: newmark\n      cfl: 0.5\n" + fixed).scene_error,
-                  "cfl applies only to scheme: explicit"));
-  EXPECT_TRUE(has(run(beam() + "      surface: ghost\n      zero_dr_at_fixed: true\n" + fixed).scene_error,
-                  "solid.zero_dr_at_fixed: zero_dr_at_fixed has no effect with surface: ghost"));
+  warned(beam() + "      scheme: newmark\n      cfl: 0.5\n" + fixed, "cfl (t.yaml:13) is not used: it applies only "
+                                                                       "with scheme: explicit");
+  warned(beam() + "      surface: ghost\n      zero_dr_at_fixed: true\n" + fixed,
+         "zero_dr_at_fixed (t.yaml:13) is not used: it applies only with surface: literal or trapezoid");
+  EXPECT_TRUE(run(beam() + fixed).warnings.empty());
+  EXPECT_TRUE(has(run(beam() + "      damping: -1\n" + fixed).scene_error, "damping"));  // still validated
 }
 
 // 2e. until: a load acts up to `until` (static runs too), 0 only with initial: static; bounded.
