@@ -11,13 +11,7 @@ namespace mpsfsi {
 
 namespace fs = std::filesystem;
 
-// Output directory policy: a directory that holds anything is only reused with
-// --overwrite, and then only our own outputs are removed first: the driver's, the
-// modules' (named MODULE_*: fluid_ppe.csv, solid_probe.csv, ...; of every module built,
-// not only this scene's, since the earlier run may have had others) and our hidden
-// scratch files. Other files stay (a .git, a user's notes); it once removed every
-// hidden file, and kept an earlier run's fluid_ppe.csv beside a new run's summary.
-// The run's lock (take_lock) is taken first, so that a running run's files are not removed.
+// Taken before anything in the directory is read or removed (a running run's files stay).
 void take_lock(const fs::path& out, std::optional<RunLock>& lock) {
   lock.emplace(out);
   if (!lock->held())
@@ -25,6 +19,12 @@ void take_lock(const fs::path& out, std::optional<RunLock>& lock) {
                      (out / RunLock::kFile).string() + "); wait for it to end, or choose another --out");
 }
 
+// Output directory policy: a directory that holds anything is only reused with
+// --overwrite, and then only our own outputs are removed first: the driver's, the
+// modules' (named MODULE_*: fluid_ppe.csv, solid_probe.csv, ...; of every module built,
+// not only this scene's, since the earlier run may have had others) and our hidden
+// scratch files. Other files stay (a .git, a user's notes); it once removed every
+// hidden file, and kept an earlier run's fluid_ppe.csv beside a new run's summary.
 void prepare_out_dir(const fs::path& out, bool overwrite, const std::vector<std::string>& modules,
                      std::optional<RunLock>& lock) {
   std::error_code ec;

@@ -31,7 +31,7 @@ void reject_inapplicable(const SceneReader& r, const Strings& all, const Strings
 }
 
 // A name that becomes a file name (the scene's NAME.pvd and vtk/NAME_*.vtu, a
-// probe's probes/NAME.csv): letters, digits, '_', '-', '.', and not "." or "..".
+// probe's probes/NAME.csv): letters, digits, '_', '-', '.', and not '.' first.
 // Mapping other characters to '_' wrote "a/b" and "a_b" to one file, and
 // "../x" outside --out.
 std::string file_name(const SceneReader& r, const std::string& key, const std::string& name,
