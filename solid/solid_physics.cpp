@@ -123,6 +123,7 @@ void SolidPhysics::setup(RunContext& ctx) {
   }
   Bonds bonds = build_bonds(p.position(), members, cfg_.re_spacings * l0_, l0_, cfg_.cracks);
   check_cracks_cut(bonds);
+  warn_bonds_across_gaps(bonds, scene, p.field<std::int32_t>("region"));
   phi_.assign(bonds.size(), 1.0);
   if (cfg_.surface == SurfaceModel::trapezoid) phi_ = apply_trapezoid_surface(bonds);
   for (std::size_t k = 0; k < rho.size(); ++k) rho[k] *= phi_[k];  // mass of the particle's cell share

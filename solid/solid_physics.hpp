@@ -24,7 +24,7 @@ class SolidPhysics : public Physics {
   void step(RunContext& ctx, double dt) override;
   std::vector<std::pair<std::string, double>> radii() const override;
   std::vector<std::string> events() const override;  // a fracture
-  std::vector<std::string> warnings() const override { return cfg_.warnings; }
+  std::vector<std::string> warnings() const override;  // the config's and warn_bonds_across_gaps'
   void checks(const RunContext& ctx, std::vector<Check>& out) const override;
   void finish(RunContext& ctx) override;
   void permuted(std::span<const std::uint32_t> new_to_old) override;
@@ -52,6 +52,9 @@ class SolidPhysics : public Physics {
   // solid_physics_check_scene.cpp: SceneError for a crack that cuts no bond, and for a
   // check whose points, beam, edge, bar or yield stress are not the solid's.
   void check_cracks_cut(const Bonds& b) const;
+  // A warning for two regions bonded across a gap of empty lattice rows (bonds reach r_e,
+  // 3 l0: two bodies drawn apart were glued without a word).
+  void warn_bonds_across_gaps(const Bonds& b, const SceneSpec& scene, std::span<const std::int32_t> region);
   void check_the_checks() const;
   // SceneError for a load (point_load, traction) on a particle fixed in the loaded component.
   void check_loads_on_supports() const;
@@ -89,6 +92,7 @@ class SolidPhysics : public Physics {
   double newmark_dt_ = 0.0;
   int substeps_last_ = 0;
   std::optional<double> fracture_time_;
+  std::vector<std::string> setup_warnings_;  // warn_bonds_across_gaps
   std::size_t probe_k_ = 0, probe_b_ = 0;
   std::vector<std::pair<double, double>> series_;   // probe value over time
   std::vector<std::pair<double, double>> energy_;   // total energy over time

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -239,6 +240,37 @@ void SolidPhysics::check_finite(const RunContext& ctx) const {
   std::string m = buf;
   if (cfg_.scheme == SolidScheme::explicit_) m += ", or an explicit sub-step above the stable one (lower cfl)";
   throw BlowUp(m);
+}
+
+std::vector<std::string> SolidPhysics::warnings() const {
+  std::vector<std::string> w = cfg_.warnings;
+  w.insert(w.end(), setup_warnings_.begin(), setup_warnings_.end());
+  return w;
+}
+
+void SolidPhysics::warn_bonds_across_gaps(const Bonds& b, const SceneSpec& scene,
+                                          std::span<const std::int32_t> region) {
+  // Per pair of regions: the shortest bond between them. Touching regions (adjacent rows,
+  // l0 apart) are one body by design; bonded only across more than 1.5 l0, there is an
+  // empty row between them that the bonds bridge.
+  std::map<std::pair<int, int>, std::pair<double, std::size_t>> pairs;  // -> (shortest, count)
+  for (std::size_t k = 0; k < b.size(); ++k)
+    for (std::size_t q = b.offset[k]; q < b.offset[k + 1]; ++q) {
+      const int ra = region[b.particle[k]], rb = region[b.particle[b.j[q]]];
+      if (!b.alive[q] || ra >= rb) continue;  // each pair once (ra < rb)
+      auto [it, fresh] = pairs.try_emplace({ra, rb}, b.r[q], 0);
+      it->second.first = std::min(it->second.first, b.r[q]);
+      ++it->second.second;
+    }
+  for (const auto& [p, v] : pairs) {
+    if (v.first <= 1.5 * l0_) continue;
+    const auto name = [&](int r) { return r >= 0 ? "'" + scene.regions[static_cast<std::size_t>(r)].name + "'" : "?"; };
+    setup_warnings_.push_back("solid: regions " + name(p.first) + " and " + name(p.second) + " are " +
+                              csv_number(v.first / l0_) + " spacings apart and still bonded (" +
+                              std::to_string(v.second) + " bonds reach across: bonds reach r_e = " +
+                              csv_number(cfg_.re_spacings) + " spacings), so they deform as one body; draw "
+                              "separate bodies at least r_e apart, or join them");
+  }
 }
 
 }  // namespace mpsfsi

@@ -8,6 +8,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnsignedCharArray.h>
@@ -174,5 +175,7 @@ void write_vtu(const std::filesystem::path& file, const ParticleStore& store,
                   std::string("VTK writer: ") + (what ? what : "unknown error"));
   });
 }
+
+void silence_vtk_messages() { vtkObject::GlobalWarningDisplayOff(); }
 
 }  // namespace mpsfsi

@@ -32,4 +32,9 @@ struct VtuOptions {
 void write_vtu(const std::filesystem::path& file, const ParticleStore& store,
                const std::vector<std::string>& fields = {}, const VtuOptions& options = {});
 
+// VTK prints its own errors to stderr (a block with colour codes and its source lines, e.g.
+// "vtkExecutive.cxx:752 ERR| ... REQUEST_DATA") before write_vtu's IoError says the same
+// in one line with the fix. The CLI turns them off once at start (VTK's global switch).
+void silence_vtk_messages();
+
 }  // namespace mpsfsi

@@ -253,6 +253,9 @@ TEST(ReliabilityCli, FullDiskIsAClearErrorAndLeavesNoTruncatedFile) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
+  // said once, by mpsfsi: not also in VTK's own error block (silence_vtk_messages)
+  EXPECT_EQ(r.output.find("vtkExecutive"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("ERR|"), std::string::npos) << r.output;
   // No file under a final name is truncated: the frame does not exist at all,
   // and no temporary is left behind.
   EXPECT_FALSE(fs::exists(frame));

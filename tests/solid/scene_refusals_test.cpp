@@ -136,6 +136,23 @@ TEST(SolidRefusals, SettingsTheSchemeDoesNotUse) {
   EXPECT_TRUE(has(run(beam() + "      damping: -1\n" + fixed).scene_error, "damping"));  // still validated
 }
 
+// Two bodies drawn apart but within r_e = 3 l0 were glued by their bonds without a word.
+TEST(SolidRefusals, RegionsBondedAcrossAGapAreWarnedAbout) {
+  const auto with = [&](const std::string& xmin) {
+    std::string t = beam() + "      boundaries:\n" + kClamp;
+    t.replace(t.find("physics:"), 8, "  - {name: tip, kind: solid, material: beam, shape: rectangle, min: [" + xmin +
+                                          ", -0.5], max: [5, 0.5]}\nphysics:");
+    return run(t);
+  };
+  const Outcome gap = with("4.5");  // one empty column (x = 4.25) between the bodies
+  EXPECT_EQ(gap.scene_error, "");
+  ASSERT_EQ(gap.warnings.size(), 1u);
+  EXPECT_TRUE(has(gap.warnings[0], "solid: regions 'beam' and 'tip' are 2 spacings apart and still bonded ("))
+      << gap.warnings[0];
+  EXPECT_TRUE(has(gap.warnings[0], "bonds reach r_e = 3 spacings), so they deform as one body")) << gap.warnings[0];
+  EXPECT_TRUE(with("4.25").warnings.empty());  // touching (adjacent columns): one body by design
+}
+
 // 2e. until: a load acts up to `until` (static runs too), 0 only with initial: static; bounded.
 TEST(SolidRefusals, UntilIsBoundedAndReleasesTheLoad) {
   const std::string head = beam() + "      boundaries:\n" + kClamp;
