@@ -161,9 +161,14 @@ int do_run(Args a) {
   for (const auto& e : s.events) std::printf("  event %s\n", e.c_str());
   int width = 28;  // the names line up in one column
   for (const auto& c : s.checks) width = std::max(width, static_cast<int>(c.name.size()));
-  for (const auto& c : s.checks)
+  for (const auto& c : s.checks) {
+    if (std::isnan(c.measured)) {  // not evaluated: the reason is its note
+      std::printf("  check %-*s FAIL  not evaluated: %s\n", width, c.name.c_str(), c.note.c_str());
+      continue;
+    }
     std::printf("  check %-*s %s  measured %.6g  reference %.6g  error %.3g (tolerance %.3g)\n", width,
                 c.name.c_str(), c.pass ? "pass" : "FAIL", c.measured, c.reference, c.error, c.tolerance);
+  }
   if (!s.checks.empty()) std::printf("checks: %zu of %zu pass\n", passed, s.checks.size());
   std::printf("outputs in %s (open %s.pvd in ParaView)\n", a.out.c_str(), scene.name.c_str());
   return r.exit_code;

@@ -382,10 +382,15 @@ RunOutcome run_scene(const SceneSpec& scene, const PhysicsRegistry& registry, co
     probes.sample(0.0, store);
   }
 
-  if (loop.checkpoint_every > 0.0 && loop.next_checkpoint >= end * (1.0 - 1e-12))
+  // A new run whose first checkpoint falls on or after its last step writes none (a
+  // restart has the checkpoint it started from). A step lands on it at the earliest
+  // (checkpoints are written after steps, only before the end).
+  if (!options.restart && loop.checkpoint_every > 0.0 &&
+      loop.next_checkpoint > (end - scene.time.dt) * (1.0 + 1e-9))
     sum.warnings.push_back("--checkpoint-every " + json_number(loop.checkpoint_every) +
-                           " s: no checkpoint falls before time.end " + json_number(end) +
-                           " s (checkpoints are written only before the end), so the run cannot be restarted or "
+                           " s: no checkpoint falls before the last step (time.end " + json_number(end) +
+                           " s, time.dt " + json_number(scene.time.dt) +
+                           " s; checkpoints are written only before the end), so the run cannot be restarted or "
                            "extended; give a shorter interval");
   if (options.warnings && !sum.warnings.empty()) options.warnings(sum.warnings);
   const auto loop0 = Clock::now();

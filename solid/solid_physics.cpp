@@ -34,7 +34,7 @@ std::vector<std::string> SolidPhysics::events() const {
 }
 
 std::vector<std::pair<std::string, double>> SolidPhysics::radii() const {
-  return {{"solid bonds (re)", cfg_.re_spacings * l0_}};
+  return {{"re", cfg_.re_spacings * l0_}};  // the bonds' r_e, printed as solid.re
 }
 
 std::size_t SolidPhysics::nearest(const Vec2& x) const {

@@ -78,7 +78,7 @@ void ProbeLog::sample(double t, const ParticleStore& store, bool force) {
     e.last_t = t;
     if (every > 0.0) {
       if (e.rows == 1) e.t_first = t;
-      while (e.t_first + static_cast<double>(e.k) * every <= t + 1e-6 * every) ++e.k;
+      e.k = next_sample_index(e.t_first, e.k, every, t);  // the same schedule as ProbeSet's
       e.next = e.t_first + static_cast<double>(e.k) * every;
     }
   }

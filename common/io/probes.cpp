@@ -180,17 +180,8 @@ void ProbeSet::sample(double t, const ParticleStore& store, bool force) {
     sample_one(p, t, store);
     if (every > 0.0) {
       if (p.rows == 1) p.t_first = t;
-      // Next scheduled time after t (multiples of every from the first sample). One
-      // interval at a time as long as that is short; an `every` far below the step
-      // (1e-20 s) spun for ever, so the count then jumps, and an `every` below t's
-      // rounding samples every step.
-      const double slack = t + 1e-6 * every;
-      for (int n = 0; n < 64 && p.t_first + static_cast<double>(p.k) * every <= slack; ++n) ++p.k;
-      if (p.t_first + static_cast<double>(p.k) * every <= slack) {
-        const double k = std::floor((slack - p.t_first) / every) + 1.0;
-        p.k = k < 1e15 ? std::max(p.k, static_cast<std::int64_t>(k)) : p.k;
-        while (k < 1e15 && p.t_first + static_cast<double>(p.k) * every <= slack) ++p.k;
-      }
+      // Next scheduled time after t (multiples of every from the first sample).
+      p.k = next_sample_index(p.t_first, p.k, every, t);
       p.next = p.t_first + static_cast<double>(p.k) * every;
     }
   }
@@ -441,6 +432,18 @@ double ProbeSet::last_value(const std::string& probe, int component) const {
     }
   }
   return kNaN;
+}
+
+std::int64_t next_sample_index(double t_first, std::int64_t k, double every, double t) {
+  const double slack = t + 1e-6 * every;
+  const auto due = [&](std::int64_t i) { return t_first + static_cast<double>(i) * every <= slack; };
+  for (int n = 0; n < 64 && due(k); ++n) ++k;
+  if (!due(k)) return k;
+  const double j = std::floor((slack - t_first) / every) + 1.0;
+  if (!(j < 1e15)) return k;  // below t's rounding: no later multiple to find
+  k = std::max(k, static_cast<std::int64_t>(j) - 1);
+  while (due(k)) ++k;
+  return k;
 }
 
 std::vector<Check> evaluate_checks(const SceneSpec& scene, const ProbeSet& probes) {

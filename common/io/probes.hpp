@@ -130,4 +130,10 @@ class ProbeSet {
 // does not exist becomes a failing check (measured NaN) whose note says why.
 std::vector<Check> evaluate_checks(const SceneSpec& scene, const ProbeSet& probes);
 
+// The schedule's next index after a sample at t: the smallest k' >= k with
+// t_first + k' every > t + 1e-6 every. One interval at a time while that is short; an
+// `every` far below the step (1e-20 s) took 1e17 of them a step, so the count then
+// jumps, and where `every` is below t's rounding k stays (a sample at every step).
+std::int64_t next_sample_index(double t_first, std::int64_t k, double every, double t);
+
 }  // namespace mpsfsi

@@ -68,7 +68,9 @@ std::string summary_json(const RunSummary& s) {
     j += std::string(i ? ", " : "") + json_string(s.phases[i].first) + ": " + json_number(s.phases[i].second);
   j += "},\n";
   j += "  \"checks\": [";
-  bool all = true;
+  // A run that did not finish passes nothing: a blow-up has no checks, and "true when
+  // there are none" read as a pass to a script that looked at this field alone.
+  bool all = s.status == "finished";
   for (std::size_t i = 0; i < s.checks.size(); ++i) {
     const Check& c = s.checks[i];
     all = all && c.pass;

@@ -109,11 +109,17 @@ TEST(RunDir, NextAfterJumpsOverTinyIntervals) {
 // output.every and --checkpoint-every far below the step spun for ever at 100 % CPU.
 TEST(RunDir, TinyOutputIntervalsFinish) {
   const fs::path d = fresh_dir("tiny");
-  const RunOutcome r = run(parse_scene(test_scene(kWobble, 0.004, 0.001, 1e-20), "wob.yaml"), d, false, 1e-20);
+  std::string text = test_scene(kWobble, 0.004, 0.001, 1e-20);
+  text.replace(text.find("every: 0.013"), 12, "every: 1e-20");  // the probe's too (the run's ProbeLog)
+  const RunOutcome r = run(parse_scene(text, "wob.yaml"), d, false, 1e-20);
   ASSERT_EQ(r.exit_code, kExitOk) << r.summary.message;
   std::size_t frames = 0;
   for (const auto& e : fs::directory_iterator(d / "vtk")) frames += e.path().extension() == ".vtu";
   EXPECT_EQ(frames, 5u);  // t = 0 and every step
+  std::ifstream heat(d / "probes" / "heat.csv");
+  std::size_t lines = 0;
+  for (std::string l; std::getline(heat, l);) ++lines;
+  EXPECT_EQ(lines, 1u + 5u);  // the header and a row at t = 0 and every step
   fs::remove_all(d);
 }
 
@@ -143,14 +149,30 @@ TEST(RunDir, ACheckpointIntervalLongerThanTheRunIsWarnedAbout) {
   const RunOutcome r = run(parse_scene(test_scene(kWobble, 0.01), "wob.yaml"), d, false, 0.01);
   ASSERT_EQ(r.exit_code, kExitOk);
   ASSERT_FALSE(r.summary.warnings.empty());
-  EXPECT_NE(r.summary.warnings.back().find("--checkpoint-every 0.01 s: no checkpoint falls before time.end 0.01 s"),
+  EXPECT_NE(r.summary.warnings.back().find("--checkpoint-every 0.01 s: no checkpoint falls before the last step "
+                                           "(time.end 0.01 s, time.dt 0.001 s"),
             std::string::npos)
       << r.summary.warnings.back();
-  const RunOutcome ok = run(parse_scene(test_scene(kWobble, 0.01), "wob.yaml"), fresh_dir("short_interval"), false,
-                            0.005);
-  for (const auto& w : ok.summary.warnings) EXPECT_EQ(w.find("--checkpoint-every"), std::string::npos) << w;
+  EXPECT_FALSE(fs::exists(d / "checkpoint" / "state.ckpt"));  // so, none
+  const auto warned = [&](double every) {
+    const fs::path o = fresh_dir("interval");
+    const RunOutcome x = run(parse_scene(test_scene(kWobble, 0.01), "wob.yaml"), o, false, every);
+    bool w = false;
+    for (const auto& s : x.summary.warnings) w = w || s.find("--checkpoint-every") != std::string::npos;
+    EXPECT_EQ(w, !fs::exists(o / "checkpoint" / "state.ckpt")) << every;  // warned exactly when none is written
+    fs::remove_all(o);
+    return w;
+  };
+  EXPECT_TRUE(warned(0.0095));  // its first step at or after 0.0095 is the end
+  EXPECT_FALSE(warned(0.009));  // written after the step to 0.009
+  EXPECT_FALSE(warned(0.005));
+  // A restart has the checkpoint it started from: no warning, whatever the interval.
+  const fs::path c = fresh_dir("restart_interval");
+  ASSERT_EQ(run(parse_scene(test_scene(kWobble, 0.1), "wob.yaml"), c, false, 0.04).exit_code, kExitOk);
+  const RunOutcome again = run(parse_scene(test_scene(kWobble, 0.1), "wob.yaml"), c, false, -1.0, true);
+  for (const auto& w : again.summary.warnings) EXPECT_EQ(w.find("--checkpoint-every"), std::string::npos) << w;
+  fs::remove_all(c);
   fs::remove_all(d);
-  fs::remove_all(fresh_dir("short_interval"));
 }
 
 }  // namespace

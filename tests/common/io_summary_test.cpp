@@ -63,7 +63,10 @@ TEST(Summary, OneFailingCheckMakesAllChecksPassFalse) {
   EXPECT_TRUE(has(j, "\"name\": \"height\", \"measured\": null, \"reference\": 2, \"error\": null")) << j;
   EXPECT_TRUE(has(j, "\"all_checks_pass\": false")) << j;
   RunSummary none;
+  none.status = "finished";
   EXPECT_TRUE(has(summary_json(none), "\"all_checks_pass\": true"));  // vacuous: no checks
+  none.status = "failed";  // a blow-up: no checks ran, and none passed
+  EXPECT_TRUE(has(summary_json(none), "\"all_checks_pass\": false"));
   EXPECT_TRUE(has(summary_json(none), "\"checks\": [],"));
   EXPECT_TRUE(has(summary_json(none), "\"warnings\": [],"));
 }
