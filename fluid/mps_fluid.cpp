@@ -205,7 +205,8 @@ void MpsFluid::step(RunContext& ctx, double dt) {
   if (courant0 > cfg_.courant * (1.0 + 1e-9) || dt > visc * (1.0 + 1e-9)) {
     if (dt_violations_ == 0 && first_violation_.empty()) {
       std::ostringstream m;
-      m << "step " << ctx.step << " (t = " << ctx.time << " s) broke the time-step limit: Courant number " << courant0
+      m << "step " << ctx.step + 1 << " (from t = " << ctx.time << " s) broke the time-step limit: Courant number "
+        << courant0
         << " (limit " << cfg_.courant << "), dt " << dt << " s (viscous limit " << visc << " s)";
       first_violation_ = m.str();
       std::cerr << "fluid: warning: " << first_violation_ << "; use dt: {mode: adaptive} or a smaller time.dt\n";

@@ -190,7 +190,7 @@ void SolidPhysics::check_substeps(const SceneSpec& scene) const {
     char buf[160];
     std::snprintf(buf, sizeof buf, "one step of %g s needs %.3g %s sub-steps of %.3g s, more than the %g allowed; ",
                   dt, n, what.c_str(), dt / n, kMaxSolidSubsteps);
-    throw SceneError(SourceLoc{scene.file, 0, 0}, "time.dt", buf + fix);
+    scene.time.dt_place.fail(buf + fix);
   };
   if (cfg_.scheme == SolidScheme::explicit_) {
     const double n = explicit_substeps(dt);

@@ -90,6 +90,7 @@ struct OutputSpec {
 struct TimeSpec {
   double end = 0.0;  // physical end time, s (> 0)
   double dt = 0.0;   // time step, s (> 0); physics may ask for smaller sub-steps
+  ScenePlace dt_place;  // of `time.dt`, for a module's error about it (e.g. too many sub-steps)
 };
 
 // One entry of the `physics:` list: a module name and its own configuration,

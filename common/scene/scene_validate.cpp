@@ -391,6 +391,7 @@ SceneSpec validate_scene(YAML::Node root, const std::string& file) {
     SceneReader t = top.child("time", true);
     s.time.end = t.get_double("end", std::nullopt, Bounds::positive(), "s");
     s.time.dt = t.get_double("dt", std::nullopt, Bounds::positive(), "s");
+    s.time.dt_place = t.place("dt");
     if (s.time.dt > s.time.end)
       t.fail("dt", "the time step " + format_number(s.time.dt) + " s is longer than time.end " +
                        format_number(s.time.end) + " s; make dt smaller than end");

@@ -32,15 +32,7 @@ struct Interrupt : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// On tmpfs when there is one: every output is fsynced, which costs ~50 ms a
-// file on this machine's disk and nothing on tmpfs (the logic tested is the same).
-fs::path fresh_dir(const std::string& name) {
-  std::error_code ec;
-  const fs::path base = fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
-  const fs::path d = base / ("mpsfsi_restart_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return fresh_scratch_dir("mpsfsi_restart_" + name); }
 
 RunOutcome run(const SceneSpec& scene, const fs::path& out, double checkpoint_every = 0.0, bool restart = false,
                std::int64_t stop_after_step = -1) {

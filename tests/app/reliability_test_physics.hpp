@@ -157,6 +157,19 @@ inline std::string test_scene(const std::string& physics, double end = 0.2, doub
   return s.str();
 }
 
+// A fresh, empty scratch directory NAME (not created), on tmpfs when there is one: every
+// output is fsynced, which costs ~50 ms a file on this machine's disk and nothing on tmpfs
+// (the logic tested is the same).
+inline std::filesystem::path fresh_scratch_dir(const std::string& name) {
+  std::error_code ec;
+  const std::filesystem::path base =
+      std::filesystem::is_directory("/dev/shm", ec) ? std::filesystem::path("/dev/shm")
+                                                    : std::filesystem::temp_directory_path();
+  const std::filesystem::path d = base / name;
+  std::filesystem::remove_all(d);
+  return d;
+}
+
 inline std::string slurp_bytes(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
   std::ostringstream s;

@@ -19,13 +19,7 @@ using namespace mpsfsi::testing;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  std::error_code ec;
-  const fs::path base = fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
-  const fs::path d = base / ("mpsfsi_run_dir_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return fresh_scratch_dir("mpsfsi_run_dir_" + name); }
 
 void touch(const fs::path& f, const std::string& text = "x") {
   fs::create_directories(f.parent_path());

@@ -68,7 +68,7 @@ TEST(FluidBlowupHint, NamesTheStepLimitHyperviscosityAndReN) {
     test::CaseRun run("cases/hydrostatic/plain.yaml", {"materials.water.viscosity=1"});
     run.steps(1);
     const std::string h = run.fluid->blowup_hint();
-    EXPECT_TRUE(has(h, "step 0 (t = 0 s) broke the time-step limit")) << h;
+    EXPECT_TRUE(has(h, "step 1 (from t = 0 s) broke the time-step limit")) << h;
     EXPECT_TRUE(has(h, "(viscous limit 1.25e-05 s) (1 steps broke a limit): use dt: {mode: adaptive}")) << h;
   }
   {

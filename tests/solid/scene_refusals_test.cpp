@@ -251,7 +251,7 @@ TEST(SolidRefusals, TooManySubstepsPerStep) {
   const std::string t1 = "time: {end: 1.0, dt: 1.0}";
   vp.replace(vp.find(t1), t1.size(), "time: {end: 1.0e7, dt: 1.0e7}");  // dt E gamma = 1e8
   const std::string e = run(vp).scene_error;
-  EXPECT_TRUE(has(e, "t.yaml: time.dt: one step of 1e+07 s needs 1e+08 visco-plastic (dt E gamma <= 1) sub-steps of "
+  EXPECT_TRUE(has(e, "t.yaml:4: time.dt: one step of 1e+07 s needs 1e+08 visco-plastic (dt E gamma <= 1) sub-steps of "
                      "0.1 s, more than the 100000 allowed; lower time.dt to 1e+04 s or less")) << e;
   std::string ex = beam() + "      scheme: explicit\n      boundaries:\n" + kClamp;
   ex.replace(ex.find(t1), t1.size(), "time: {end: 10, dt: 10}");
