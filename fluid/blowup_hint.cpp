@@ -1,6 +1,9 @@
 #include "fluid/blowup_hint.hpp"
 
+#include <cmath>
 #include <sstream>
+
+#include "fluid/moving_wall.hpp"
 
 namespace mpsfsi {
 
@@ -24,6 +27,30 @@ std::string known_unstable_settings(const FluidConfig& cfg) {
     next() << "fluid.relaxation " << cfg.relaxation
            << " is above 0.79, where the position correction overshoots the lattice's 8-spacing wave "
               "(docs/fluid.md); 1.0 blew up the dam break and the hydrostatic tank; use 0.2 (the default)";
+  return m.str();
+}
+
+std::string settings_beyond_limits(const FluidConfig& cfg, double l0, double dt_max, int lattice_neighbours) {
+  std::ostringstream m;
+  auto next = [&m]() -> std::ostringstream& {
+    if (m.tellp() > 0) m << "; ";
+    return m;
+  };
+  const double lmax = 2.4 / (l0 * l0), nu4_max = 2.0 / (dt_max * lmax * lmax);
+  if (cfg.hyperviscosity > nu4_max)
+    next() << "fluid.hyperviscosity " << cfg.hyperviscosity << " m^4/s is above its explicit stability limit, about "
+           << nu4_max << " m^4/s at time.dt " << dt_max << " s and l0 " << l0
+           << " m (dt nu4 L_max^2 < 2, docs/fluid.md): lower it (4e-7 at l0 = 1 cm, scaled by (l0 / 1 cm)^4)";
+  for (const auto& mw : cfg.moving_walls) {
+    const double v = std::abs(mw.amplitude) * (piston_omega(mw) + (mw.ramp > 0.0 ? 1.0 / mw.ramp : 0.0));
+    if (v * dt_max / l0 > cfg.courant)
+      next() << "moving wall '" << mw.region << "' moves up to " << v * dt_max / l0
+             << " spacings a step (|amplitude| (omega + 1/ramp) dt / l0), above the Courant limit " << cfg.courant
+             << ": the water it pushes cannot follow; lower its amplitude or time.dt, or lengthen its period";
+  }
+  if (lattice_neighbours < 8)
+    next() << "fluid.re_n " << cfg.re_n << " spacings reaches " << lattice_neighbours
+           << " lattice neighbours, too few for the number density and the gradient: use re_n >= 1.5 (default 2.1)";
   return m.str();
 }
 

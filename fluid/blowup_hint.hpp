@@ -25,4 +25,11 @@ namespace mpsfsi {
 //    the dam break (t = 0.048 s) and both hydrostatic scenes (0.19, 0.24 s).
 std::string known_unstable_settings(const FluidConfig& cfg);
 
+// The settings beyond a stability limit of this lattice (l0, m) and largest step (dt_max,
+// s), joined by "; ", or empty: a hyperviscosity above its explicit limit (dt nu4 L_max^2
+// < 2, L_max ~ 2.4/l0^2), a moving wall faster than the Courant limit (|A| (omega +
+// 1/ramp) dt / l0), a re_n that reaches fewer than 8 lattice neighbours
+// (lattice_neighbours, of re_n).
+std::string settings_beyond_limits(const FluidConfig& cfg, double l0, double dt_max, int lattice_neighbours);
+
 }  // namespace mpsfsi

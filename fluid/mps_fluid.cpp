@@ -70,36 +70,13 @@ std::vector<std::pair<std::string, double>> MpsFluid::radii() const {
 
 std::string MpsFluid::blowup_hint() const {
   std::string h = known_unstable_settings(cfg_);
-  auto add = [&h](const std::string& s) { h += (h.empty() ? "" : "; ") + s; };
-  std::ostringstream m;
+  auto add = [&h](const std::string& s) {
+    if (!s.empty()) h += (h.empty() ? "" : "; ") + s;
+  };
   if (dt_violations_ > 0 && !first_violation_.empty())
     add(first_violation_ + " (" + std::to_string(dt_violations_) +
         " steps broke a limit): use dt: {mode: adaptive} or a smaller time.dt");
-  // Explicit hyperviscosity needs dt nu4 L_max^2 < 2 with L_max ~ 2.4/l0^2 (docs/fluid.md).
-  const double lmax = 2.4 / (l0_ * l0_), nu4_max = 2.0 / (dt_max_ * lmax * lmax);
-  if (cfg_.hyperviscosity > nu4_max) {
-    m << "fluid.hyperviscosity " << cfg_.hyperviscosity << " m^4/s is above its explicit stability limit, about "
-      << nu4_max << " m^4/s at time.dt " << dt_max_ << " s and l0 " << l0_
-      << " m (dt nu4 L_max^2 < 2, docs/fluid.md): lower it (4e-7 at l0 = 1 cm, scaled by (l0 / 1 cm)^4)";
-    add(m.str());
-    m.str("");
-  }
-  for (const auto& mw : cfg_.moving_walls) {
-    // The wall's largest speed |A| (omega + 1/ramp) against the fluid's Courant limit.
-    const double v = std::abs(mw.amplitude) * (piston_omega(mw) + (mw.ramp > 0.0 ? 1.0 / mw.ramp : 0.0));
-    if (v * dt_max_ / l0_ > cfg_.courant) {
-      m << "moving wall '" << mw.region << "' moves up to " << v * dt_max_ / l0_
-        << " spacings a step (|amplitude| (omega + 1/ramp) dt / l0), above the Courant limit " << cfg_.courant
-        << ": the water it pushes cannot follow; lower its amplitude or time.dt, or lengthen its period";
-      add(m.str());
-      m.str("");
-    }
-  }
-  if (lattice_neighbours_n_ < 8) {
-    m << "fluid.re_n " << cfg_.re_n << " spacings reaches " << lattice_neighbours_n_
-      << " lattice neighbours, too few for the number density and the gradient: use re_n >= 1.5 (default 2.1)";
-    add(m.str());
-  }
+  add(settings_beyond_limits(cfg_, l0_, dt_max_, lattice_neighbours_n_));
   return h;
 }
 

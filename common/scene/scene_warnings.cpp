@@ -29,19 +29,22 @@ std::vector<std::string> scene_warnings(const SceneSpec& scene) {
         "physics: 'fluid' and 'solid' run uncoupled (no fluid-structure coupling module is built yet): the fluid "
         "sees the solid's particles as walls where they are, and the solid gets no load from the water's "
         "pressure, only the loads of its own section's boundaries");
-  if (!has("solid")) {
+  // The regions of a kind, quoted: "'a', 'b'" ("" if none).
+  auto regions_of = [&](Kind kind) {
     std::string names;
     for (const auto& r : scene.regions)
-      if (r.kind == Kind::solid) names += (names.empty() ? "'" : ", '") + r.name + "'";
+      if (r.kind == kind) names += (names.empty() ? "'" : ", '") + r.name + "'";
+    return names;
+  };
+  if (!has("solid")) {
+    const std::string names = regions_of(Kind::solid);
     if (!names.empty())
       w.push_back("regions " + names + ": solid particles, but the scene has no 'solid' physics, so they never " +
                   "move" + (has("fluid") ? " (the fluid sees them as fixed walls)" : "") +
                   "; add '- solid: {...}' to physics if they should deform");
   }
   if (!has("fluid")) {
-    std::string names;
-    for (const auto& r : scene.regions)
-      if (r.kind == Kind::fluid) names += (names.empty() ? "'" : ", '") + r.name + "'";
+    const std::string names = regions_of(Kind::fluid);
     if (!names.empty())
       w.push_back("regions " + names + ": fluid particles, but the scene has no 'fluid' physics, so they never " +
                   "move; add '- fluid: {...}' to physics if they should flow");

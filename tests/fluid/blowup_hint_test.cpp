@@ -55,6 +55,20 @@ TEST(KnownUnstableSettings, ClassicRelaxationAboveTheLatticeLimit) {
   EXPECT_TRUE(has(h, "use 0.2")) << h;
 }
 
+// The limits of the lattice and step, from the config alone: 2 / (dt (2.4/l0^2)^2) =
+// 1.736e-6 m^4/s at l0 = 1 cm, dt = 2 ms; 8 neighbours at re_n 1.5 (4 at 1.01).
+TEST(SettingsBeyondLimits, HyperviscosityMovingWallAndReN) {
+  FluidConfig c;
+  EXPECT_EQ(settings_beyond_limits(c, 0.01, 0.002, 12), "");
+  c.hyperviscosity = 1.7e-6;
+  EXPECT_EQ(settings_beyond_limits(c, 0.01, 0.002, 12), "");
+  c.hyperviscosity = 1.8e-6;
+  EXPECT_TRUE(has(settings_beyond_limits(c, 0.01, 0.002, 12), "above its explicit stability limit, about 1.73611e-06"));
+  c.hyperviscosity = 0.0;
+  EXPECT_TRUE(has(settings_beyond_limits(c, 0.01, 0.002, 4), "fluid.re_n 2.1 spacings reaches 4 lattice neighbours"));
+  EXPECT_EQ(settings_beyond_limits(c, 0.01, 0.002, 8), "");
+}
+
 // What a case's own numbers say after a blow-up: a step that broke the time-step limit,
 // a hyperviscosity above its explicit limit, a re_n with too few neighbours (each of
 // these blew up with only "reduce time.dt" or "a particle left the domain").

@@ -23,6 +23,13 @@ std::string setup_error(const std::string& scene, const std::vector<std::string>
   return "";
 }
 
+// The fluid's checks of the run as it stands.
+std::vector<Check> checks_of(test::CaseRun& run) {
+  std::vector<Check> cs;
+  run.fluid->checks(*run.ctx, cs);
+  return cs;
+}
+
 const Check& named(const std::vector<Check>& cs, const std::string& name) {
   for (const Check& c : cs)
     if (c.name == name) return c;
@@ -32,8 +39,7 @@ const Check& named(const std::vector<Check>& cs, const std::string& name) {
 TEST(HydrostaticCheck, ARunEndingBeforeItsWindowsSaysSo) {
   test::CaseRun run("cases/hydrostatic/scene.yaml");  // average_from 0.5 s, kinetic energy from 1.2 s
   run.steps(5);                                      // to t = 0.01 s
-  std::vector<Check> cs;
-  run.fluid->checks(*run.ctx, cs);
+  const std::vector<Check> cs = checks_of(run);
   for (const char* name : {"fluid.hydrostatic.wall_profile_rms", "fluid.hydrostatic.bottom_pressure"}) {
     const Check& c = named(cs, name);
     EXPECT_TRUE(std::isnan(c.measured)) << name;
@@ -51,8 +57,7 @@ TEST(HydrostaticCheck, ARunEndingBeforeItsWindowsSaysSo) {
 TEST(WaveCheck, AWindowAfterTheRunSaysSo) {
   test::CaseRun run("cases/wave_tank/scene.yaml");  // window 2.6 - 4.0 s
   run.steps(5);
-  std::vector<Check> cs;
-  run.fluid->checks(*run.ctx, cs);
+  const std::vector<Check> cs = checks_of(run);
   const Check& w = named(cs, "fluid.wave.height");
   EXPECT_TRUE(std::isnan(w.measured));
   EXPECT_FALSE(w.pass);
@@ -66,8 +71,7 @@ TEST(WaveCheck, AWindowCutShortByTheEndIsNotEvaluated) {
   const std::vector<std::string> from0 = {"physics.0.fluid.checks.wave.window_from=0"};
   test::CaseRun run("cases/wave_tank/scene.yaml", from0);  // window 0 - 4.0 s
   run.steps(5);
-  std::vector<Check> cs;
-  run.fluid->checks(*run.ctx, cs);
+  const std::vector<Check> cs = checks_of(run);
   const Check& w = named(cs, "fluid.wave.height");
   EXPECT_TRUE(std::isnan(w.measured));
   EXPECT_FALSE(w.pass);
@@ -79,8 +83,7 @@ TEST(WaveCheck, AWindowCutShortByTheEndIsNotEvaluated) {
   negative.push_back("physics.0.fluid.moving_walls.0.amplitude=-0.01");
   test::CaseRun back("cases/wave_tank/scene.yaml", negative);
   back.steps(1);
-  std::vector<Check> cb;
-  back.fluid->checks(*back.ctx, cb);
+  const std::vector<Check> cb = checks_of(back);
   EXPECT_GT(w.reference, 0.0);
   EXPECT_EQ(named(cb, "fluid.wave.height").reference, w.reference);  // it was -H: a check that could never pass
 }
@@ -108,8 +111,7 @@ TEST(DamBreakCheck, ARunEndingBeforeTMaxIsNotEvaluated) {
   // 3 of the refdata curve's 7 points. It passed or failed on those before.
   test::CaseRun run("cases/dam_break/scene.yaml");
   run.run_to(0.1);
-  std::vector<Check> cs;
-  run.fluid->checks(*run.ctx, cs);
+  const std::vector<Check> cs = checks_of(run);
   for (const char* name : {"fluid.dam_break.front_rms", "fluid.dam_break.front_rms_koshizuka_oka_mps"}) {
     const Check& c = named(cs, name);
     EXPECT_TRUE(std::isnan(c.measured)) << name;
